@@ -1,0 +1,51 @@
+"""hexadyn: dynamic force analysis of 6-DOF parallel manipulators (Stewart-Gough platforms).
+
+Conventions (docs/conventions.md): SI units; pose = (x, y, z, roll, pitch, yaw) with
+``Rot = Rz(yaw) Ry(pitch) Rx(roll)`` mapping platform to base components; leg i joins the
+platform joint A_i and the base joint B_i of the paper's Table 1; a positive leg force pushes
+the platform away from the base; arrays are batch-first.
+"""
+
+from . import presets
+from .dynamics import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces
+from .errors import (
+    HexadynError,
+    ModelError,
+    MotionError,
+    ShapeError,
+    SingularPoseError,
+    UnreachablePoseError,
+)
+from .geometry import Hexapod
+from .inertia import RigidBody
+from .kinematics import LegKinematics, condition_number, jacobian, leg_kinematics, leg_lengths, leg_vectors
+from .loads import ExternalLoad
+from .motion import Motion, Sinusoid
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "__version__",
+    "presets",
+    "Hexapod",
+    "RigidBody",
+    "ExternalLoad",
+    "Motion",
+    "Sinusoid",
+    "LegKinematics",
+    "InverseDynamicsResult",
+    "STANDARD_GRAVITY",
+    "inverse_dynamics",
+    "leg_forces",
+    "leg_kinematics",
+    "leg_lengths",
+    "leg_vectors",
+    "jacobian",
+    "condition_number",
+    "HexadynError",
+    "ModelError",
+    "MotionError",
+    "ShapeError",
+    "SingularPoseError",
+    "UnreachablePoseError",
+]

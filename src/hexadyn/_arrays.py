@@ -1,0 +1,61 @@
+"""Boundary helpers: turn user input into clean float64 arrays, or say what is wrong.
+
+Validation happens once, here, at the public boundary; the kernels trust their input.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .errors import ShapeError
+
+__all__ = ["as_array", "as_batch"]
+
+
+def _describe(shape) -> str:
+    return "(" + ", ".join("N" if s is None else str(s) for s in shape) + ")"
+
+
+def as_array(value: ArrayLike, shape: tuple[int, ...], name: str) -> np.ndarray:
+    """Return ``value`` as a finite, C-contiguous float64 array of exactly ``shape``."""
+    try:
+        arr = np.array(value, dtype=np.float64, copy=True)
+    except (TypeError, ValueError) as exc:
+        raise ShapeError(f"{name}: expected numbers of shape {_describe(shape)}, got {value!r}") from exc
+    if arr.shape != tuple(shape):
+        raise ShapeError(f"{name}: expected shape {_describe(shape)}, got {arr.shape}")
+    _check_finite(arr, name)
+    return np.ascontiguousarray(arr)
+
+
+def as_batch(value: ArrayLike, row_shape: tuple[int, ...], name: str) -> tuple[np.ndarray, bool]:
+    """Return ``(batch, single)``: ``value`` as a finite float64 array of shape (N, *row_shape).
+
+    A value of exactly ``row_shape`` is a single sample: it is returned as a batch of one and
+    ``single`` is True, so the caller can hand a single result back.
+    """
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ShapeError(
+            f"{name}: expected numbers of shape {_describe(row_shape)} or "
+            f"{_describe((None, *row_shape))}, got {value!r}"
+        ) from exc
+    single = arr.shape == tuple(row_shape)
+    if single:
+        arr = arr[None]
+    elif arr.ndim != len(row_shape) + 1 or arr.shape[1:] != tuple(row_shape) or arr.shape[0] == 0:
+        raise ShapeError(
+            f"{name}: expected shape {_describe(row_shape)} or {_describe((None, *row_shape))} "
+            f"with N >= 1, got {np.shape(value)}"
+        )
+    _check_finite(arr, name)
+    return np.ascontiguousarray(arr), single
+
+
+def _check_finite(arr: np.ndarray, name: str) -> None:
+    if not np.all(np.isfinite(arr)):
+        bad = np.argwhere(~np.isfinite(arr))[0]
+        where = "[" + ", ".join(str(int(i)) for i in bad) + "]"
+        raise ShapeError(f"{name}: every value must be finite; {name}{where} is {arr[tuple(bad)]}")

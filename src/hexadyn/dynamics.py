@@ -1,0 +1,291 @@
+"""Inverse dynamics with massless legs: the leg forces a prescribed motion needs.
+
+Newton-Euler for the moving body (platform plus payloads; mass m, centre of mass c = p + Rot
+c_b, inertia I_c about c in platform axes), paper Section 4 with its slips corrected (see
+docs/theory.md).  With the wrench the legs must supply written at O' in base components,
+
+    f   = m (a_c - g) - f_ext
+    n_O = Rot (I_c alpha_b + omega_b x I_c omega_b) + rho x m (a_c - g) - sum(r_P x f_k + m_k)
+
+where ``rho = Rot c_b``, ``a_c = a + alpha x rho + omega x (omega x rho)`` and each external
+load k acts at the platform point ``r_P = Rot p_k``.  The leg forces solve ``J.T @ F = (f, n_O)``
+(J the twist Jacobian, :mod:`hexadyn.kinematics`); F_i > 0 pushes the platform away from
+the base.  The wrench and the forces are split into inertial, gravity and external parts
+(they add up, since the equations are linear in the wrench).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from os import PathLike
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _kernels
+from ._arrays import as_array, as_batch
+from .errors import HexadynError, ModelError
+from .geometry import MAX_CONDITION, Hexapod
+from .kinematics import LegKinematics, _cond2, _motion_arrays, check_reachable, raise_singular, singular_samples
+from .loads import ExternalLoad, stack_loads
+from .motion import POSE_COLUMNS, Motion
+
+__all__ = ["STANDARD_GRAVITY", "InverseDynamicsResult", "inverse_dynamics", "leg_forces", "gravity_vector"]
+
+#: Standard gravity [m/s^2] (ISO 80000-3); Pinocchio and MuJoCo default to 9.81 instead.
+STANDARD_GRAVITY = 9.80665
+
+_PARTS = ("inertial", "gravity", "external")
+_WRENCH_COLUMNS = ("fx_N", "fy_N", "fz_N", "mx_N_m", "my_N_m", "mz_N_m")
+
+
+def gravity_vector(gravity: float | ArrayLike) -> np.ndarray:
+    """Gravity acceleration in base components [m/s^2]: a magnitude points along -z."""
+    if np.ndim(gravity) == 0:
+        try:
+            g = float(gravity)
+        except (TypeError, ValueError):
+            raise ModelError(f"gravity: expected a number in m/s^2 or a (3,) vector, got {gravity!r}") from None
+        if not np.isfinite(g):
+            raise ModelError(f"gravity: must be finite, got {gravity!r}")
+        return np.array([0.0, 0.0, -g])
+    try:
+        return as_array(gravity, (3,), "gravity")
+    except HexadynError as exc:
+        raise ModelError(str(exc)) from None
+
+
+@dataclass(frozen=True, eq=False)
+class InverseDynamicsResult:
+    """Leg forces and where they come from, for N time samples.
+
+    Attributes
+    ----------
+    time : ndarray, shape (N,), [s]
+    pose, pose_rate, pose_accel : ndarray, shape (N, 6)
+        The motion analysed [m, rad; m/s, rad/s; m/s^2, rad/s^2].
+    kinematics : LegKinematics
+        Leg lengths, stretch, velocities, accelerations and Jacobians.
+    leg_forces : ndarray, shape (N, 6), [N]
+        Axial force of each leg; positive pushes the platform away from the base.
+    leg_force_parts : ndarray, shape (3, N, 6), [N]
+        ``leg_forces`` split into the inertial, gravity and external parts (sum = total).
+    wrench_parts : ndarray, shape (3, N, 6), [N, N m]
+        The wrench the legs must apply to the platform, (force; moment about O') in base
+        components, split the same way.
+    singular : ndarray of bool, shape (N,)
+        Samples flagged singular (their forces are NaN); all False unless
+        ``on_singular="nan"`` was asked for.
+    gravity : ndarray, shape (3,), [m/s^2]
+    max_condition : float
+        Threshold used for the singularity check.
+    """
+
+    time: np.ndarray
+    pose: np.ndarray
+    pose_rate: np.ndarray
+    pose_accel: np.ndarray
+    kinematics: LegKinematics
+    leg_forces: np.ndarray
+    leg_force_parts: np.ndarray
+    wrench_parts: np.ndarray
+    singular: np.ndarray
+    gravity: np.ndarray
+    max_condition: float
+
+    # -- views -----------------------------------------------------------------------------
+    @property
+    def leg_lengths(self) -> np.ndarray:
+        """Leg lengths (N, 6) [m]."""
+        return self.kinematics.lengths
+
+    @property
+    def leg_stretch(self) -> np.ndarray:
+        """Leg length minus neutral length (N, 6) [m]."""
+        return self.kinematics.stretch
+
+    @property
+    def leg_velocities(self) -> np.ndarray:
+        """Leg extension rates (N, 6) [m/s]."""
+        return self.kinematics.velocities
+
+    @property
+    def leg_accelerations(self) -> np.ndarray:
+        """Leg extension accelerations (N, 6) [m/s^2]."""
+        return self.kinematics.accelerations
+
+    @property
+    def jacobian(self) -> np.ndarray:
+        """Twist Jacobians (N, 6, 6)."""
+        return self.kinematics.jacobian
+
+    @property
+    def condition_number(self) -> np.ndarray:
+        """2-norm condition number of the twist Jacobian (N,) (computed on first use)."""
+        return self.kinematics.condition_number
+
+    @property
+    def platform_wrench(self) -> np.ndarray:
+        """Total wrench the legs apply to the platform (N, 6): force [N], moment about O' [N m]."""
+        return self.wrench_parts.sum(axis=0)
+
+    def __len__(self) -> int:
+        return self.time.shape[0]
+
+    # -- tables ----------------------------------------------------------------------------
+    def to_dataframe(self):
+        """All results as a :class:`pandas.DataFrame`, units in the column names.
+
+        Columns: ``time_s``; the pose (``x_m`` ... ``yaw_rad``); per leg i = 1..6
+        ``length_i_m``, ``stretch_i_m``, ``speed_i_m_per_s``, ``accel_i_m_per_s2``,
+        ``force_i_N`` and its parts ``force_inertial_i_N``, ``force_gravity_i_N``,
+        ``force_external_i_N``; the leg wrench ``wrench_fx_N`` ... ``wrench_mz_N_m``
+        (about O', base frame); ``condition_number``; ``singular``.
+        """
+        import pandas as pd
+
+        cols: dict[str, np.ndarray] = {"time_s": self.time}
+        cols.update({name: self.pose[:, j] for j, name in enumerate(POSE_COLUMNS)})
+        per_leg = [
+            ("length", "m", self.leg_lengths),
+            ("stretch", "m", self.leg_stretch),
+            ("speed", "m_per_s", self.leg_velocities),
+            ("accel", "m_per_s2", self.leg_accelerations),
+            ("force", "N", self.leg_forces),
+        ] + [(f"force_{part}", "N", self.leg_force_parts[k]) for k, part in enumerate(_PARTS)]
+        for stem, unit, data in per_leg:
+            cols.update({f"{stem}_{i + 1}_{unit}": data[:, i] for i in range(6)})
+        wrench = self.platform_wrench
+        cols.update({f"wrench_{name}": wrench[:, j] for j, name in enumerate(_WRENCH_COLUMNS)})
+        cols["condition_number"] = self.condition_number
+        cols["singular"] = self.singular
+        return pd.DataFrame(cols)
+
+    def to_csv(self, path: str | PathLike, **kwargs) -> None:
+        """Write :meth:`to_dataframe` to ``path`` atomically (a failed write leaves no file)."""
+        from .export import write_dataframe
+
+        write_dataframe(self.to_dataframe(), path, **kwargs)
+
+
+def inverse_dynamics(
+    hexapod: Hexapod,
+    motion: Motion,
+    *,
+    loads: Sequence[ExternalLoad] = (),
+    gravity: float | ArrayLike = STANDARD_GRAVITY,
+    max_condition: float = MAX_CONDITION,
+    on_singular: Literal["raise", "nan"] = "raise",
+) -> InverseDynamicsResult:
+    """Leg forces for a prescribed motion, massless legs (paper Sections 3-4, corrected).
+
+    Parameters
+    ----------
+    hexapod : Hexapod
+        Geometry and moving body (platform plus payloads).
+    motion : Motion
+        Poses and their derivatives, N samples.
+    loads : sequence of ExternalLoad
+        External forces and moments on the platform, constant or one row per sample.
+    gravity : float or array_like, shape (3,), [m/s^2]
+        Magnitude (pointing along -z of the base frame) or vector in base components.
+    max_condition : float
+        Samples whose twist-Jacobian 2-norm condition number exceeds this are singular.
+    on_singular : {"raise", "nan"}
+        ``"raise"``: raise :class:`~hexadyn.errors.SingularPoseError` naming the first such
+        sample and its condition number.  ``"nan"``: return NaN forces there and flag them in
+        ``result.singular``.
+
+    Returns
+    -------
+    InverseDynamicsResult
+
+    Raises
+    ------
+    UnreachablePoseError
+        If the hexapod has leg limits and a sample needs a length outside them.
+    SingularPoseError
+        See ``on_singular``.
+
+    Examples
+    --------
+    Static leg forces of the paper's platform at its neutral pose:
+
+    >>> from hexadyn import presets, Motion
+    >>> hexapod = presets.tanaka2015()
+    >>> result = inverse_dynamics(hexapod, Motion.at_rest(hexapod.neutral_pose))
+    >>> result.leg_forces.shape
+    (1, 6)
+    >>> round(float(result.leg_forces.sum(axis=1)[0]), 1)  # 4 kg * g shared, legs inclined
+    54.7
+    """
+    if not isinstance(motion, Motion):
+        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}; see Motion.at_rest for poses")
+    if on_singular not in ("raise", "nan"):
+        raise ValueError(f"on_singular: expected 'raise' or 'nan', got {on_singular!r}")
+    g = gravity_vector(gravity)
+    q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
+    n = q.shape[0]
+    lf, lm, lp, lplat = stack_loads(loads, n)
+    body = hexapod.moving_body
+    L, Ld, Ldd, J = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6, 6))
+    wrench = np.empty((3, n, 6))
+    parts = np.empty((3, n, 6))
+    forces = np.empty((n, 6))
+    cond1 = np.empty(n)
+    _kernels.inverse_dynamics_batch(
+        q, qd, qdd, hexapod.platform_joints, hexapod.base_joints,
+        body.mass, body.com, body.inertia, g, lf, lm, lp, lplat,
+        L, Ld, Ldd, J, wrench, parts, forces, cond1,
+    )
+    check_reachable(hexapod, L, motion.time)
+    bad, cond = singular_samples(J, cond1, max_condition)
+    singular = np.zeros(n, dtype=bool)
+    if bad.size:
+        if on_singular == "raise":
+            raise_singular(bad, cond, n, max_condition, motion.time)
+        singular[bad] = True
+        forces[bad] = np.nan
+        parts[:, bad] = np.nan
+    kin = LegKinematics(q, L, L - hexapod.neutral_leg_lengths, Ld, Ldd, J)
+    return InverseDynamicsResult(
+        time=motion.time,
+        pose=q,
+        pose_rate=qd,
+        pose_accel=qdd,
+        kinematics=kin,
+        leg_forces=forces,
+        leg_force_parts=parts,
+        wrench_parts=wrench,
+        singular=singular,
+        gravity=g,
+        max_condition=float(max_condition),
+    )
+
+
+def leg_forces(
+    hexapod: Hexapod,
+    pose: ArrayLike,
+    pose_rate: ArrayLike | None = None,
+    pose_accel: ArrayLike | None = None,
+    *,
+    loads: Sequence[ExternalLoad] = (),
+    gravity: float | ArrayLike = STANDARD_GRAVITY,
+    max_condition: float = MAX_CONDITION,
+) -> np.ndarray:
+    """Leg forces [N] only, for one pose (6,) or a batch (N, 6): the feed-forward call.
+
+    Same physics and checks as :func:`inverse_dynamics` (it raises on singular or
+    unreachable poses) without building the full result; rates and accelerations default to
+    zero (statics).
+    """
+    q, qd, qdd = _motion_arrays(pose, pose_rate, pose_accel)
+    single = np.ndim(pose) == 1
+    result = inverse_dynamics(
+        hexapod, Motion(np.arange(q.shape[0], dtype=float), q, qd, qdd),
+        loads=loads, gravity=gravity, max_condition=max_condition,
+    )
+    return result.leg_forces[0] if single else result.leg_forces

@@ -1,0 +1,77 @@
+"""Exceptions raised by hexadyn.
+
+Every exception derives from :class:`HexadynError`, so a caller (the command-line tool,
+for one) can catch everything hexadyn raises on purpose with a single ``except``.  Where a
+built-in exception already carries the meaning (a bad value is a :class:`ValueError`), the
+hexadyn class derives from it as well, so ordinary Python code keeps working.
+
+Messages say *where* (argument, leg, time sample) and *what would be valid*.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "HexadynError",
+    "ModelError",
+    "ShapeError",
+    "MotionError",
+    "SingularPoseError",
+    "UnreachablePoseError",
+]
+
+
+class HexadynError(Exception):
+    """Base class of every error hexadyn raises on purpose."""
+
+
+class ModelError(HexadynError, ValueError):
+    """A hexapod, rigid body, load or leg description is invalid (names the field)."""
+
+
+class ShapeError(HexadynError, ValueError):
+    """An array argument has the wrong shape, or holds non-finite values."""
+
+
+class MotionError(HexadynError, ValueError):
+    """A motion (time base, poses or their derivatives) is invalid."""
+
+
+class SingularPoseError(HexadynError, ArithmeticError):
+    """The leg Jacobian is singular, or too ill-conditioned to trust, at some samples.
+
+    Attributes
+    ----------
+    samples : tuple of int
+        Indices of every offending time sample (0-based).
+    condition : tuple of float
+        2-norm condition number of the leg Jacobian at those samples (``inf`` if exactly
+        singular).
+    """
+
+    def __init__(self, message: str, samples=(), condition=()):
+        super().__init__(message)
+        self.samples = tuple(int(s) for s in samples)
+        self.condition = tuple(float(c) for c in condition)
+
+
+class UnreachablePoseError(HexadynError, ValueError):
+    """A pose needs a leg length outside the leg's limits.
+
+    Attributes
+    ----------
+    sample : int
+        Index of the first offending time sample (0-based).
+    leg : int
+        Leg number, 1-based as in the paper's Table 1.
+    length : float
+        Leg length the pose needs [m].
+    limits : tuple of float
+        ``(min_length, max_length)`` of that leg [m].
+    """
+
+    def __init__(self, message: str, sample: int, leg: int, length: float, limits):
+        super().__init__(message)
+        self.sample = int(sample)
+        self.leg = int(leg)
+        self.length = float(length)
+        self.limits = (float(limits[0]), float(limits[1]))

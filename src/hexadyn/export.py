@@ -1,0 +1,50 @@
+"""Writing results: atomic file writes, so a failed run never leaves a half-written file."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable
+from contextlib import contextmanager
+from os import PathLike
+from pathlib import Path
+
+__all__ = ["atomic_path", "write_text", "write_dataframe"]
+
+
+@contextmanager
+def atomic_path(path: str | PathLike):
+    """Yield a temporary path next to ``path``; on success rename it onto ``path``.
+
+    If the body raises, the temporary file is removed and ``path`` is left untouched.
+    """
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_text(path: str | PathLike, text: str) -> None:
+    """Write ``text`` (UTF-8) to ``path`` atomically."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+
+
+def write_with(path: str | PathLike, writer: Callable[[Path], None]) -> None:
+    """Call ``writer(tmp_path)`` and move the result onto ``path`` atomically."""
+    with atomic_path(path) as tmp:
+        writer(tmp)
+
+
+def write_dataframe(frame, path: str | PathLike, **kwargs) -> None:
+    """Write a pandas DataFrame as CSV (no index, full float precision) atomically."""
+    kwargs.setdefault("index", False)
+    kwargs.setdefault("float_format", "%.17g")
+    with atomic_path(path) as tmp:
+        frame.to_csv(tmp, **kwargs)
