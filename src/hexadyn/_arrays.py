@@ -14,7 +14,8 @@ __all__ = ["as_array", "as_batch"]
 
 
 def _describe(shape) -> str:
-    return "(" + ", ".join("N" if s is None else str(s) for s in shape) + ")"
+    parts = ["N" if s is None else str(s) for s in shape]
+    return f"({parts[0]},)" if len(parts) == 1 else "(" + ", ".join(parts) + ")"
 
 
 def as_array(value: ArrayLike, shape: tuple[int, ...], name: str) -> np.ndarray:
@@ -43,6 +44,7 @@ def as_batch(value: ArrayLike, row_shape: tuple[int, ...], name: str) -> tuple[n
             f"{_describe((None, *row_shape))}, got {value!r}"
         ) from exc
     single = arr.shape == tuple(row_shape)
+    _check_finite(arr, name)
     if single:
         arr = arr[None]
     elif arr.ndim != len(row_shape) + 1 or arr.shape[1:] != tuple(row_shape) or arr.shape[0] == 0:
@@ -50,7 +52,6 @@ def as_batch(value: ArrayLike, row_shape: tuple[int, ...], name: str) -> tuple[n
             f"{name}: expected shape {_describe(row_shape)} or {_describe((None, *row_shape))} "
             f"with N >= 1, got {np.shape(value)}"
         )
-    _check_finite(arr, name)
     return np.ascontiguousarray(arr), single
 
 

@@ -1,0 +1,71 @@
+"""Shared fixtures: the paper's platform, a perfectly symmetric one, random payloads."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import hexadyn
+from hexadyn import Hexapod, RigidBody, presets
+
+
+@pytest.fixture
+def tanaka() -> Hexapod:
+    return presets.tanaka2015()
+
+
+def symmetric_hexapod(**overrides) -> Hexapod:
+    """An exactly three-fold symmetric hexapod close to the paper's (radii 225/175 mm)."""
+    kw = dict(
+        base_radius=0.225,
+        platform_radius=0.175,
+        base_spacing=2 * np.arcsin(0.040 / 0.225),
+        platform_spacing=2 * np.arcsin(0.040 / 0.175),
+        neutral_height=0.25,
+        platform=RigidBody(mass=4.0, com=np.zeros(3), inertia=np.diag([0.0441, 0.0441, 0.0882])),
+        base_z=0.05,
+        platform_z=-0.06,
+    )
+    kw.update(overrides)
+    return Hexapod.symmetric(**kw)
+
+
+@pytest.fixture
+def symmetric() -> Hexapod:
+    return symmetric_hexapod()
+
+
+def random_rotation(rng) -> np.ndarray:
+    q = rng.normal(size=4)
+    q /= np.linalg.norm(q)
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.from_quat(q).as_matrix()
+
+
+def random_body(rng, mass_range=(0.5, 20.0), com_scale=0.1) -> RigidBody:
+    """A rigid body with a full (non-diagonal) inertia tensor and an off-centre COM."""
+    mass = rng.uniform(*mass_range)
+    a, b = rng.uniform(0.2, 1.0, size=2)
+    moments = np.array([a, b, rng.uniform(abs(a - b) + 0.05, a + b)]) * mass * 0.01
+    R = random_rotation(rng)
+    return RigidBody(mass=mass, com=rng.uniform(-com_scale, com_scale, 3), inertia=R @ np.diag(moments) @ R.T)
+
+
+def random_poses(rng, hexapod: Hexapod, n: int, trans=0.04, rot=np.deg2rad(12)) -> np.ndarray:
+    off = np.concatenate([rng.uniform(-trans, trans, (n, 3)), rng.uniform(-rot, rot, (n, 3))], axis=1)
+    return hexapod.neutral_pose + off
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(20151118)
+
+
+@pytest.fixture(autouse=True)
+def _numpy_errors():
+    with np.errstate(divide="raise", invalid="raise", over="raise"):
+        yield
+
+
+__all__ = ["hexadyn", "symmetric_hexapod", "random_body", "random_poses", "random_rotation"]
