@@ -1,0 +1,95 @@
+"""The ``hexadyn`` command-line tool: a thin layer over the library.
+
+:func:`main` is the console-script entry.  Every error hexadyn raises on purpose
+(:class:`~hexadyn.errors.HexadynError`, including :class:`~hexadyn.config.ConfigError`) and
+every operating-system error becomes one line on stderr, ``hexadyn: error: ...``, and exit
+status 2; ``--debug`` shows the traceback instead.  Commands live in
+:mod:`hexadyn.cli.commands`.
+"""
+
+from __future__ import annotations
+
+import sys
+
+__all__ = ["main", "EXIT_USAGE"]
+
+#: Exit status of every bad input (as click uses for usage errors).
+EXIT_USAGE = 2
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def _describe_os_error(exc: OSError) -> str:
+    if exc.filename is not None:
+        return f"{exc.filename}: {exc.strerror or exc}"
+    return str(exc)
+
+
+def _click_exceptions():
+    """Click's exception classes: typer (>= 0.16) vendors its own copy of click."""
+    errors, aborts = [], []
+    try:
+        from typer import _click as vendored  # the copy typer's commands raise
+
+        errors.append(vendored.exceptions.ClickException)
+    except ImportError:
+        pass
+    import click
+
+    import typer
+
+    errors.append(click.exceptions.ClickException)
+    aborts.append(click.exceptions.Abort)
+    if isinstance(getattr(typer, "Abort", None), type):
+        aborts.append(typer.Abort)
+    return tuple(errors), tuple(aborts)
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
+    from ..errors import HexadynError
+    from .commands import app
+
+    import typer
+
+    click_errors, aborts = _click_exceptions()
+    args = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in args
+    command = typer.main.get_command(app)
+    try:
+        rc = command.main(args=args, prog_name="hexadyn", standalone_mode=False)
+    except click_errors as exc:
+        if debug:
+            raise
+        ctx = getattr(exc, "ctx", None)
+        if type(exc).__name__ == "NoArgsIsHelpError" and ctx is not None:
+            print(ctx.get_help())
+            sys.exit(0)
+        hint = f" (see '{ctx.command_path} --help')" if ctx is not None else ""
+        print(f"hexadyn: error: {_one_line(exc.format_message())}{hint}", file=sys.stderr)
+        sys.exit(exc.exit_code)
+    except aborts:
+        print("hexadyn: aborted", file=sys.stderr)
+        sys.exit(130)
+    except KeyboardInterrupt:
+        print("hexadyn: interrupted; no output was left behind", file=sys.stderr)
+        sys.exit(130)
+    except HexadynError as exc:
+        if debug:
+            raise
+        print(f"hexadyn: error: {_one_line(exc)}", file=sys.stderr)
+        sys.exit(EXIT_USAGE)
+    except OSError as exc:
+        if debug:
+            raise
+        print(f"hexadyn: error: {_one_line(_describe_os_error(exc))}", file=sys.stderr)
+        sys.exit(EXIT_USAGE)
+    except Exception as exc:  # a bug: still one line, but say how to get the traceback
+        if debug:
+            raise
+        print(f"hexadyn: internal error: {type(exc).__name__}: {_one_line(exc)} "
+              "(rerun with --debug for the traceback, and please report it)", file=sys.stderr)
+        sys.exit(1)
+    sys.exit(rc if isinstance(rc, int) else 0)

@@ -1,0 +1,433 @@
+"""The commands of ``hexadyn``: each loads its input, calls the library, writes outputs.
+
+No physics here.  Heavy imports (the library, pandas, matplotlib) happen inside the commands
+that need them, so ``hexadyn --version`` and ``hexadyn presets`` start fast.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import sys
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from ..errors import HexadynError
+
+__all__ = ["app", "CliError", "output_folder"]
+
+
+class CliError(HexadynError, ValueError):
+    """A bad command-line argument (an output folder in the way, a bad option value)."""
+
+
+app = typer.Typer(
+    name="hexadyn",
+    help="Dynamic force analysis of 6-DOF Stewart-Gough platforms (hexapods).",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+config_app = typer.Typer(help="Write and inspect config files.", no_args_is_help=True)
+app.add_typer(config_app, name="config")
+
+OutOption = Annotated[Path, typer.Option("--out", "-o", help="Output folder (created; must be empty unless --force).")]
+ForceOption = Annotated[bool, typer.Option("--force", help="Overwrite files in an existing, non-empty output folder.")]
+CHUNK = 100_000
+
+
+def _version(value: bool):
+    if value:
+        from .. import __version__
+
+        typer.echo(f"hexadyn {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: Annotated[Optional[bool], typer.Option("--version", callback=_version, is_eager=True,
+                                                    help="Print the version and exit.")] = None,
+    debug: Annotated[bool, typer.Option("--debug", help="Show Python tracebacks on errors.")] = False,
+):
+    """Dynamic force analysis of 6-DOF Stewart-Gough platforms (hexapods).
+
+    Bad input exits with status 2 and one line on stderr naming the file, key, leg and sample.
+    """
+
+
+# -- helpers -----------------------------------------------------------------------------
+
+
+def _console():
+    from rich.console import Console
+
+    return Console(stderr=True)
+
+
+@contextmanager
+def _progress(total: float, description: str):
+    """A transient progress bar on a terminal; silent otherwise.  Yields ``advance(n)``."""
+    console = _console()
+    if not console.is_terminal:
+        yield lambda n=1.0, description=None: None
+        return
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                  TimeElapsedColumn(), console=console, transient=True) as bar:
+        task = bar.add_task(description, total=total)
+
+        def advance(n=1.0, description=None):
+            bar.update(task, advance=n, **({"description": description} if description else {}))
+
+        yield advance
+
+
+def _check_out(out: Path, force: bool) -> Path:
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise CliError(f"--out {out}: exists and is not a folder")
+    if out.is_dir() and any(out.iterdir()) and not force:
+        raise CliError(f"--out {out}: folder exists and is not empty; pass --force to overwrite its files")
+    return out
+
+
+@contextmanager
+def output_folder(out: Path, force: bool):
+    """Yield a temporary sibling folder; on success move its files into ``out``.
+
+    A new (or empty) ``out`` is created by renaming the temporary folder; with ``--force`` an
+    existing folder gets each file replaced atomically (other files are kept).  On failure the
+    temporary folder is removed and ``out`` is untouched.
+    """
+    out = _check_out(out, force)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
+    try:
+        yield tmp
+        _publish_modes(tmp)
+        if out.is_dir() and not any(out.iterdir()):
+            out.rmdir()
+        if not out.exists():
+            os.rename(tmp, out)
+        else:
+            for f in sorted(tmp.iterdir()):
+                os.replace(f, out / f.name)
+            tmp.rmdir()
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _publish_modes(folder: Path) -> None:
+    """Give the folder and its files the modes the umask allows (temp files are private)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    folder.chmod(0o777 & ~mask)
+    for f in folder.iterdir():
+        if f.is_file():
+            f.chmod(0o666 & ~mask)
+
+
+def _load(config: Path):
+    from ..config import load_config
+
+    return load_config(config)
+
+
+def _in_config(config: Path, key: str, exc: Exception) -> CliError:
+    return CliError(f"{config}: {key}: {exc}")
+
+
+def _analyse_chunks(cfg, config: Path, chunk: int):
+    """Yield inverse-dynamics results over consecutive chunks of the motion.
+
+    A singular or unreachable sample is reported as if the whole motion had been run at once
+    (same sample index and time), prefixed with the config file.
+    """
+    from .. import ExternalLoad, inverse_dynamics
+    from ..errors import SingularPoseError, UnreachablePoseError
+
+    motion = cfg.motion
+    n = motion.n_samples
+    for start in range(0, n, chunk):
+        stop = min(start + chunk, n)
+        loads = [
+            ld if ld.samples == 1 else ExternalLoad(ld.force[start:stop], ld.moment[start:stop] if ld.moment.shape[0] > 1 else ld.moment,
+                                                    ld.point, ld.frame, ld.name)
+            for ld in cfg.loads
+        ]
+        try:
+            yield inverse_dynamics(cfg.hexapod, motion[start:stop], loads=loads, gravity=cfg.gravity,
+                                   max_condition=cfg.max_condition)
+        except (SingularPoseError, UnreachablePoseError) as exc:
+            if start:
+                try:
+                    inverse_dynamics(cfg.hexapod, motion, loads=cfg.loads, gravity=cfg.gravity,
+                                     max_condition=cfg.max_condition)
+                except (SingularPoseError, UnreachablePoseError) as full:
+                    exc = full
+            raise _in_config(config, "motion", exc) from None
+        except HexadynError as exc:
+            raise _in_config(config, "load" if cfg.loads else "motion", exc) from None
+
+
+# -- commands ----------------------------------------------------------------------------
+
+
+@app.command("presets")
+def presets_cmd():
+    """List the built-in hexapods, one line each."""
+    from .. import presets
+
+    for name, text in presets.describe().items():
+        typer.echo(f"{name:<12} {text}")
+
+
+@app.command("check")
+def check_cmd(config: Annotated[Path, typer.Argument(metavar="CONFIG", help="Config file (TOML).", show_default=False)]):
+    """Validate CONFIG and print what it describes, or every problem found (exit 2)."""
+    from ..config import ConfigError
+
+    try:
+        cfg = _load(config)
+    except ConfigError as exc:
+        for problem in exc.problems:
+            typer.echo(f"hexadyn: error: {' '.join(problem.split())}", err=True)
+        raise typer.Exit(2)
+    typer.echo(_describe(cfg))
+    if cfg.motion is not None:
+        from ..summary import LegSummary
+
+        summary = LegSummary()
+        for res in _analyse_chunks(cfg, config, CHUNK):
+            summary.add(res)
+        d = summary.as_dict()
+        typer.echo("over the motion (every sample reachable and non-singular):")
+        typer.echo("  leg  min length [mm]  max length [mm]  stroke [mm]  peak speed [mm/s]  peak force [N]")
+        for leg in d["legs"]:
+            typer.echo(f"  {leg['leg']:>3}  {leg['min_length_m'] * 1e3:15.3f}  {leg['max_length_m'] * 1e3:15.3f}  "
+                       f"{leg['stroke_used_m'] * 1e3:11.3f}  {leg['peak_speed_m_per_s'] * 1e3:17.3f}  {leg['peak_force_N']:14.3f}")
+        typer.echo(f"  worst condition number {d['worst_condition_number']:.4g} (t = {d['worst_condition_time_s']:.6g} s)")
+    typer.echo(f"OK: {config} is valid")
+
+
+def _describe(cfg) -> str:
+    import numpy as np
+
+    h = cfg.hexapod
+    body = h.moving_body
+    q = h.neutral_pose
+    out = [
+        f"config: {cfg.path}",
+        f"hexapod: {h.name}" + (f" (preset {cfg.spec.hexapod.preset})" if cfg.spec.hexapod.preset else ""),
+        f"  neutral pose: x={q[0] * 1e3:.6g} mm, y={q[1] * 1e3:.6g} mm, z={q[2] * 1e3:.6g} mm, "
+        f"roll={np.rad2deg(q[3]):.6g} deg, pitch={np.rad2deg(q[4]):.6g} deg, yaw={np.rad2deg(q[5]):.6g} deg",
+        "  leg  base joint B_i [mm]           platform joint A_i [mm]       neutral length [mm]  limits [mm]",
+    ]
+    for i in range(6):
+        b = ", ".join(f"{v * 1e3:7.1f}" for v in h.base_joints[i])
+        a = ", ".join(f"{v * 1e3:7.1f}" for v in h.platform_joints[i])
+        lim = "none" if h.leg_limits is None else f"{h.leg_limits[i, 0] * 1e3:.1f}..{h.leg_limits[i, 1] * 1e3:.1f}"
+        out.append(f"  {i + 1:>3}  ({b})  ({a})  {h.neutral_leg_lengths[i] * 1e3:19.3f}  {lim}")
+    out.append(f"  platform: {h.platform.mass:.6g} kg" + (f" ({h.platform.name})" if h.platform.name else ""))
+    for k, p in enumerate(h.payloads):
+        out.append(f"  payload {k + 1}: {p.mass:.6g} kg at ({', '.join(f'{v * 1e3:.6g}' for v in p.com)}) mm"
+                   + (f" ({p.name})" if p.name else ""))
+    out.append(f"  moving body: {body.mass:.6g} kg, COM ({', '.join(f'{v * 1e3:.6g}' for v in body.com)}) mm, "
+               f"principal inertia ({', '.join(f'{v * 1e6:.6g}' for v in np.linalg.eigvalsh(body.inertia))}) kg mm^2")
+    out.append(f"gravity: ({', '.join(f'{v:.6g}' for v in cfg.gravity)}) m/s^2")
+    out.append(f"motion: {cfg.describe_motion()}")
+    if cfg.loads:
+        for k, ld in enumerate(cfg.loads):
+            f = "time series" if ld.samples > 1 else f"force ({', '.join(f'{v:.6g}' for v in ld.force[0])}) N, moment ({', '.join(f'{v:.6g}' for v in ld.moment[0])}) N m"
+            out.append(f"load {k + 1}{' (' + ld.name + ')' if ld.name else ''}: {f} at ({', '.join(f'{v * 1e3:.6g}' for v in ld.point)}) mm, {ld.frame} frame")
+    else:
+        out.append("loads: none")
+    return "\n".join(out)
+
+
+@app.command("run")
+def run_cmd(
+    config: Annotated[Path, typer.Argument(metavar="CONFIG", help="Config file (TOML).", show_default=False)],
+    out: OutOption,
+    force: ForceOption = False,
+    plots: Annotated[bool, typer.Option("--plots/--no-plots", help="Write the default plots.")] = True,
+    fmt: Annotated[str, typer.Option("--format", help="Plot file formats, comma separated (png, svg, pdf).")] = "png",
+):
+    """Analyse the hexapod and motion of CONFIG; write legs.csv, summary.json and plots to OUT.
+
+    legs.csv is the time series (SI, units in the column names); summary.json gives per leg
+    the min/max length, stroke used, peak speed, peak and RMS force and the worst condition
+    number; lengths/speeds/forces plots are drawn against time.
+    """
+    import time as _time
+
+    import numpy as np
+
+    from .. import __version__
+    from ..export import atomic_path, write_text
+    from ..summary import LegSummary
+
+    formats = _formats(fmt) if plots else []
+    _check_out(out, force)
+    cfg = _load(config)
+    if cfg.motion is None:
+        raise CliError(f"{config}: motion: missing; 'hexadyn run' needs a [motion] table (see docs/config.md)")
+    n = cfg.motion.n_samples
+    stride = max(1, n // 20_000)
+    keep: dict[str, list] = {"time": [], "leg_lengths": [], "leg_velocities": [], "leg_forces": [], "leg_stretch": []}
+    summary = LegSummary()
+    started = _time.perf_counter()
+    with output_folder(out, force) as tmp, _progress(n + (len(formats) * 3 if plots else 0) * max(n // 30, 1), "analysing") as advance:
+        with atomic_path(tmp / "legs.csv") as csv_tmp, open(csv_tmp, "w", newline="", encoding="utf-8") as fh:
+            offset = 0
+            for res in _analyse_chunks(cfg, config, CHUNK):
+                res.to_dataframe().to_csv(fh, index=False, header=offset == 0, float_format="%.17g")
+                summary.add(res)
+                sel = slice((-offset) % stride, None, stride)
+                for name in keep:
+                    keep[name].append(getattr(res, name)[sel])
+                offset += len(res)
+                advance(len(res))
+        info = summary.as_dict()
+        info = {
+            "hexadyn_version": __version__,
+            "config": str(config),
+            "hexapod": cfg.hexapod.name,
+            "moving_mass_kg": cfg.hexapod.moving_body.mass,
+            "gravity_m_per_s2": cfg.gravity.tolist(),
+            "motion": cfg.describe_motion(),
+            **info,
+        }
+        write_text(tmp / "summary.json", json.dumps(info, indent=2) + "\n")
+        write_text(tmp / "config.toml", Path(config).read_text(encoding="utf-8"))
+        if plots:
+            from types import SimpleNamespace
+
+            from ..plotting import plot_leg_time_series, save_figure
+
+            data = SimpleNamespace(**{k: np.concatenate(v) for k, v in keep.items()})
+            for quantity, stem in (("length", "lengths"), ("speed", "speeds"), ("force", "forces")):
+                handle = plot_leg_time_series(data, quantity, title=f"{cfg.hexapod.name}: cylinder {quantity}")
+                for ext in formats:
+                    save_figure(handle.figure, tmp / f"{stem}.{ext}", close=ext == formats[-1])
+                    advance(max(n // 30, 1), description="plotting")
+    written = sorted(p.name for p in Path(out).iterdir())
+    typer.echo(f"wrote {len(written)} files to {out} in {_time.perf_counter() - started:.2f} s: {', '.join(written)}")
+    worst = max(info["legs"], key=lambda leg: leg["peak_force_N"])
+    typer.echo(f"peak force {worst['peak_force_N']:.6g} N (leg {worst['leg']}); worst condition number "
+               f"{info['worst_condition_number']:.4g}")
+
+
+def _formats(fmt: str) -> list[str]:
+    formats = [f.strip().lower().lstrip(".") for f in fmt.split(",") if f.strip()]
+    bad = [f for f in formats if f not in ("png", "svg", "pdf")]
+    if bad or not formats:
+        raise CliError(f"--format: expected png, svg or pdf (comma separated), got {fmt!r}")
+    return formats
+
+
+@app.command("reproduce")
+def reproduce_cmd(
+    paper: Annotated[str, typer.Argument(metavar="PAPER", help="Which paper: tanaka2015.", show_default=False)],
+    out: OutOption,
+    force: ForceOption = False,
+    neutral_height: Annotated[str, typer.Option(help="Neutral height of O' above O (assumed; with a unit).")] = "250 mm",
+    samples_per_period: Annotated[int, typer.Option(help="Sample intervals per period of each sinusoid.")] = 400,
+    gravity: Annotated[str, typer.Option(help="Gravity magnitude along -z (with a unit).")] = "9.80665 m/s^2",
+):
+    """Reproduce the paper's Section 5: Figs. 5-7 (PNG and SVG), their data (CSV), summary.md."""
+    import time as _time
+
+    from .. import presets
+    from .. import reproduce as rep
+    from ..export import write_dataframe, write_text
+    from ..units import to_si
+
+    if paper != "tanaka2015":
+        raise CliError(f"PAPER: unknown paper {paper!r}; valid: tanaka2015")
+    try:
+        h = to_si(neutral_height, "length", default_unit="m")
+    except ValueError as exc:
+        raise CliError(f"--neutral-height: {exc}") from None
+    try:
+        g = to_si(gravity, "acceleration", default_unit="m/s^2")
+    except ValueError as exc:
+        raise CliError(f"--gravity: {exc}") from None
+    if samples_per_period < 200:
+        raise CliError(f"--samples-per-period: must be >= 200 for smooth curves, got {samples_per_period}")
+    _check_out(out, force)
+    started = _time.perf_counter()
+    hexapod = presets.tanaka2015(neutral_height=h)
+    files: dict[str, list[str]] = {}
+    with output_folder(out, force) as tmp, _progress(len(rep.CASES) + 2 * len(rep.FIGURES) + 1, "computing") as advance:
+        results = rep.run(hexapod, gravity=g, samples_per_period=samples_per_period)
+        for key, res in results.items():
+            write_dataframe(res.to_dataframe(), tmp / f"{key}.csv")
+            advance()
+        from ..plotting import save_figure
+
+        for name, keys in rep.FIGURES.items():
+            fig, _ = rep.draw_figure(name, results)
+            save_figure(fig, tmp / f"{name}.png", close=False)
+            advance(description="plotting")
+            save_figure(fig, tmp / f"{name}.svg")
+            advance()
+            files[name] = [f"{name}.png", f"{name}.svg"] + [f"{k}.csv" for k in keys]
+        write_text(tmp / "summary.md", rep.summary_markdown(results, hexapod, gravity=g,
+                                                             samples_per_period=samples_per_period, files=files))
+        advance()
+    typer.echo(f"wrote Figs. 5-7 of Tanaka et al. (2015) to {out} in {_time.perf_counter() - started:.2f} s")
+    for case in rep.CASES:
+        typer.echo(f"  {case.label:<10} {case.title.lstrip('(ab) '):<28} peak force {rep.peak_forces(results[case.key]).max():8.2f} N")
+
+
+@config_app.command("dump")
+def config_dump_cmd(
+    preset: Annotated[Optional[str], typer.Argument(metavar="PRESET", help="Preset to write (see 'hexadyn presets').", show_default=False)] = None,
+    config: Annotated[Optional[Path], typer.Option("--config", help="Write out the model of this config instead.")] = None,
+    neutral_height: Annotated[Optional[str], typer.Option(help="Neutral height (with a unit) for the preset.")] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", "-o", help="File to write (default: stdout).")] = None,
+    force: ForceOption = False,
+):
+    """Write a complete config (every joint, mass and inertia, SI) for a preset or a config."""
+    from .. import presets
+    from ..config import dump_config
+    from ..export import write_text
+
+    if (preset is None) == (config is None):
+        raise CliError("config dump: give a PRESET or --config FILE (one of them)")
+    if config is not None:
+        cfg = _load(config)
+        text = dump_config(cfg.hexapod, gravity=cfg.gravity,
+                           loads=[ld for ld in cfg.loads if ld.samples == 1], max_condition=cfg.max_condition)
+    else:
+        kwargs = {}
+        if neutral_height is not None:
+            from ..units import to_si
+
+            try:
+                kwargs["neutral_height"] = to_si(neutral_height, "length", default_unit="m")
+            except ValueError as exc:
+                raise CliError(f"--neutral-height: {exc}") from None
+        try:
+            hexapod = presets.get(preset, **kwargs)
+        except KeyError as exc:
+            raise CliError(f"PRESET: {exc.args[0]}") from None
+        text = dump_config(hexapod)
+    if out is None:
+        sys.stdout.write(text)
+        return
+    if Path(out).exists() and not force:
+        raise CliError(f"--out {out}: file exists; pass --force to overwrite it")
+    write_text(out, text)
+    typer.echo(f"wrote {out}")

@@ -1,0 +1,828 @@
+"""Config files: a hexapod, a motion, payloads and loads described in TOML (schema_version 1).
+
+The file is the command line's input (``hexadyn run``, ``hexadyn check``); quantities carry
+their units here, at the edge, and leave as SI floats.  Validation is done once, with
+pydantic; every problem becomes a :class:`ConfigError` whose message starts with
+``FILE: key.path:`` (and the line, where it can be found), so a user can go straight to it.
+
+The format is documented in ``docs/config.md``; :func:`dump_config` writes a file that
+:func:`load_config` reads back into an identical model.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import re
+import tomllib
+import typing
+from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, BeforeValidator, ConfigDict, ValidationError, ValidationInfo, model_validator
+
+from .errors import HexadynError
+
+__all__ = ["SCHEMA_VERSION", "Config", "ConfigError", "load_config", "loads_config", "dump_config"]
+
+#: The config format version this hexadyn reads and writes.
+SCHEMA_VERSION = 1
+
+_EXAMPLES = {
+    "length": "'90 mm'",
+    "angle": "'30 deg'",
+    "time": "'2 s'",
+    "frequency": "'0.5 Hz'",
+    "mass": "'4 kg'",
+    "inertia": "'44100 kg*mm^2'",
+    "force": "'20 N'",
+    "moment": "'1.5 N*m'",
+    "acceleration": "'9.81 m/s^2'",
+    "dimensionless": "1e6",
+}
+
+
+class ConfigError(HexadynError, ValueError):
+    """A config file is missing, unreadable or invalid.
+
+    ``str(error)`` is one line, ``FILE: key.path: what is wrong``; ``problems`` lists every
+    problem found (the message shows the first and counts the rest).
+    """
+
+    def __init__(self, message: str, problems: typing.Sequence[str] | None = None):
+        self.problems = list(problems) if problems else [message]
+        extra = len(self.problems) - 1
+        if extra > 0:
+            message = f"{message} (and {extra} more problem{'s' if extra > 1 else ''}; run 'hexadyn check' to list them)"
+        super().__init__(message)
+
+
+# -- quantities with units ---------------------------------------------------------------
+
+
+def _units(info: ValidationInfo) -> dict[str, str]:
+    return (info.context or {}).get("units", {})
+
+
+def _quantity(value: Any, dim: str, units: dict[str, str]) -> float:
+    from .units import to_si
+
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise ValueError(f"expected a {dim} (a number or a string such as {_EXAMPLES[dim]}), got {_show(value)}")
+    if isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            pass
+    default = units.get(dim)
+    if dim == "dimensionless" and isinstance(value, str):
+        raise ValueError(f"expected a plain number, got {value!r}")
+    x = to_si(value, dim, default_unit=default) if dim != "dimensionless" else float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"must be a finite {dim}, got {_show(value)}")
+    return x
+
+
+def _show(value: Any) -> str:
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, list):
+        return f"a list of {len(value)}"
+    return f"{type(value).__name__} {value!r}"
+
+
+def _q(dim: str):
+    def validate(value: Any, info: ValidationInfo) -> float:
+        return _quantity(value, dim, _units(info))
+
+    return BeforeValidator(validate)
+
+
+def _vec(dims: tuple[str, ...], what: str):
+    def validate(value: Any, info: ValidationInfo) -> tuple[float, ...]:
+        if not isinstance(value, list) or len(value) != len(dims):
+            raise ValueError(f"expected {len(dims)} values ({what}), got {_show(value)}")
+        out = []
+        for k, (item, dim) in enumerate(zip(value, dims)):
+            try:
+                out.append(_quantity(item, dim, _units(info)))
+            except ValueError as exc:
+                raise ValueError(f"[{k}]: {exc}") from None
+        return tuple(out)
+
+    return BeforeValidator(validate)
+
+
+def _mat(rows: int, cols: int, dim: str, what: str):
+    def validate(value: Any, info: ValidationInfo) -> tuple[tuple[float, ...], ...]:
+        if not isinstance(value, list) or len(value) != rows:
+            raise ValueError(f"expected {rows} rows ({what}), got {_show(value)}")
+        out = []
+        for i, row in enumerate(value):
+            if not isinstance(row, list) or len(row) != cols:
+                raise ValueError(f"[{i}]: expected {cols} values per row, got {_show(row)}")
+            r = []
+            for j, item in enumerate(row):
+                try:
+                    r.append(_quantity(item, dim, _units(info)))
+                except ValueError as exc:
+                    raise ValueError(f"[{i}][{j}]: {exc}") from None
+            out.append(tuple(r))
+        return tuple(out)
+
+    return BeforeValidator(validate)
+
+
+def _inertia(value: Any, info: ValidationInfo):
+    """3 principal moments (diagonal) or a 3 x 3 tensor."""
+    if isinstance(value, list) and len(value) == 3 and not any(isinstance(v, list) for v in value):
+        d = _vec(("inertia",) * 3, "Ixx, Iyy, Izz").func(value, info)
+        return tuple(tuple(d[i] if i == j else 0.0 for j in range(3)) for i in range(3))
+    if isinstance(value, list) and len(value) == 3:
+        return _mat(3, 3, "inertia", "a 3 x 3 tensor").func(value, info)
+    raise ValueError(f"expected 3 principal moments [Ixx, Iyy, Izz] or a 3 x 3 tensor, got {_show(value)}")
+
+
+def _gravity(value: Any, info: ValidationInfo):
+    if isinstance(value, list):
+        return _vec(("acceleration",) * 3, "gx, gy, gz in base components").func(value, info)
+    g = _quantity(value, "acceleration", _units(info))
+    return (0.0, 0.0, -g)
+
+
+def _limits(value: Any, info: ValidationInfo):
+    if isinstance(value, list) and len(value) == 2 and not any(isinstance(v, list) for v in value):
+        return (_vec(("length",) * 2, "min, max").func(value, info),)
+    if isinstance(value, list) and len(value) == 6:
+        return _mat(6, 2, "length", "(min, max) per leg").func(value, info)
+    raise ValueError(f"expected [min, max] for every leg, or 6 rows [min, max], got {_show(value)}")
+
+
+def _as_list(value: Any) -> Any:
+    return [value] if isinstance(value, dict) else value
+
+
+Length = Annotated[float, _q("length")]
+Angle = Annotated[float, _q("angle")]
+Time = Annotated[float, _q("time")]
+Frequency = Annotated[float, _q("frequency")]
+Mass = Annotated[float, _q("mass")]
+Number = Annotated[float, _q("dimensionless")]
+Vec3Length = Annotated[tuple[float, float, float], _vec(("length",) * 3, "x, y, z")]
+Vec3Force = Annotated[tuple[float, float, float], _vec(("force",) * 3, "fx, fy, fz")]
+Vec3Moment = Annotated[tuple[float, float, float], _vec(("moment",) * 3, "mx, my, mz")]
+Pose6 = Annotated[
+    tuple[float, float, float, float, float, float],
+    _vec(("length",) * 3 + ("angle",) * 3, "x, y, z, roll, pitch, yaw"),
+]
+Joints = Annotated[tuple[tuple[float, float, float], ...], _mat(6, 3, "length", "one [x, y, z] per leg")]
+Inertia = Annotated[tuple[tuple[float, float, float], ...], BeforeValidator(_inertia)]
+Gravity = Annotated[tuple[float, float, float], BeforeValidator(_gravity)]
+Limits = Annotated[tuple[tuple[float, float], ...], BeforeValidator(_limits)]
+
+
+# -- schema ------------------------------------------------------------------------------
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class UnitsSpec(_Section):
+    """Default units of bare numbers, per dimension."""
+
+    length: str | None = None
+    angle: str | None = None
+    time: str | None = None
+    frequency: str | None = None
+    mass: str | None = None
+    inertia: str | None = None
+    force: str | None = None
+    moment: str | None = None
+    acceleration: str | None = None
+
+    @model_validator(mode="after")
+    def _known(self):
+        from .units import unit_factor
+
+        for dim, unit in self:
+            if unit is not None:
+                unit_factor(unit, dim)
+        return self
+
+
+class BodySpec(_Section):
+    name: str | None = None
+    mass: Mass | None = None
+    com: Vec3Length | None = None
+    inertia: Inertia | None = None
+
+
+class PayloadSpec(_Section):
+    name: str = ""
+    mass: Mass
+    com: Vec3Length = (0.0, 0.0, 0.0)
+    inertia: Inertia | None = None
+
+
+class HexapodSpec(_Section):
+    preset: str | None = None
+    name: str | None = None
+    neutral_height: Length | None = None
+    neutral_pose: Pose6 | None = None
+    base_joints: Joints | None = None
+    platform_joints: Joints | None = None
+    platform: BodySpec | None = None
+    leg_limits: Limits | None = None
+
+    @model_validator(mode="after")
+    def _complete(self):
+        from . import presets
+
+        if self.preset is not None and self.preset not in presets.PRESETS:
+            raise ValueError(f"unknown preset {self.preset!r}; valid presets: {', '.join(sorted(presets.PRESETS))}")
+        if self.neutral_height is not None and self.neutral_pose is not None:
+            raise ValueError("give neutral_height or neutral_pose, not both")
+        if self.preset is None:
+            missing = [k for k in ("base_joints", "platform_joints", "platform") if getattr(self, k) is None]
+            if self.neutral_height is None and self.neutral_pose is None:
+                missing.append("neutral_height (or neutral_pose)")
+            if self.platform is not None:
+                missing += [f"platform.{k}" for k in ("mass", "inertia") if getattr(self.platform, k) is None]
+            if missing:
+                raise ValueError(f"without a preset, give {', '.join(missing)}")
+        return self
+
+
+class LinearTerm(_Section):
+    amplitude: Length
+    frequency: Frequency
+    phase: Angle = 0.0
+    offset: Length = 0.0
+
+
+class AngularTerm(_Section):
+    amplitude: Angle
+    frequency: Frequency
+    phase: Angle = 0.0
+    offset: Angle = 0.0
+
+
+LinearTerms = Annotated[list[LinearTerm], BeforeValidator(_as_list)]
+AngularTerms = Annotated[list[AngularTerm], BeforeValidator(_as_list)]
+
+_AXIS_KEYS = {"x": "x", "surge": "x", "y": "y", "sway": "y", "z": "z", "heave": "z",
+              "roll": "roll", "pitch": "pitch", "yaw": "yaw"}
+
+
+class MotionSpec(_Section):
+    # sinusoids
+    duration: Time | None = None
+    sample_rate: Frequency | None = None
+    fade_in: Time = 0.0
+    x: LinearTerms | None = None
+    y: LinearTerms | None = None
+    z: LinearTerms | None = None
+    surge: LinearTerms | None = None
+    sway: LinearTerms | None = None
+    heave: LinearTerms | None = None
+    roll: AngularTerms | None = None
+    pitch: AngularTerms | None = None
+    yaw: AngularTerms | None = None
+    # sampled poses
+    file: str | None = None
+    units: dict[str, str] | None = None
+    method: Literal["quintic", "cubic", "smoothing"] = "quintic"
+    smoothing: Number | None = None
+    relative: bool = False
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        axes = [k for k in _AXIS_KEYS if getattr(self, k) is not None]
+        seen: dict[str, str] = {}
+        for k in axes:
+            if _AXIS_KEYS[k] in seen:
+                raise ValueError(f"{seen[_AXIS_KEYS[k]]} and {k} both set the {_AXIS_KEYS[k]} axis; keep one")
+            seen[_AXIS_KEYS[k]] = k
+        if self.file is not None:
+            if axes:
+                raise ValueError(f"give sinusoids ({', '.join(axes)}) or a file, not both")
+            if self.duration is not None or self.sample_rate is not None:
+                raise ValueError("duration and sample_rate come from the file's time column; remove them")
+        else:
+            if not axes:
+                raise ValueError("give at least one axis (surge, sway, heave, roll, pitch, yaw) or a file of poses")
+            missing = [k for k in ("duration", "sample_rate") if getattr(self, k) is None]
+            if missing:
+                raise ValueError(f"sinusoidal motion needs {' and '.join(missing)}")
+            for k in ("units", "smoothing"):
+                if getattr(self, k) is not None:
+                    raise ValueError(f"{k} is only used with a file of poses")
+        return self
+
+
+class LoadSpec(_Section):
+    name: str = ""
+    force: Vec3Force | None = None
+    moment: Vec3Moment | None = None
+    point: Vec3Length = (0.0, 0.0, 0.0)
+    frame: Literal["base", "platform"] = "base"
+    file: str | None = None
+    units: dict[str, str] | None = None
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        if self.file is not None and (self.force is not None or self.moment is not None):
+            raise ValueError("give a constant force/moment or a file, not both")
+        if self.file is None and self.force is None and self.moment is None:
+            raise ValueError("give force and/or moment, or a file of force/moment columns")
+        if self.file is None and self.units is not None:
+            raise ValueError("units is only used with a file")
+        return self
+
+
+class AnalysisSpec(_Section):
+    max_condition: Number = 1e6
+
+
+class ConfigSpec(_Section):
+    schema_version: int
+    units: UnitsSpec | None = None
+    hexapod: HexapodSpec
+    payload: Annotated[list[PayloadSpec], BeforeValidator(_as_list)] = []
+    gravity: Gravity | None = None
+    motion: MotionSpec | None = None
+    load: Annotated[list[LoadSpec], BeforeValidator(_as_list)] = []
+    analysis: AnalysisSpec = AnalysisSpec()
+
+    @model_validator(mode="before")
+    @classmethod
+    def _version(cls, data):
+        if isinstance(data, dict) and "schema_version" in data and data["schema_version"] != SCHEMA_VERSION:
+            raise ValueError(f"schema_version {data['schema_version']!r} is not supported; this hexadyn reads schema_version = {SCHEMA_VERSION}")
+        return data
+
+
+# -- the loaded config -------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class Config:
+    """A validated config: library objects in SI, plus where they came from.
+
+    Attributes
+    ----------
+    path : Path or None
+    hexapod : Hexapod
+        Including payloads.
+    motion : Motion or None
+        None if the file has no ``[motion]`` table.
+    loads : tuple of ExternalLoad
+    gravity : ndarray, shape (3,), [m/s^2]
+    max_condition : float
+    spec : ConfigSpec
+        The validated file contents (SI floats).
+    """
+
+    path: Path | None
+    hexapod: Any
+    motion: Any
+    loads: tuple
+    gravity: np.ndarray
+    max_condition: float
+    spec: ConfigSpec = field(repr=False)
+
+    def describe_motion(self) -> str:
+        """One line saying what the motion is."""
+        m = self.spec.motion
+        if m is None:
+            return "none"
+        if m.file is not None:
+            return f"sampled poses from {m.file} ({self.motion.n_samples} samples, {m.method} spline)"
+        parts = []
+        for key in _AXIS_KEYS:
+            for term in getattr(m, key) or ():
+                angular = _AXIS_KEYS[key] in ("roll", "pitch", "yaw")
+                amp = f"{np.rad2deg(term.amplitude):.6g} deg" if angular else f"{term.amplitude * 1e3:.6g} mm"
+                parts.append(f"{key} {amp} at {term.frequency:.6g} Hz")
+        return (f"{' + '.join(parts)}; {m.duration:.6g} s at {m.sample_rate:.6g} Hz "
+                f"({self.motion.n_samples} samples)" + (f", fade-in {m.fade_in:.6g} s" if m.fade_in else ""))
+
+
+def load_config(path: str | PathLike) -> Config:
+    """Read, validate and build the config file ``path``.
+
+    Raises
+    ------
+    ConfigError
+        Naming the file, the key (and its line where it can be found) and what is wrong.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{p}: is a directory, not a config file") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{p}: not a UTF-8 text file ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise ConfigError(f"{p}: cannot read ({exc.strerror})") from None
+    return loads_config(text, path=p)
+
+
+def loads_config(text: str, *, path: str | PathLike | None = None) -> Config:
+    """Like :func:`load_config` for TOML ``text``; relative file names resolve against ``path``'s folder."""
+    p = Path(path) if path is not None else None
+    where = str(p) if p is not None else "<config>"
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        msg = str(exc)
+        m = re.search(r"\(at line (\d+), column (\d+)\)$", msg)
+        if m:
+            msg = f"line {m.group(1)}, column {m.group(2)}: TOML syntax error: {msg[: m.start()].strip()}"
+        else:
+            msg = f"TOML syntax error: {msg}"
+        raise ConfigError(f"{where}: {msg}") from None
+    if "schema_version" not in data:
+        raise ConfigError(f"{where}: schema_version: missing; put 'schema_version = {SCHEMA_VERSION}' at the top of the file")
+    lines = text.splitlines()
+    raw_units = data.get("units", {})
+    try:
+        units_spec = UnitsSpec.model_validate(raw_units) if isinstance(raw_units, dict) else None
+    except ValidationError as exc:
+        raise ConfigError(*_problems(exc, where, lines, prefix=("units",), root=UnitsSpec)) from None
+    units = {k: v for k, v in (units_spec or UnitsSpec()) if v is not None}
+    try:
+        spec = ConfigSpec.model_validate(data, context={"units": units})
+    except ValidationError as exc:
+        raise ConfigError(*_problems(exc, where, lines)) from None
+    base = p.parent if p is not None else Path(".")
+    return _build(spec, where, lines, base, units)
+
+
+def _problems(exc: ValidationError, where: str, lines, prefix=(), root=None):
+    out = []
+    for err in exc.errors(include_url=False):
+        loc = tuple(prefix) + tuple(err["loc"])
+        msg = err["msg"]
+        for lead in ("Value error, ", "Assertion failed, "):
+            if msg.startswith(lead):
+                msg = msg[len(lead):]
+        if err["type"] == "extra_forbidden":
+            valid = _valid_keys(root or ConfigSpec, loc[len(prefix):-1] if root else loc[:-1])
+            close = difflib.get_close_matches(str(loc[-1]), valid, n=1)
+            hint = f"did you mean {close[0]!r}? " if close else ""
+            msg = f"unknown key; {hint}valid keys here: {', '.join(valid)}"
+        elif err["type"] == "missing":
+            msg = "missing (required)"
+        elif err["type"] == "literal_error":
+            msg = f"{msg}, got {err.get('input')!r}"
+        elif err["type"] in ("string_type", "int_type", "bool_type", "dict_type", "model_type", "list_type", "float_type"):
+            msg = f"{msg}, got {_show(err.get('input'))}"
+        key = _dotted(loc)
+        out.append(_located(where, key, lines, msg))
+    return out[0], out
+
+
+def _dotted(loc) -> str:
+    s = ""
+    for part in loc:
+        if isinstance(part, int):
+            s += f"[{part}]"
+        else:
+            s += ("." if s else "") + str(part)
+    return s
+
+
+def _located(where: str, key: str, lines, msg: str) -> str:
+    line = _find_line(lines, key) if key else None
+    at = f" (line {line})" if line else ""
+    sep = "" if msg.startswith("[") else ": "
+    return f"{where}: {key}{at}{sep}{msg}" if key else f"{where}: {msg}"
+
+
+def _find_line(lines, key: str) -> int | None:
+    """Best-effort 1-based line of ``key`` (dotted, list indices stripped) in the TOML text."""
+    parts = [re.sub(r"\[\d+\]", "", k) for k in key.split(".")]
+    parts = [k for k in parts if k]
+    if not parts:
+        return None
+    table: list[str] = []
+    last = parts[-1]
+    found = None
+    for n, raw in enumerate(lines, 1):
+        s = raw.split("#", 1)[0].strip()
+        m = re.match(r"^\[\[?\s*([^\]]+?)\s*\]\]?$", s)
+        if m:
+            table = [t.strip().strip('"') for t in m.group(1).split(".")]
+            if table == parts:
+                return n
+            continue
+        m = re.match(r'^"?([A-Za-z0-9_\-.]+)"?\s*=', s)
+        if m:
+            full = table + [t.strip() for t in m.group(1).split(".")]
+            if full == parts:
+                return n
+            if full[-1] == last and found is None and full[: len(parts) - 1] == parts[:-1][: len(full) - 1]:
+                found = n
+    if found is None and len(parts) > 1:
+        return _find_line(lines, ".".join(parts[:-1]))
+    return found
+
+
+def _valid_keys(model, loc) -> list[str]:
+    cls = model
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        info = cls.model_fields.get(part)
+        if info is None:
+            break
+        nxt = _model_in(info.annotation)
+        if nxt is None:
+            break
+        cls = nxt
+    return list(cls.model_fields)
+
+
+def _model_in(tp):
+    if isinstance(tp, type) and issubclass(tp, BaseModel):
+        return tp
+    for arg in typing.get_args(tp):
+        found = _model_in(arg)
+        if found is not None:
+            return found
+    return None
+
+
+# -- building library objects ------------------------------------------------------------
+
+
+def _wrap(where, lines, key, exc) -> ConfigError:
+    msg = str(exc)
+    m = re.match(r"^([A-Za-z_][A-Za-z0-9_]*(?:\[\d+\])?): (.*)$", msg, re.S)
+    if m and not key.endswith(m.group(1)):
+        key, msg = f"{key}.{m.group(1)}", m.group(2)
+    return ConfigError(_located(where, key, lines, msg))
+
+
+def _body(spec, name_default: str, base=None):
+    from .inertia import RigidBody
+
+    if spec is None:
+        return base
+    kw = {} if base is None else {"mass": base.mass, "com": base.com, "inertia": base.inertia, "name": base.name}
+    if spec.name is not None:
+        kw["name"] = spec.name
+    kw.setdefault("name", name_default)
+    if spec.mass is not None:
+        kw["mass"] = spec.mass
+    if spec.com is not None:
+        kw["com"] = spec.com
+    kw.setdefault("com", (0.0, 0.0, 0.0))
+    if spec.inertia is not None:
+        kw["inertia"] = spec.inertia
+    return RigidBody(**kw)
+
+
+def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str]) -> Config:
+    import dataclasses
+
+    from . import presets
+    from .dynamics import STANDARD_GRAVITY
+    from .geometry import Hexapod
+    from .inertia import RigidBody
+    from .loads import ExternalLoad
+
+    h = spec.hexapod
+    try:
+        try:
+            platform = _body(h.platform, "platform", None if h.preset is None else presets.get(h.preset).platform)
+        except HexadynError as exc:
+            raise _wrap(where, lines, "hexapod.platform", exc) from None
+        if h.preset is not None:
+            hexapod = presets.get(h.preset)
+            if h.neutral_height is not None:
+                hexapod = hexapod.with_neutral_height(h.neutral_height)
+            changes: dict[str, Any] = {"platform": platform}
+            for key in ("neutral_pose", "base_joints", "platform_joints", "leg_limits", "name"):
+                if getattr(h, key) is not None:
+                    changes[key] = getattr(h, key)
+            hexapod = dataclasses.replace(hexapod, **changes)
+        else:
+            pose = h.neutral_pose if h.neutral_pose is not None else (0.0, 0.0, h.neutral_height, 0.0, 0.0, 0.0)
+            hexapod = Hexapod(
+                base_joints=h.base_joints, platform_joints=h.platform_joints, platform=platform,
+                neutral_pose=pose, leg_limits=h.leg_limits, name=h.name or "custom",
+            )
+    except ConfigError:
+        raise
+    except HexadynError as exc:
+        raise _wrap(where, lines, "hexapod", exc) from None
+    for k, ps in enumerate(spec.payload):
+        key = f"payload[{k}]"
+        try:
+            if ps.inertia is None:
+                body = RigidBody.point_mass(ps.mass, ps.com, name=ps.name)
+            else:
+                body = RigidBody(mass=ps.mass, com=ps.com, inertia=ps.inertia, name=ps.name)
+            hexapod = hexapod.with_payload(body)
+        except HexadynError as exc:
+            raise _wrap(where, lines, key, exc) from None
+    gravity = np.array(spec.gravity if spec.gravity is not None else (0.0, 0.0, -STANDARD_GRAVITY))
+    motion = None
+    if spec.motion is not None:
+        motion = _build_motion(spec.motion, hexapod, where, lines, base, units)
+    loads = []
+    for k, ls in enumerate(spec.load):
+        key = f"load[{k}]"
+        try:
+            if ls.file is not None:
+                if motion is None:
+                    raise ConfigError(_located(where, f"{key}.file", lines, "a load file needs a [motion] to give the sample times"))
+                force, moment = _load_file(ls, motion, where, lines, key, base, units)
+            else:
+                force = ls.force if ls.force is not None else (0.0, 0.0, 0.0)
+                moment = ls.moment if ls.moment is not None else (0.0, 0.0, 0.0)
+            loads.append(ExternalLoad(force=force, moment=moment, point=ls.point, frame=ls.frame, name=ls.name))
+        except ConfigError:
+            raise
+        except HexadynError as exc:
+            raise _wrap(where, lines, key, exc) from None
+    return Config(
+        path=Path(where) if where != "<config>" else None,
+        hexapod=hexapod, motion=motion, loads=tuple(loads), gravity=gravity,
+        max_condition=spec.analysis.max_condition, spec=spec,
+    )
+
+
+def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path, units):
+    from .motion import AXES, Motion, Sinusoid
+
+    try:
+        if m.file is None:
+            comps = {}
+            for key in _AXIS_KEYS:
+                terms = getattr(m, key)
+                if terms:
+                    comps[_AXIS_KEYS[key]] = [Sinusoid(t.amplitude, t.frequency, t.phase, t.offset) for t in terms]
+            return Motion.sinusoidal(hexapod, comps, duration=m.duration, sample_rate=m.sample_rate, fade_in=m.fade_in)
+        dims = {"time": "time", **{a: ("length" if a in ("x", "y", "z") else "angle") for a in AXES}}
+        cols = _read_columns(m.file, m.units, dims, where, lines, "motion", base, units)
+        missing = [k for k in dims if k not in cols]
+        if missing:
+            raise ConfigError(_located(where, "motion.file", lines,
+                              f"{m.file}: missing column(s) {', '.join(missing)}; expected time, x, y, z, roll, pitch, yaw (or surge, sway, heave) with units"))
+        pose = np.column_stack([cols[a] for a in AXES])
+        if m.relative:
+            pose = pose + hexapod.neutral_pose
+        return Motion.from_samples(cols["time"], pose, method=m.method, smoothing=m.smoothing)
+    except ConfigError:
+        raise
+    except HexadynError as exc:
+        key = "motion.file" if m.file else "motion"
+        raise ConfigError(_located(where, key, lines, f"{m.file + ': ' if m.file else ''}{exc}")) from None
+
+
+_CSV_ALIASES = {"t": "time", "surge": "x", "sway": "y", "heave": "z"}
+
+
+def _split_header(header: str) -> tuple[str, str]:
+    h = header.strip()
+    if h.endswith("]") and "[" in h:
+        name, unit = h[:-1].split("[", 1)
+        return name.strip(), unit.strip()
+    if "_" in h:
+        name, unit = h.split("_", 1)
+        return name.strip(), unit.strip().replace("_per_", "/").replace("_", "*")
+    return h, ""
+
+
+def _read_columns(file: str, declared, dims, where, lines, section, base: Path, units):
+    """Columns of ``file`` named in ``dims``, converted to SI with their header or declared units."""
+    import pandas as pd
+
+    from .units import unit_factor
+
+    key = f"{section}.file"
+    path = Path(file)
+    if not path.is_absolute():
+        path = base / path
+    try:
+        frame = pd.read_csv(path)
+    except FileNotFoundError:
+        raise ConfigError(_located(where, key, lines, f"{file}: no such file (looked in {path.parent})")) from None
+    except Exception as exc:  # pandas raises many kinds; name the file
+        raise ConfigError(_located(where, key, lines, f"{file}: cannot read as CSV ({str(exc).splitlines()[0]})")) from None
+    declared = dict(declared or {})
+    for name in declared:
+        canon = _CSV_ALIASES.get(name.lower(), name.lower())
+        if canon not in dims:
+            raise ConfigError(_located(where, f"{section}.units", lines, f"unknown column {name!r}; valid: {', '.join(dims)}"))
+    declared = {_CSV_ALIASES.get(k.lower(), k.lower()): v for k, v in declared.items()}
+    out: dict[str, np.ndarray] = {}
+    for col in frame.columns:
+        name, unit = _split_header(str(col))
+        canon = _CSV_ALIASES.get(name.lower(), name.lower())
+        if canon not in dims:
+            name, unit = str(col).strip(), ""
+            canon = _CSV_ALIASES.get(name.lower(), name.lower())
+            if canon not in dims:
+                continue
+        if canon in out:
+            raise ConfigError(_located(where, key, lines, f"{file}: two columns give {canon}"))
+        if canon in declared:
+            if unit and unit != declared[canon]:
+                raise ConfigError(_located(where, f"{section}.units", lines,
+                                  f"{file}: column {col!r} says {unit!r} but units.{canon} = {declared[canon]!r}"))
+            unit = declared[canon]
+        if not unit:
+            raise ConfigError(_located(where, key, lines,
+                              f"{file}: column {col!r} has no unit; write e.g. '{canon}_{_SI_HINT[dims[canon]]}' or declare {section}.units.{canon}"))
+        try:
+            factor = unit_factor(unit, dims[canon])
+        except ValueError as exc:
+            raise ConfigError(_located(where, key, lines, f"{file}: column {col!r}: {exc}")) from None
+        data = pd.to_numeric(frame[col], errors="coerce").to_numpy(dtype=float)
+        bad = np.flatnonzero(~np.isfinite(data))
+        if bad.size:
+            raise ConfigError(_located(where, key, lines,
+                              f"{file}: column {col!r}, data row {int(bad[0]) + 1}: not a finite number ({frame[col].iloc[bad[0]]!r})"))
+        out[canon] = data * factor
+    return out
+
+
+_SI_HINT = {"time": "s", "length": "m", "angle": "rad", "force": "N", "moment": "N_m"}
+
+
+def _load_file(ls: LoadSpec, motion, where, lines, key, base, units):
+    names = ("fx", "fy", "fz", "mx", "my", "mz")
+    dims = {"time": "time", **{n: ("force" if n[0] == "f" else "moment") for n in names}}
+    cols = _read_columns(ls.file, ls.units, dims, where, lines, key, base, units)
+    if "time" not in cols:
+        raise ConfigError(_located(where, f"{key}.file", lines, f"{ls.file}: needs a time column (e.g. time_s)"))
+    if not any(n in cols for n in names):
+        raise ConfigError(_located(where, f"{key}.file", lines, f"{ls.file}: no force or moment columns; expected some of fx_N, fy_N, fz_N, mx_N_m, my_N_m, mz_N_m"))
+    t = cols["time"]
+    if t.size < 2 or np.any(np.diff(t) <= 0):
+        raise ConfigError(_located(where, f"{key}.file", lines, f"{ls.file}: time column must be strictly increasing, with at least 2 rows"))
+    mt = motion.time
+    if mt[0] < t[0] - 1e-12 or mt[-1] > t[-1] + 1e-12:
+        raise ConfigError(_located(where, f"{key}.file", lines,
+                          f"{ls.file}: covers t = {t[0]:.6g}..{t[-1]:.6g} s but the motion runs over {mt[0]:.6g}..{mt[-1]:.6g} s"))
+    series = np.column_stack([np.interp(mt, t, cols[n]) if n in cols else np.zeros(mt.size) for n in names])
+    return series[:, :3], series[:, 3:]
+
+
+# -- writing -----------------------------------------------------------------------------
+
+
+def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), max_condition: float | None = None) -> str:
+    """A schema_version 1 TOML text describing ``hexapod`` exactly (SI numbers).
+
+    Every joint, the neutral pose, the platform and each payload are written out in full
+    (not as a preset), with shortest round-trip float reprs, so ``load_config`` gives a hexapod
+    equal to ``hexapod``.  ``motion`` (a dict in the ``[motion]`` schema), constant ``loads``
+    (ExternalLoad) and ``gravity`` (a (3,) vector [m/s^2]) are added if given.
+    """
+    import tomli_w
+
+    def floats(a):
+        return np.asarray(a, dtype=float).tolist()
+
+    h = hexapod
+    doc: dict[str, Any] = {
+        "schema_version": SCHEMA_VERSION,
+        "units": {"length": "m", "angle": "rad", "mass": "kg", "inertia": "kg*m^2", "time": "s",
+                  "frequency": "Hz", "force": "N", "moment": "N*m", "acceleration": "m/s^2"},
+    }
+    hx: dict[str, Any] = {"name": h.name, "neutral_pose": floats(h.neutral_pose),
+                          "base_joints": floats(h.base_joints), "platform_joints": floats(h.platform_joints)}
+    if h.leg_limits is not None:
+        hx["leg_limits"] = floats(h.leg_limits)
+    hx["platform"] = {"name": h.platform.name, "mass": float(h.platform.mass),
+                      "com": floats(h.platform.com), "inertia": floats(h.platform.inertia)}
+    doc["hexapod"] = hx
+    if h.payloads:
+        doc["payload"] = [{"name": b.name, "mass": float(b.mass), "com": floats(b.com), "inertia": floats(b.inertia)}
+                          for b in h.payloads]
+    if gravity is not None:
+        doc["gravity"] = floats(gravity)
+    if motion is not None:
+        doc["motion"] = motion
+    if loads:
+        out = []
+        for ld in loads:
+            if ld.samples != 1:
+                raise ValueError(f"dump_config: load {ld.name!r} varies in time; only constant loads can be written")
+            out.append({"name": ld.name, "force": floats(ld.force[0]), "moment": floats(ld.moment[0]),
+                        "point": floats(ld.point), "frame": ld.frame})
+        doc["load"] = out
+    if max_condition is not None:
+        doc["analysis"] = {"max_condition": float(max_condition)}
+    return "# hexadyn config (schema_version 1), written by hexadyn.config.dump_config; SI units\n" + tomli_w.dumps(doc)
