@@ -155,7 +155,7 @@ def _gravity(value: Any, info: ValidationInfo):
 
 def _limits(value: Any, info: ValidationInfo):
     if isinstance(value, list) and len(value) == 2 and not any(isinstance(v, list) for v in value):
-        return (_vec(("length",) * 2, "min, max").func(value, info),)
+        return _vec(("length",) * 2, "min, max").func(value, info)
     if isinstance(value, list) and len(value) == 6:
         return _mat(6, 2, "length", "(min, max) per leg").func(value, info)
     raise ValueError(f"expected [min, max] for every leg, or 6 rows [min, max], got {_show(value)}")
@@ -181,7 +181,7 @@ Pose6 = Annotated[
 Joints = Annotated[tuple[tuple[float, float, float], ...], _mat(6, 3, "length", "one [x, y, z] per leg")]
 Inertia = Annotated[tuple[tuple[float, float, float], ...], BeforeValidator(_inertia)]
 Gravity = Annotated[tuple[float, float, float], BeforeValidator(_gravity)]
-Limits = Annotated[tuple[tuple[float, float], ...], BeforeValidator(_limits)]
+Limits = Annotated[tuple[Any, ...], BeforeValidator(_limits)]
 
 
 # -- schema ------------------------------------------------------------------------------

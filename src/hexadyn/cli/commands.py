@@ -193,17 +193,42 @@ def presets_cmd():
 
 
 @app.command("check")
-def check_cmd(config: Annotated[Path, typer.Argument(metavar="CONFIG", help="Config file (TOML).", show_default=False)]):
-    """Validate CONFIG and print what it describes, or every problem found (exit 2)."""
+def check_cmd(
+    ctx: typer.Context,
+    configs: Annotated[list[Path], typer.Argument(metavar="CONFIG...", help="Config file(s) (TOML).", show_default=False)],
+):
+    """Validate each CONFIG and print what it describes, or every problem found (exit 2).
+
+    The motion is run through the inverse dynamics too, so unreachable or singular poses are
+    reported (with leg, sample and time).  Problems go to stderr, one line each.
+    """
     from ..config import ConfigError
 
-    try:
-        cfg = _load(config)
-    except ConfigError as exc:
-        for problem in exc.problems:
-            typer.echo(f"hexadyn: error: {' '.join(problem.split())}", err=True)
+    debug = bool(ctx.find_root().params.get("debug"))
+    failed = 0
+    for k, config in enumerate(configs):
+        if k:
+            typer.echo("")
+        try:
+            _check_one(config)
+        except ConfigError as exc:
+            if debug:
+                raise
+            failed += 1
+            for problem in exc.problems:
+                typer.echo(f"hexadyn: error: {' '.join(problem.split())}", err=True)
+        except HexadynError as exc:
+            if debug:
+                raise
+            failed += 1
+            typer.echo(f"hexadyn: error: {' '.join(str(exc).split())}", err=True)
+    if failed:
         raise typer.Exit(2)
-    typer.echo(_describe(cfg))
+
+
+def _check_one(config: Path) -> None:
+    cfg = _load(config)
+    lines = [_describe(cfg)]
     if cfg.motion is not None:
         from ..summary import LegSummary
 
@@ -211,13 +236,14 @@ def check_cmd(config: Annotated[Path, typer.Argument(metavar="CONFIG", help="Con
         for res in _analyse_chunks(cfg, config, CHUNK):
             summary.add(res)
         d = summary.as_dict()
-        typer.echo("over the motion (every sample reachable and non-singular):")
-        typer.echo("  leg  min length [mm]  max length [mm]  stroke [mm]  peak speed [mm/s]  peak force [N]")
+        lines.append("over the motion (every sample reachable and non-singular):")
+        lines.append("  leg  min length [mm]  max length [mm]  stroke [mm]  peak speed [mm/s]  peak force [N]")
         for leg in d["legs"]:
-            typer.echo(f"  {leg['leg']:>3}  {leg['min_length_m'] * 1e3:15.3f}  {leg['max_length_m'] * 1e3:15.3f}  "
-                       f"{leg['stroke_used_m'] * 1e3:11.3f}  {leg['peak_speed_m_per_s'] * 1e3:17.3f}  {leg['peak_force_N']:14.3f}")
-        typer.echo(f"  worst condition number {d['worst_condition_number']:.4g} (t = {d['worst_condition_time_s']:.6g} s)")
-    typer.echo(f"OK: {config} is valid")
+            lines.append(f"  {leg['leg']:>3}  {leg['min_length_m'] * 1e3:15.3f}  {leg['max_length_m'] * 1e3:15.3f}  "
+                         f"{leg['stroke_used_m'] * 1e3:11.3f}  {leg['peak_speed_m_per_s'] * 1e3:17.3f}  {leg['peak_force_N']:14.3f}")
+        lines.append(f"  worst condition number {d['worst_condition_number']:.4g} (t = {d['worst_condition_time_s']:.6g} s)")
+    lines.append(f"OK: {config} is valid")
+    typer.echo("\n".join(lines))
 
 
 def _describe(cfg) -> str:
