@@ -58,58 +58,83 @@ def body_rates(phi, theta, dphi, dtheta, dpsi, ddphi, ddtheta, ddpsi, wb, ab):
 
 
 @njit(**_JIT)
-def _matvec(R, x, out):
-    for i in range(3):
-        out[i] = R[i, 0] * x[0] + R[i, 1] * x[1] + R[i, 2] * x[2]
+def _frame(pose, rate, accel, n, R):
+    """Fill R for sample n; return base-frame (omega, alpha) and body-frame (omega_b, alpha_b)."""
+    phi = pose[n, 3]
+    theta = pose[n, 4]
+    rotation(phi, theta, pose[n, 5], R)
+    cf = math.cos(phi)
+    sf = math.sin(phi)
+    ct = math.cos(theta)
+    st = math.sin(theta)
+    dphi = rate[n, 3]
+    dtheta = rate[n, 4]
+    dpsi = rate[n, 5]
+    ddphi = accel[n, 3]
+    ddtheta = accel[n, 4]
+    ddpsi = accel[n, 5]
+    # paper Eq. 10 and its time derivative (same formulas as body_rates)
+    w0 = dphi - dpsi * st
+    w1 = dtheta * cf + dpsi * ct * sf
+    w2 = -dtheta * sf + dpsi * ct * cf
+    a0 = ddphi - ddpsi * st - dpsi * ct * dtheta
+    a1 = ddtheta * cf + ddpsi * ct * sf - dtheta * sf * dphi + dpsi * (cf * ct * dphi - sf * st * dtheta)
+    a2 = -ddtheta * sf + ddpsi * ct * cf - dtheta * cf * dphi - dpsi * (sf * ct * dphi + cf * st * dtheta)
+    wx = R[0, 0] * w0 + R[0, 1] * w1 + R[0, 2] * w2
+    wy = R[1, 0] * w0 + R[1, 1] * w1 + R[1, 2] * w2
+    wz = R[2, 0] * w0 + R[2, 1] * w1 + R[2, 2] * w2
+    bx = R[0, 0] * a0 + R[0, 1] * a1 + R[0, 2] * a2
+    by = R[1, 0] * a0 + R[1, 1] * a1 + R[1, 2] * a2
+    bz = R[2, 0] * a0 + R[2, 1] * a1 + R[2, 2] * a2
+    return wx, wy, wz, bx, by, bz, w0, w1, w2, a0, a1, a2
 
 
 @njit(**_JIT)
-def _cross(x, y, out):
-    out[0] = x[1] * y[2] - x[2] * y[1]
-    out[1] = x[2] * y[0] - x[0] * y[2]
-    out[2] = x[0] * y[1] - x[1] * y[0]
-
-
-@njit(**_JIT)
-def _sample_kinematics(q, qd, qdd, a, b, R, wb, ab, w, al, lengths, speeds, accels, J):
-    """Leg lengths, rates, accelerations and Jacobian rows of one pose; fills R, w, al too."""
-    rotation(q[3], q[4], q[5], R)
-    body_rates(q[3], q[4], qd[3], qd[4], qd[5], qdd[3], qdd[4], qdd[5], wb, ab)
-    _matvec(R, wb, w)
-    _matvec(R, ab, al)
-    r = np.empty(3)
-    t = np.empty(3)
-    s = np.empty(3)
+def _legs(pose, rate, accel, n, a, b, R, wx, wy, wz, bx, by, bz, lengths, speeds, accels, J):
+    """Leg lengths, rates, accelerations and Jacobian rows of sample n (written at [n])."""
+    px = pose[n, 0]
+    py = pose[n, 1]
+    pz = pose[n, 2]
+    vx0 = rate[n, 0]
+    vy0 = rate[n, 1]
+    vz0 = rate[n, 2]
+    ax0 = accel[n, 0]
+    ay0 = accel[n, 1]
+    az0 = accel[n, 2]
     for i in range(6):
-        _matvec(R, a[i], r)
-        lx = q[0] + r[0] - b[i, 0]
-        ly = q[1] + r[1] - b[i, 1]
-        lz = q[2] + r[2] - b[i, 2]
+        # r = R a_i (base components of the platform joint offset)
+        rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
+        ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
+        rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
+        lx = px + rx - b[i, 0]
+        ly = py + ry - b[i, 1]
+        lz = pz + rz - b[i, 2]
         length = math.sqrt(lx * lx + ly * ly + lz * lz)
-        ux = lx / length
-        uy = ly / length
-        uz = lz / length
-        J[i, 0] = ux
-        J[i, 1] = uy
-        J[i, 2] = uz
-        J[i, 3] = r[1] * uz - r[2] * uy
-        J[i, 4] = r[2] * ux - r[0] * uz
-        J[i, 5] = r[0] * uy - r[1] * ux
+        inv = 1.0 / length
+        ux = lx * inv
+        uy = ly * inv
+        uz = lz * inv
+        J[n, i, 0] = ux
+        J[n, i, 1] = uy
+        J[n, i, 2] = uz
+        J[n, i, 3] = ry * uz - rz * uy
+        J[n, i, 4] = rz * ux - rx * uz
+        J[n, i, 5] = rx * uy - ry * ux
         # velocity of joint A_i: v + w x r
-        _cross(w, r, t)
-        vx = qd[0] + t[0]
-        vy = qd[1] + t[1]
-        vz = qd[2] + t[2]
+        tx = wy * rz - wz * ry
+        ty = wz * rx - wx * rz
+        tz = wx * ry - wy * rx
+        vx = vx0 + tx
+        vy = vy0 + ty
+        vz = vz0 + tz
         speed = ux * vx + uy * vy + uz * vz
         # acceleration of A_i: a + al x r + w x (w x r)
-        _cross(w, t, s)
-        _cross(al, r, t)
-        ax = qdd[0] + t[0] + s[0]
-        ay = qdd[1] + t[1] + s[1]
-        az = qdd[2] + t[2] + s[2]
-        lengths[i] = length
-        speeds[i] = speed
-        accels[i] = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - speed * speed) / length
+        ax = ax0 + (by * rz - bz * ry) + (wy * tz - wz * ty)
+        ay = ay0 + (bz * rx - bx * rz) + (wz * tx - wx * tz)
+        az = az0 + (bx * ry - by * rx) + (wx * ty - wy * tx)
+        lengths[n, i] = length
+        speeds[n, i] = speed
+        accels[n, i] = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - speed * speed) * inv
 
 
 @njit(**_JIT)
@@ -133,15 +158,12 @@ def body_rates_batch(angles, rates, accels, wb, ab):
 def lengths_batch(pose, a, b, lengths):
     """Leg lengths only (N, 6): the cheap path for feasibility checks and sweeps."""
     R = np.empty((3, 3))
-    r = np.empty(3)
     for n in range(pose.shape[0]):
-        q = pose[n]
-        rotation(q[3], q[4], q[5], R)
+        rotation(pose[n, 3], pose[n, 4], pose[n, 5], R)
         for i in range(6):
-            _matvec(R, a[i], r)
-            lx = q[0] + r[0] - b[i, 0]
-            ly = q[1] + r[1] - b[i, 1]
-            lz = q[2] + r[2] - b[i, 2]
+            lx = pose[n, 0] + R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2] - b[i, 0]
+            ly = pose[n, 1] + R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2] - b[i, 1]
+            lz = pose[n, 2] + R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2] - b[i, 2]
             lengths[n, i] = math.sqrt(lx * lx + ly * ly + lz * lz)
 
 
@@ -149,19 +171,18 @@ def lengths_batch(pose, a, b, lengths):
 def kinematics_batch(pose, rate, accel, a, b, lengths, speeds, accels, J):
     """Full leg kinematics for N poses: (N, 6) lengths, speeds, accelerations; J (N, 6, 6)."""
     R = np.empty((3, 3))
-    wb = np.empty(3)
-    ab = np.empty(3)
-    w = np.empty(3)
-    al = np.empty(3)
     for n in range(pose.shape[0]):
-        _sample_kinematics(
-            pose[n], rate[n], accel[n], a, b, R, wb, ab, w, al, lengths[n], speeds[n], accels[n], J[n]
-        )
+        wx, wy, wz, bx, by, bz, _, _, _, _, _, _ = _frame(pose, rate, accel, n, R)
+        _legs(pose, rate, accel, n, a, b, R, wx, wy, wz, bx, by, bz, lengths, speeds, accels, J)
 
 
 @njit(**_JIT)
-def _lu_factor(A, piv):
-    """In-place LU with partial pivoting of a 6x6 matrix; returns False if exactly singular."""
+def _lu_factor(A, piv, dinv):
+    """In-place LU with partial pivoting of a 6x6 matrix; returns False if exactly singular.
+
+    ``dinv`` receives the reciprocals of U's diagonal (multiplications are cheaper than
+    divisions in the substitutions).
+    """
     for k in range(6):
         p = k
         big = abs(A[k, k])
@@ -178,6 +199,7 @@ def _lu_factor(A, piv):
                 A[k, j] = A[p, j]
                 A[p, j] = tmp
         inv = 1.0 / A[k, k]
+        dinv[k] = inv
         for i in range(k + 1, 6):
             f = A[i, k] * inv
             A[i, k] = f
@@ -188,58 +210,70 @@ def _lu_factor(A, piv):
 
 
 @njit(**_JIT)
-def _lu_solve(LU, piv, x):
-    """Solve in place LU x = rhs (x holds rhs on entry)."""
+def _lu_solve(LU, piv, dinv, X):
+    """Solve in place LU X = rhs for every column of X (6, m) at once.
+
+    The columns are independent, so the innermost loop over them keeps the CPU busy while
+    each column's substitution waits on its previous rows.
+    """
+    m = 9  # compile-time constant: three wrench parts + six identity columns
     for k in range(6):
         p = piv[k]
         if p != k:
-            tmp = x[k]
-            x[k] = x[p]
-            x[p] = tmp
+            for c in range(m):
+                tmp = X[k, c]
+                X[k, c] = X[p, c]
+                X[p, c] = tmp
     for i in range(1, 6):
-        acc = x[i]
         for j in range(i):
-            acc -= LU[i, j] * x[j]
-        x[i] = acc
+            f = LU[i, j]
+            for c in range(m):
+                X[i, c] -= f * X[j, c]
     for i in range(5, -1, -1):
-        acc = x[i]
         for j in range(i + 1, 6):
-            acc -= LU[i, j] * x[j]
-        x[i] = acc / LU[i, i]
+            f = LU[i, j]
+            for c in range(m):
+                X[i, c] -= f * X[j, c]
+        d = dinv[i]
+        for c in range(m):
+            X[i, c] *= d
 
 
 @njit(**_JIT)
-def _transpose_solve_cond(J, A, piv, rhs, out, e):
-    """Solve J^T out[k] = rhs[k] for the rows of rhs; return the 1-norm condition of J^T.
+def _solve_wrenches(J, n, A, piv, dinv, X, wrench_parts, force_parts):
+    """Solve J[n]^T F = wrench for the three wrench parts of sample n.
 
-    Returns inf (and leaves ``out`` as NaN) if J is exactly singular.
+    Returns the 1-norm condition number of J[n]^T (exact: the inverse comes from the same
+    LU factors, solved alongside), or inf (forces NaN) if J[n] is exactly singular.
     """
     norm = 0.0
     for j in range(6):  # 1-norm of J^T = max row sum of |J|
         srow = 0.0
         for i in range(6):
-            A[i, j] = J[j, i]
-            srow += abs(J[j, i])
+            A[i, j] = J[n, j, i]
+            srow += abs(J[n, j, i])
         if srow > norm:
             norm = srow
-    if not _lu_factor(A, piv):
-        for k in range(rhs.shape[0]):
+    if not _lu_factor(A, piv, dinv):
+        for k in range(3):
             for i in range(6):
-                out[k, i] = np.nan
+                force_parts[k, n, i] = np.nan
         return np.inf
-    for k in range(rhs.shape[0]):
+    # right-hand sides: the three wrench parts, then the identity (for the inverse's norm)
+    for i in range(6):
+        for k in range(3):
+            X[i, k] = wrench_parts[k, n, i]
+        for c in range(6):
+            X[i, 3 + c] = 1.0 if c == i else 0.0
+    _lu_solve(A, piv, dinv, X)
+    for k in range(3):
         for i in range(6):
-            out[k, i] = rhs[k, i]
-        _lu_solve(A, piv, out[k])
+            force_parts[k, n, i] = X[i, k]
     inv_norm = 0.0
-    for j in range(6):
-        for i in range(6):
-            e[i] = 0.0
-        e[j] = 1.0
-        _lu_solve(A, piv, e)
+    for c in range(6):
         col = 0.0
         for i in range(6):
-            col += abs(e[i])
+            col += abs(X[i, 3 + c])
         if col > inv_norm:
             inv_norm = col
     return norm * inv_norm
@@ -264,82 +298,86 @@ def inverse_dynamics_batch(
     part; forces (N, 6) their sum; cond1 (N,) the 1-norm condition number of J^T.
     """
     R = np.empty((3, 3))
-    wb = np.empty(3)
-    ab = np.empty(3)
-    w = np.empty(3)
-    al = np.empty(3)
-    rho = np.empty(3)
-    t1 = np.empty(3)
-    t2 = np.empty(3)
-    ac = np.empty(3)
-    hb = np.empty(3)
-    h = np.empty(3)
-    fe = np.empty(3)
-    ne = np.empty(3)
-    f = np.empty(3)
-    m = np.empty(3)
-    r = np.empty(3)
     A = np.empty((6, 6))
     piv = np.empty(6, np.int64)
-    rhs = np.empty((3, 6))
-    sol = np.empty((3, 6))
-    e = np.empty(6)
+    dinv = np.empty(6)
+    X = np.empty((6, 9))
+    cx, cy, cz = com[0], com[1], com[2]
+    gx, gy, gz = gravity[0], gravity[1], gravity[2]
+    I = inertia
     n_loads = load_force.shape[0]
+    per_sample = load_force.shape[1] > 1
     for n in range(pose.shape[0]):
-        _sample_kinematics(
-            pose[n], rate[n], accel[n], a, b, R, wb, ab, w, al, lengths[n], speeds[n], accels[n], J[n]
-        )
-        # centre of mass acceleration: a_c = a_O' + al x rho + w x (w x rho)
-        _matvec(R, com, rho)
-        _cross(w, rho, t1)
-        _cross(w, t1, t2)
-        _cross(al, rho, t1)
-        for i in range(3):
-            ac[i] = mass * (accel[n, i] + t1[i] + t2[i])  # m a_c
-        # rate of angular momentum about the COM, in body axes, then in base axes
-        _matvec(inertia, wb, t1)
-        _cross(wb, t1, t2)
-        _matvec(inertia, ab, t1)
-        for i in range(3):
-            hb[i] = t1[i] + t2[i]
-        _matvec(R, hb, h)
-        _cross(rho, ac, t1)
-        for i in range(3):
-            rhs[0, i] = ac[i]
-            rhs[0, 3 + i] = h[i] + t1[i]
+        wx, wy, wz, bx, by, bz, w0, w1, w2, a0, a1, a2 = _frame(pose, rate, accel, n, R)
+        _legs(pose, rate, accel, n, a, b, R, wx, wy, wz, bx, by, bz, lengths, speeds, accels, J)
+        # rho = R c_b; centre of mass acceleration a_c = a + al x rho + w x (w x rho)
+        rx = R[0, 0] * cx + R[0, 1] * cy + R[0, 2] * cz
+        ry = R[1, 0] * cx + R[1, 1] * cy + R[1, 2] * cz
+        rz = R[2, 0] * cx + R[2, 1] * cy + R[2, 2] * cz
+        tx = wy * rz - wz * ry
+        ty = wz * rx - wx * rz
+        tz = wx * ry - wy * rx
+        fx = mass * (accel[n, 0] + (by * rz - bz * ry) + (wy * tz - wz * ty))
+        fy = mass * (accel[n, 1] + (bz * rx - bx * rz) + (wz * tx - wx * tz))
+        fz = mass * (accel[n, 2] + (bx * ry - by * rx) + (wx * ty - wy * tx))
+        # rate of angular momentum about the COM in body axes: I alpha_b + w_b x I w_b
+        iw0 = I[0, 0] * w0 + I[0, 1] * w1 + I[0, 2] * w2
+        iw1 = I[1, 0] * w0 + I[1, 1] * w1 + I[1, 2] * w2
+        iw2 = I[2, 0] * w0 + I[2, 1] * w1 + I[2, 2] * w2
+        h0 = I[0, 0] * a0 + I[0, 1] * a1 + I[0, 2] * a2 + (w1 * iw2 - w2 * iw1)
+        h1 = I[1, 0] * a0 + I[1, 1] * a1 + I[1, 2] * a2 + (w2 * iw0 - w0 * iw2)
+        h2 = I[2, 0] * a0 + I[2, 1] * a1 + I[2, 2] * a2 + (w0 * iw1 - w1 * iw0)
+        wp = wrench_parts
+        wp[0, n, 0] = fx
+        wp[0, n, 1] = fy
+        wp[0, n, 2] = fz
+        wp[0, n, 3] = R[0, 0] * h0 + R[0, 1] * h1 + R[0, 2] * h2 + (ry * fz - rz * fy)
+        wp[0, n, 4] = R[1, 0] * h0 + R[1, 1] * h1 + R[1, 2] * h2 + (rz * fx - rx * fz)
+        wp[0, n, 5] = R[2, 0] * h0 + R[2, 1] * h1 + R[2, 2] * h2 + (rx * fy - ry * fx)
         # gravity: the legs must supply -m g at the COM
-        for i in range(3):
-            t2[i] = -mass * gravity[i]
-        _cross(rho, t2, t1)
-        for i in range(3):
-            rhs[1, i] = t2[i]
-            rhs[1, 3 + i] = t1[i]
-        # external loads, applied at points fixed on the platform
-        for i in range(3):
-            fe[i] = 0.0
-            ne[i] = 0.0
+        fx = -mass * gx
+        fy = -mass * gy
+        fz = -mass * gz
+        wp[1, n, 0] = fx
+        wp[1, n, 1] = fy
+        wp[1, n, 2] = fz
+        wp[1, n, 3] = ry * fz - rz * fy
+        wp[1, n, 4] = rz * fx - rx * fz
+        wp[1, n, 5] = rx * fy - ry * fx
+        # external loads at points fixed on the platform; the legs must cancel them
+        ex = ey = ez = 0.0
+        mx = my = mz = 0.0
+        j = n if per_sample else 0
         for k in range(n_loads):
-            j = n if load_force.shape[1] > 1 else 0
+            f0, f1, f2 = load_force[k, j, 0], load_force[k, j, 1], load_force[k, j, 2]
+            m0, m1, m2 = load_moment[k, j, 0], load_moment[k, j, 1], load_moment[k, j, 2]
             if load_in_platform[k]:
-                _matvec(R, load_force[k, j], f)
-                _matvec(R, load_moment[k, j], m)
-            else:
-                for i in range(3):
-                    f[i] = load_force[k, j, i]
-                    m[i] = load_moment[k, j, i]
-            _matvec(R, load_point[k], r)
-            _cross(r, f, t1)
-            for i in range(3):
-                fe[i] += f[i]
-                ne[i] += t1[i] + m[i]
-        for i in range(3):
-            rhs[2, i] = -fe[i]
-            rhs[2, 3 + i] = -ne[i]
-        cond1[n] = _transpose_solve_cond(J[n], A, piv, rhs, sol, e)
+                f0, f1, f2 = (
+                    R[0, 0] * f0 + R[0, 1] * f1 + R[0, 2] * f2,
+                    R[1, 0] * f0 + R[1, 1] * f1 + R[1, 2] * f2,
+                    R[2, 0] * f0 + R[2, 1] * f1 + R[2, 2] * f2,
+                )
+                m0, m1, m2 = (
+                    R[0, 0] * m0 + R[0, 1] * m1 + R[0, 2] * m2,
+                    R[1, 0] * m0 + R[1, 1] * m1 + R[1, 2] * m2,
+                    R[2, 0] * m0 + R[2, 1] * m1 + R[2, 2] * m2,
+                )
+            p0, p1, p2 = load_point[k, 0], load_point[k, 1], load_point[k, 2]
+            qx = R[0, 0] * p0 + R[0, 1] * p1 + R[0, 2] * p2
+            qy = R[1, 0] * p0 + R[1, 1] * p1 + R[1, 2] * p2
+            qz = R[2, 0] * p0 + R[2, 1] * p1 + R[2, 2] * p2
+            ex += f0
+            ey += f1
+            ez += f2
+            mx += qy * f2 - qz * f1 + m0
+            my += qz * f0 - qx * f2 + m1
+            mz += qx * f1 - qy * f0 + m2
+        wp[2, n, 0] = -ex
+        wp[2, n, 1] = -ey
+        wp[2, n, 2] = -ez
+        wp[2, n, 3] = -mx
+        wp[2, n, 4] = -my
+        wp[2, n, 5] = -mz
+        cond1[n] = _solve_wrenches(J, n, A, piv, dinv, X, wrench_parts, force_parts)
         for i in range(6):
-            total = 0.0
-            for k in range(3):
-                wrench_parts[k, n, i] = rhs[k, i]
-                force_parts[k, n, i] = sol[k, i]
-                total += sol[k, i]
-            forces[n, i] = total
+            forces[n, i] = force_parts[0, n, i] + force_parts[1, n, i] + force_parts[2, n, i]

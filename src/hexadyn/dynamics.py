@@ -228,28 +228,9 @@ def inverse_dynamics(
         raise ValueError(f"on_singular: expected 'raise' or 'nan', got {on_singular!r}")
     g = gravity_vector(gravity)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
-    n = q.shape[0]
-    lf, lm, lp, lplat = stack_loads(loads, n)
-    body = hexapod.moving_body
-    L, Ld, Ldd, J = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6, 6))
-    wrench = np.empty((3, n, 6))
-    parts = np.empty((3, n, 6))
-    forces = np.empty((n, 6))
-    cond1 = np.empty(n)
-    _kernels.inverse_dynamics_batch(
-        q, qd, qdd, hexapod.platform_joints, hexapod.base_joints,
-        body.mass, body.com, body.inertia, g, lf, lm, lp, lplat,
-        L, Ld, Ldd, J, wrench, parts, forces, cond1,
+    L, Ld, Ldd, J, wrench, parts, forces, singular = _solve(
+        hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time
     )
-    check_reachable(hexapod, L, motion.time)
-    bad, cond = singular_samples(J, cond1, max_condition)
-    singular = np.zeros(n, dtype=bool)
-    if bad.size:
-        if on_singular == "raise":
-            raise_singular(bad, cond, n, max_condition, motion.time)
-        singular[bad] = True
-        forces[bad] = np.nan
-        parts[:, bad] = np.nan
     kin = LegKinematics(q, L, L - hexapod.neutral_leg_lengths, Ld, Ldd, J)
     return InverseDynamicsResult(
         time=motion.time,
@@ -264,6 +245,33 @@ def inverse_dynamics(
         gravity=g,
         max_condition=float(max_condition),
     )
+
+
+def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time):
+    """Run the kernel on validated arrays, then the reachability and singularity checks."""
+    n = q.shape[0]
+    lf, lm, lp, lplat = stack_loads(loads, n)
+    body = hexapod.moving_body
+    L, Ld, Ldd, J = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6, 6))
+    wrench = np.empty((3, n, 6))
+    parts = np.empty((3, n, 6))
+    forces = np.empty((n, 6))
+    cond1 = np.empty(n)
+    _kernels.inverse_dynamics_batch(
+        q, qd, qdd, hexapod.platform_joints, hexapod.base_joints,
+        body.mass, body.com, body.inertia, g, lf, lm, lp, lplat,
+        L, Ld, Ldd, J, wrench, parts, forces, cond1,
+    )
+    check_reachable(hexapod, L, time)
+    bad, cond = singular_samples(J, cond1, max_condition)
+    singular = np.zeros(n, dtype=bool)
+    if bad.size:
+        if on_singular == "raise":
+            raise_singular(bad, cond, n, max_condition, time)
+        singular[bad] = True
+        forces[bad] = np.nan
+        parts[:, bad] = np.nan
+    return L, Ld, Ldd, J, wrench, parts, forces, singular
 
 
 def leg_forces(
@@ -283,9 +291,5 @@ def leg_forces(
     zero (statics).
     """
     q, qd, qdd = _motion_arrays(pose, pose_rate, pose_accel)
-    single = np.ndim(pose) == 1
-    result = inverse_dynamics(
-        hexapod, Motion(np.arange(q.shape[0], dtype=float), q, qd, qdd),
-        loads=loads, gravity=gravity, max_condition=max_condition,
-    )
-    return result.leg_forces[0] if single else result.leg_forces
+    forces = _solve(hexapod, q, qd, qdd, loads, gravity_vector(gravity), max_condition, "raise", None)[6]
+    return forces[0] if np.ndim(pose) == 1 else forces
