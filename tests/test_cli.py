@@ -64,7 +64,7 @@ BAD = {
     "load_file_short": (GOOD + '[[load]]\nfile = "l.csv"\n', {"l.csv": "time_s,fz_N\n0,1\n0.5,2\n"}, "load[0].file", "covers t = 0..0.5 s"),
     "bad_units_table": ('schema_version = 1\n[units]\nlength = "kg"\n[hexapod]\npreset = "tanaka2015"\n', {}, "units", "not a length"),
     "payload_missing_mass": (GOOD + '[[payload]]\ncom = [0, 0, 0.1]\n', {}, "payload[0].mass", "missing"),
-    "bad_gravity": (GOOD + 'gravity = "9.81 kg"\n', {}, "gravity", "is not a acceleration"),
+    "bad_gravity": (GOOD + 'gravity = "9.81 kg"\n', {}, "gravity", "is not an acceleration"),
     "height_and_pose": (HEAD + "neutral_height = 0.2\nneutral_pose = [0, 0, 0.2, 0, 0, 0]\n" + MOTION, {}, "hexapod", "not both"),
     "unreachable_pose": (HEAD + "leg_limits = [0.17, 0.22]\n" + MOTION, {}, "motion: sample", "needs length"),
     "singular_pose": (GOOD + "[analysis]\nmax_condition = 1.5\n", {}, "motion: sample 0", "singular"),

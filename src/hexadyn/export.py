@@ -9,7 +9,14 @@ from contextlib import contextmanager
 from os import PathLike
 from pathlib import Path
 
-__all__ = ["atomic_path", "write_text", "write_dataframe"]
+__all__ = ["atomic_path", "write_text", "write_dataframe", "umask"]
+
+
+def umask() -> int:
+    """The process's file-creation mask (read without changing it for longer than a call)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 @contextmanager
@@ -22,6 +29,7 @@ def atomic_path(path: str | PathLike):
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     os.close(fd)
+    os.chmod(tmp, 0o666 & ~umask())  # mkstemp makes it private; give the usual file mode
     try:
         yield Path(tmp)
         os.replace(tmp, target)

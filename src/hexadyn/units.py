@@ -26,6 +26,11 @@ DIMENSIONS: dict[str, str] = {
 }
 
 
+def _a(word: str) -> str:
+    """'a length', 'an angle'."""
+    return ("an " if word[:1] in "aeiou" else "a ") + word
+
+
 @lru_cache(maxsize=1)
 def _registry():
     import pint
@@ -52,9 +57,9 @@ def unit_factor(unit: str, dimension: str) -> float:
         q = ureg.Quantity(1.0, unit.strip() or "dimensionless")
         return float(q.to(DIMENSIONS[dimension] or "dimensionless").magnitude)
     except pint.DimensionalityError:
-        raise ValueError(f"unit {unit!r} is not a {dimension} (expected something convertible to {DIMENSIONS[dimension] or '1'})") from None
+        raise ValueError(f"unit {unit!r} is not {_a(dimension)} (expected something convertible to {DIMENSIONS[dimension] or '1'})") from None
     except (pint.UndefinedUnitError, AttributeError, TypeError, ValueError, AssertionError, SyntaxError):
-        raise ValueError(f"unknown unit {unit!r} (expected a {dimension}, e.g. {DIMENSIONS[dimension] or '1'})") from None
+        raise ValueError(f"unknown unit {unit!r} (expected {_a(dimension)}, e.g. {DIMENSIONS[dimension] or '1'})") from None
 
 
 def to_si(value: float | int | str, dimension: str, *, default_unit: str | None = None) -> float:
@@ -80,7 +85,7 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     import pint
 
     if isinstance(value, bool):
-        raise ValueError(f"expected a {dimension}, got the boolean {value!r}")
+        raise ValueError(f"expected {_a(dimension)}, got the boolean {value!r}")
     if isinstance(value, (int, float)):
         factor = 1.0 if default_unit is None else unit_factor(default_unit, dimension)
         return float(value) * factor
@@ -90,7 +95,7 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     try:
         q = ureg.Quantity(value.strip())
     except (pint.UndefinedUnitError, AttributeError, TypeError, ValueError, AssertionError, SyntaxError, pint.errors.DefinitionSyntaxError):
-        raise ValueError(f"cannot read {value!r} as a {dimension} (write e.g. '90 mm', '30 deg', '0.5 Hz')") from None
+        raise ValueError(f"cannot read {value!r} as {_a(dimension)} (write e.g. '90 mm', '30 deg', '0.5 Hz')") from None
     if isinstance(q, (int, float)):
         return to_si(float(q), dimension, default_unit=default_unit)
     if q.dimensionless and default_unit is not None and str(q.units) == "dimensionless":
@@ -99,4 +104,4 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     try:
         return float(q.to(target).magnitude)
     except pint.DimensionalityError:
-        raise ValueError(f"{value!r} is not a {dimension} (its unit {q.units:~} has dimension {q.dimensionality}; expected {target})") from None
+        raise ValueError(f"{value!r} is not {_a(dimension)} (its unit {q.units:~} has dimension {q.dimensionality}; expected {target})") from None

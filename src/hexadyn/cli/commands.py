@@ -128,13 +128,10 @@ def output_folder(out: Path, force: bool):
 
 
 def _publish_modes(folder: Path) -> None:
-    """Give the folder and its files the modes the umask allows (temp files are private)."""
-    mask = os.umask(0)
-    os.umask(mask)
-    folder.chmod(0o777 & ~mask)
-    for f in folder.iterdir():
-        if f.is_file():
-            f.chmod(0o666 & ~mask)
+    """Give the folder the mode the umask allows (mkdtemp makes it private)."""
+    from ..export import umask
+
+    folder.chmod(0o777 & ~umask())
 
 
 def _load(config: Path):

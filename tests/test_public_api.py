@@ -1,0 +1,25 @@
+"""Pin the public API: the names later work and outside checks rely on."""
+
+import hexadyn
+
+
+def test_top_level_names_are_pinned():
+    assert sorted(hexadyn.__all__) == sorted([
+        "__version__", "presets", "Hexapod", "RigidBody", "ExternalLoad", "Motion", "Sinusoid",
+        "LegKinematics", "InverseDynamicsResult", "STANDARD_GRAVITY", "inverse_dynamics",
+        "leg_forces", "leg_kinematics", "leg_lengths", "leg_vectors", "jacobian",
+        "condition_number", "HexadynError", "ModelError", "MotionError", "ShapeError",
+        "SingularPoseError", "UnreachablePoseError",
+    ])
+    for name in hexadyn.__all__:
+        assert hasattr(hexadyn, name), name
+
+
+def test_contract_names_exist():
+    for name in ("Hexapod", "RigidBody", "Motion", "ExternalLoad", "inverse_dynamics", "presets"):
+        assert name in hexadyn.__all__
+    assert callable(hexadyn.presets.tanaka2015)
+    assert hasattr(hexadyn.Hexapod, "with_payload")
+    result_fields = hexadyn.InverseDynamicsResult.__dataclass_fields__
+    assert "leg_forces" in result_fields
+    assert isinstance(hexadyn.InverseDynamicsResult.leg_lengths, property)

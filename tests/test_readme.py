@@ -1,0 +1,25 @@
+"""The README's Python examples run as written, and its quick start matches .ci/run."""
+
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+def test_python_examples_run():
+    blocks = re.findall(r"```python\n(.*?)```", README, flags=re.S)
+    assert len(blocks) >= 2
+    namespace: dict = {}
+    for block in blocks:  # later blocks use names from earlier ones, as a reader would
+        exec(compile(block, "README.md", "exec"), namespace)
+    assert namespace["result"].leg_forces.shape == (401, 6)
+    assert namespace["forces"].shape == (401, 6)
+
+
+def test_ci_runs_the_readme_test_command():
+    quick = re.search(r"# 2\. .*\n(.*)\n", README).group(1)
+    test_command = quick.split("&&")[-1].strip()
+    assert test_command == "python3 -m pytest"
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+    assert test_command in ci.splitlines()
