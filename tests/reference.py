@@ -41,21 +41,9 @@ def alpha_body(angles, rates, accels, h=1e-6):
     for k in range(3):
         step = np.zeros(3, complex)
         step[k] = 1j * 1e-30
-        Ek = np.column_stack([_omega_c(angles + step, e) for e in np.eye(3)])
+        Ek = np.column_stack([omega_body(angles + step, e) for e in np.eye(3)])
         dE += Ek.imag / 1e-30 * rates[k]
     return E @ accels + dE @ rates
-
-
-def _omega_c(angles, rates):
-    phi, theta, _ = angles
-    dphi, dtheta, dpsi = rates
-    return np.array(
-        [
-            dphi - dpsi * np.sin(theta),
-            dtheta * np.cos(phi) + dpsi * np.cos(theta) * np.sin(phi),
-            -dtheta * np.sin(phi) + dpsi * np.cos(theta) * np.cos(phi),
-        ]
-    )
 
 
 def leg_forces(hexapod, pose, rate, accel, gravity=9.80665, loads=()):

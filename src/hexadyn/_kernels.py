@@ -43,43 +43,31 @@ def rotation(phi, theta, psi, R):
 
 
 @njit(**_JIT)
-def body_rates(phi, theta, dphi, dtheta, dpsi, ddphi, ddtheta, ddpsi, wb, ab):
-    """Body angular velocity (paper Eq. 10) and its time derivative, platform frame."""
+def body_rates(phi, theta, dphi, dtheta, dpsi, ddphi, ddtheta, ddpsi):
+    """Body angular velocity (paper Eq. 10) and its time derivative, platform frame.
+
+    Returns ``(w0, w1, w2, a0, a1, a2)``: omega_b and alpha_b = E ddq + dE/dt dq.
+    """
     cf = math.cos(phi)
     sf = math.sin(phi)
     ct = math.cos(theta)
     st = math.sin(theta)
-    wb[0] = dphi - dpsi * st
-    wb[1] = dtheta * cf + dpsi * ct * sf
-    wb[2] = -dtheta * sf + dpsi * ct * cf
-    ab[0] = ddphi - ddpsi * st - dpsi * ct * dtheta
-    ab[1] = ddtheta * cf + ddpsi * ct * sf - dtheta * sf * dphi + dpsi * (cf * ct * dphi - sf * st * dtheta)
-    ab[2] = -ddtheta * sf + ddpsi * ct * cf - dtheta * cf * dphi - dpsi * (sf * ct * dphi + cf * st * dtheta)
-
-
-@njit(**_JIT)
-def _frame(pose, rate, accel, n, R):
-    """Fill R for sample n; return base-frame (omega, alpha) and body-frame (omega_b, alpha_b)."""
-    phi = pose[n, 3]
-    theta = pose[n, 4]
-    rotation(phi, theta, pose[n, 5], R)
-    cf = math.cos(phi)
-    sf = math.sin(phi)
-    ct = math.cos(theta)
-    st = math.sin(theta)
-    dphi = rate[n, 3]
-    dtheta = rate[n, 4]
-    dpsi = rate[n, 5]
-    ddphi = accel[n, 3]
-    ddtheta = accel[n, 4]
-    ddpsi = accel[n, 5]
-    # paper Eq. 10 and its time derivative (same formulas as body_rates)
     w0 = dphi - dpsi * st
     w1 = dtheta * cf + dpsi * ct * sf
     w2 = -dtheta * sf + dpsi * ct * cf
     a0 = ddphi - ddpsi * st - dpsi * ct * dtheta
     a1 = ddtheta * cf + ddpsi * ct * sf - dtheta * sf * dphi + dpsi * (cf * ct * dphi - sf * st * dtheta)
     a2 = -ddtheta * sf + ddpsi * ct * cf - dtheta * cf * dphi - dpsi * (sf * ct * dphi + cf * st * dtheta)
+    return w0, w1, w2, a0, a1, a2
+
+
+@njit(**_JIT)
+def _frame(pose, rate, accel, n, R):
+    """Fill R for sample n; return base-frame (omega, alpha) and body-frame (omega_b, alpha_b)."""
+    rotation(pose[n, 3], pose[n, 4], pose[n, 5], R)
+    w0, w1, w2, a0, a1, a2 = body_rates(
+        pose[n, 3], pose[n, 4], rate[n, 3], rate[n, 4], rate[n, 5], accel[n, 3], accel[n, 4], accel[n, 5]
+    )
     wx = R[0, 0] * w0 + R[0, 1] * w1 + R[0, 2] * w2
     wy = R[1, 0] * w0 + R[1, 1] * w1 + R[1, 2] * w2
     wz = R[2, 0] * w0 + R[2, 1] * w1 + R[2, 2] * w2
@@ -148,10 +136,11 @@ def rotation_batch(angles, out):
 def body_rates_batch(angles, rates, accels, wb, ab):
     """Euler angles, rates, accelerations (N, 3) -> body omega, alpha (N, 3)."""
     for n in range(angles.shape[0]):
-        body_rates(
-            angles[n, 0], angles[n, 1], rates[n, 0], rates[n, 1], rates[n, 2],
-            accels[n, 0], accels[n, 1], accels[n, 2], wb[n], ab[n],
+        w0, w1, w2, a0, a1, a2 = body_rates(
+            angles[n, 0], angles[n, 1], rates[n, 0], rates[n, 1], rates[n, 2], accels[n, 0], accels[n, 1], accels[n, 2]
         )
+        wb[n, 0], wb[n, 1], wb[n, 2] = w0, w1, w2
+        ab[n, 0], ab[n, 1], ab[n, 2] = a0, a1, a2
 
 
 @njit(**_JIT)

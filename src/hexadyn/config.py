@@ -692,22 +692,11 @@ def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path, units):
 _CSV_ALIASES = {"t": "time", "surge": "x", "sway": "y", "heave": "z"}
 
 
-def _split_header(header: str) -> tuple[str, str]:
-    h = header.strip()
-    if h.endswith("]") and "[" in h:
-        name, unit = h[:-1].split("[", 1)
-        return name.strip(), unit.strip()
-    if "_" in h:
-        name, unit = h.split("_", 1)
-        return name.strip(), unit.strip().replace("_per_", "/").replace("_", "*")
-    return h, ""
-
-
 def _read_columns(file: str, declared, dims, where, lines, section, base: Path, units):
     """Columns of ``file`` named in ``dims``, converted to SI with their header or declared units."""
     import pandas as pd
 
-    from .units import unit_factor
+    from .units import split_column, unit_factor
 
     key = f"{section}.file"
     path = Path(file)
@@ -727,7 +716,7 @@ def _read_columns(file: str, declared, dims, where, lines, section, base: Path, 
     declared = {_CSV_ALIASES.get(k.lower(), k.lower()): v for k, v in declared.items()}
     out: dict[str, np.ndarray] = {}
     for col in frame.columns:
-        name, unit = _split_header(str(col))
+        name, unit = split_column(str(col))
         canon = _CSV_ALIASES.get(name.lower(), name.lower())
         if canon not in dims:
             name, unit = str(col).strip(), ""

@@ -311,7 +311,7 @@ class Motion:
         """
         import pandas as pd
 
-        from .units import unit_factor
+        from .units import split_column, unit_factor
 
         try:
             frame = pd.read_csv(path)
@@ -321,7 +321,7 @@ class Motion:
             raise MotionError(f"{path}: cannot read as CSV ({exc})") from None
         columns: dict[str, tuple[str, str]] = {}
         for col in frame.columns:
-            name, unit = _split_header(str(col))
+            name, unit = split_column(str(col))
             key = "time" if name.lower() in ("t", "time") else AXIS_ALIASES.get(name.lower(), name.lower())
             if key in columns:
                 raise MotionError(f"{path}: columns {columns[key][0]!r} and {col!r} both give {key}")
@@ -353,18 +353,6 @@ class Motion:
             return cls.from_samples(values["time"], pose, method=method, smoothing=smoothing)
         except MotionError as exc:
             raise MotionError(f"{path}: {exc}") from None
-
-
-def _split_header(header: str) -> tuple[str, str]:
-    """``"x_mm"`` -> ("x", "mm"); ``"t [ms]"`` -> ("t", "ms"); ``"x"`` -> ("x", "")."""
-    h = header.strip()
-    if h.endswith("]") and "[" in h:
-        name, unit = h[:-1].split("[", 1)
-        return name.strip(), unit.strip()
-    if "_" in h:
-        name, unit = h.split("_", 1)
-        return name.strip(), unit.strip().replace("_per_", "/")
-    return h, ""
 
 
 def _time_grid(duration, sample_rate, time) -> np.ndarray:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-__all__ = ["DIMENSIONS", "to_si", "unit_factor"]
+__all__ = ["DIMENSIONS", "to_si", "unit_factor", "split_column"]
 
 #: hexadyn's physical dimensions and the SI unit each is converted to.
 DIMENSIONS: dict[str, str] = {
@@ -105,3 +105,19 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
         return float(q.to(target).magnitude)
     except pint.DimensionalityError:
         raise ValueError(f"{value!r} is not {_a(dimension)} (its unit {q.units:~} has dimension {q.dimensionality}; expected {target})") from None
+
+
+def split_column(header: str) -> tuple[str, str]:
+    """Split a column header into its name and unit.
+
+    ``"x_mm"`` -> ("x", "mm"); ``"t [ms]"`` -> ("t", "ms"); ``"speed_m_per_s"`` ->
+    ("speed", "m/s"); ``"mx_N_m"`` -> ("mx", "N*m"); ``"x"`` -> ("x", "").
+    """
+    h = header.strip()
+    if h.endswith("]") and "[" in h:
+        name, unit = h[:-1].split("[", 1)
+        return name.strip(), unit.strip()
+    if "_" in h:
+        name, unit = h.split("_", 1)
+        return name.strip(), unit.strip().replace("_per_", "/").replace("_", "*")
+    return h, ""

@@ -28,20 +28,23 @@ def _describe_os_error(exc: OSError) -> str:
 
 
 def _click_exceptions():
-    """Click's exception classes: typer (>= 0.16) vendors its own copy of click."""
-    errors, aborts = [], []
-    try:
-        from typer import _click as vendored  # the copy typer's commands raise
+    """Click's exception classes.
 
-        errors.append(vendored.exceptions.ClickException)
-    except ImportError:
-        pass
-    import click
+    Recent typer vendors its own copy of click (``typer._click``) and does not install click;
+    older typer depends on click itself. Take whichever copies are importable.
+    """
+    import importlib
 
     import typer
 
-    errors.append(click.exceptions.ClickException)
-    aborts.append(click.exceptions.Abort)
+    errors, aborts = [], []
+    for name in ("typer._click", "click"):
+        try:
+            module = importlib.import_module(name)
+        except ImportError:
+            continue
+        errors.append(module.exceptions.ClickException)
+        aborts.append(module.exceptions.Abort)
     if isinstance(getattr(typer, "Abort", None), type):
         aborts.append(typer.Abort)
     return tuple(errors), tuple(aborts)
