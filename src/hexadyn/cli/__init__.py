@@ -44,7 +44,8 @@ def _click_exceptions():
         except ImportError:
             continue
         errors.append(module.exceptions.ClickException)
-        aborts.append(module.exceptions.Abort)
+        if hasattr(module.exceptions, "Abort"):
+            aborts.append(module.exceptions.Abort)
     if isinstance(getattr(typer, "Abort", None), type):
         aborts.append(typer.Abort)
     return tuple(errors), tuple(aborts)
