@@ -7,7 +7,7 @@ the platform away from the base; arrays are batch-first.
 """
 
 from . import presets
-from .dynamics import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces
+from .dynamics import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces, task_space_dynamics
 from .errors import (
     HexadynError,
     ModelError,
@@ -18,6 +18,7 @@ from .errors import (
 )
 from .geometry import Hexapod
 from .inertia import RigidBody
+from .legs import LegModel
 from .kinematics import LegKinematics, condition_number, jacobian, leg_kinematics, leg_lengths, leg_vectors
 from .loads import ExternalLoad
 from .motion import Motion, Sinusoid
@@ -29,6 +30,7 @@ __all__ = [
     "presets",
     "Hexapod",
     "RigidBody",
+    "LegModel",
     "ExternalLoad",
     "Motion",
     "Sinusoid",
@@ -37,6 +39,7 @@ __all__ = [
     "STANDARD_GRAVITY",
     "inverse_dynamics",
     "leg_forces",
+    "task_space_dynamics",
     "leg_kinematics",
     "leg_lengths",
     "leg_vectors",

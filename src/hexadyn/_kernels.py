@@ -62,41 +62,50 @@ def body_rates(phi, theta, dphi, dtheta, dpsi, ddphi, ddtheta, ddpsi):
 
 
 @njit(**_JIT)
-def _frame(pose, rate, accel, n, R):
-    """Fill R for sample n; return base-frame (omega, alpha) and body-frame (omega_b, alpha_b)."""
-    rotation(pose[n, 3], pose[n, 4], pose[n, 5], R)
-    w0, w1, w2, a0, a1, a2 = body_rates(
-        pose[n, 3], pose[n, 4], rate[n, 3], rate[n, 4], rate[n, 5], accel[n, 3], accel[n, 4], accel[n, 5]
-    )
-    wx = R[0, 0] * w0 + R[0, 1] * w1 + R[0, 2] * w2
-    wy = R[1, 0] * w0 + R[1, 1] * w1 + R[1, 2] * w2
-    wz = R[2, 0] * w0 + R[2, 1] * w1 + R[2, 2] * w2
-    bx = R[0, 0] * a0 + R[0, 1] * a1 + R[0, 2] * a2
-    by = R[1, 0] * a0 + R[1, 1] * a1 + R[1, 2] * a2
-    bz = R[2, 0] * a0 + R[2, 1] * a1 + R[2, 2] * a2
-    return wx, wy, wz, bx, by, bz, w0, w1, w2, a0, a1, a2
+def _load_sample(pose, rate, accel, n, euler, p, R, tw, twa):
+    """Fill the per-sample scratch p, R, tw, twa from sample n of the inputs.
+
+    ``euler`` True: pose (N, 6) with Euler-angle rate and acceleration rows (N, 6).  False:
+    ``pose`` is (N, 12) = position (3) and rotation matrix (9, row-major), ``rate`` and
+    ``accel`` the base-frame twist and twist acceleration (N, 6).
+    """
+    p[0], p[1], p[2] = pose[n, 0], pose[n, 1], pose[n, 2]
+    if euler:
+        rotation(pose[n, 3], pose[n, 4], pose[n, 5], R)
+        w0, w1, w2, a0, a1, a2 = body_rates(
+            pose[n, 3], pose[n, 4], rate[n, 3], rate[n, 4], rate[n, 5], accel[n, 3], accel[n, 4], accel[n, 5]
+        )
+        for i in range(3):
+            tw[i] = rate[n, i]
+            twa[i] = accel[n, i]
+            tw[3 + i] = R[i, 0] * w0 + R[i, 1] * w1 + R[i, 2] * w2
+            twa[3 + i] = R[i, 0] * a0 + R[i, 1] * a1 + R[i, 2] * a2
+    else:
+        for i in range(3):
+            for j in range(3):
+                R[i, j] = pose[n, 3 + 3 * i + j]
+        for i in range(6):
+            tw[i] = rate[n, i]
+            twa[i] = accel[n, i]
 
 
 @njit(**_JIT)
-def _legs(pose, rate, accel, n, a, b, R, wx, wy, wz, bx, by, bz, lengths, speeds, accels, J):
-    """Leg lengths, rates, accelerations and Jacobian rows of sample n (written at [n])."""
-    px = pose[n, 0]
-    py = pose[n, 1]
-    pz = pose[n, 2]
-    vx0 = rate[n, 0]
-    vy0 = rate[n, 1]
-    vz0 = rate[n, 2]
-    ax0 = accel[n, 0]
-    ay0 = accel[n, 1]
-    az0 = accel[n, 2]
+def _legs(p, R, tw, twa, n, a, b, lengths, speeds, accels, J, vA, aA):
+    """Leg lengths, rates, accelerations and Jacobian rows of one sample, written at [n].
+
+    p (3,), R (3, 3), tw, twa (6,): position, rotation, twist and twist acceleration of the
+    sample.  Also fills vA, aA (6, 3): velocity and acceleration of each platform joint A_i.
+    """
+    wx, wy, wz = tw[3], tw[4], tw[5]
+    bx, by, bz = twa[3], twa[4], twa[5]
     for i in range(6):
         # r = R a_i (base components of the platform joint offset)
         rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
         ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
         rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
-        lx = px + rx - b[i, 0]
-        ly = py + ry - b[i, 1]
-        lz = pz + rz - b[i, 2]
+        lx = p[0] + rx - b[i, 0]
+        ly = p[1] + ry - b[i, 1]
+        lz = p[2] + rz - b[i, 2]
         length = math.sqrt(lx * lx + ly * ly + lz * lz)
         inv = 1.0 / length
         ux = lx * inv
@@ -112,17 +121,19 @@ def _legs(pose, rate, accel, n, a, b, R, wx, wy, wz, bx, by, bz, lengths, speeds
         tx = wy * rz - wz * ry
         ty = wz * rx - wx * rz
         tz = wx * ry - wy * rx
-        vx = vx0 + tx
-        vy = vy0 + ty
-        vz = vz0 + tz
+        vx = tw[0] + tx
+        vy = tw[1] + ty
+        vz = tw[2] + tz
         speed = ux * vx + uy * vy + uz * vz
         # acceleration of A_i: a + al x r + w x (w x r)
-        ax = ax0 + (by * rz - bz * ry) + (wy * tz - wz * ty)
-        ay = ay0 + (bz * rx - bx * rz) + (wz * tx - wx * tz)
-        az = az0 + (bx * ry - by * rx) + (wx * ty - wy * tx)
+        ax = twa[0] + (by * rz - bz * ry) + (wy * tz - wz * ty)
+        ay = twa[1] + (bz * rx - bx * rz) + (wz * tx - wx * tz)
+        az = twa[2] + (bx * ry - by * rx) + (wx * ty - wy * tx)
         lengths[n, i] = length
         speeds[n, i] = speed
         accels[n, i] = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - speed * speed) * inv
+        vA[i, 0], vA[i, 1], vA[i, 2] = vx, vy, vz
+        aA[i, 0], aA[i, 1], aA[i, 2] = ax, ay, az
 
 
 @njit(**_JIT)
@@ -157,158 +168,240 @@ def lengths_batch(pose, a, b, lengths):
 
 
 @njit(**_JIT)
-def kinematics_batch(pose, rate, accel, a, b, lengths, speeds, accels, J):
-    """Full leg kinematics for N poses: (N, 6) lengths, speeds, accelerations; J (N, 6, 6)."""
+def kinematics_batch(pose, rate, accel, euler, a, b, lengths, speeds, accels, J):
+    """Full leg kinematics for N samples: (N, 6) lengths, speeds, accelerations; J (N, 6, 6).
+
+    Inputs as for :func:`_load_sample` (Euler form or twist form).
+    """
+    p = np.empty(3)
     R = np.empty((3, 3))
+    tw = np.empty(6)
+    twa = np.empty(6)
+    vA = np.empty((6, 3))
+    aA = np.empty((6, 3))
     for n in range(pose.shape[0]):
-        wx, wy, wz, bx, by, bz, _, _, _, _, _, _ = _frame(pose, rate, accel, n, R)
-        _legs(pose, rate, accel, n, a, b, R, wx, wy, wz, bx, by, bz, lengths, speeds, accels, J)
+        _load_sample(pose, rate, accel, n, euler, p, R, tw, twa)
+        _legs(p, R, tw, twa, n, a, b, lengths, speeds, accels, J, vA, aA)
 
 
 @njit(**_JIT)
-def _lu_factor(A, piv, dinv):
-    """In-place LU with partial pivoting of a 6x6 matrix; returns False if exactly singular.
+def _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz, q, leg_inertial, leg_gravity):
+    """Inertia of the six legs at sample n (Newton-Euler per leg, axial inertia neglected).
 
-    ``dinv`` receives the reciprocals of U's diagonal (multiplications are cheaper than
-    divisions in the substitutions).
+    Each leg is a cylinder turning about its base joint B_i (mass m_c, COM e_c from B_i along
+    the axis, transverse inertia I_c about its COM) and a piston sliding in it (m_p, COM e_p
+    from the platform joint A_i, I_p).  With u the leg axis, L its length and
+    u' = (v_A - L' u) / L, u'' = (a_A - L'' u - 2 L' u') / L:
+
+        a_cyl = e_c u'',  a_pis = L'' u + 2 L' u' + (L - e_p) u''
+        S = e_c m_c u x (a_cyl - g) + (L - e_p) m_p u x (a_pis - g) + (I_c + I_p) u x u''
+
+    S is the moment about B_i the platform joint force must supply (apart from the axial part,
+    which the universal joint takes), so the joint force on the leg has the perpendicular part
+    f_perp = (S / L) x u, and the piston's axial balance adds m_p (a_pis - g).u along u.  The
+    platform sees the actuator force F u minus q = f_perp + m_p ((a_pis - g).u) u.
+
+    Fills ``q[0, n]`` (inertial) and ``q[1, n]`` (gravity) parts of q (each (6, 3)), and, for
+    the joint forces, ``q[2, n]`` = sum over the leg's bodies of m_k (a_k - g).  Sets
+    leg_inertial / leg_gravity (6,) to the sums of each part's wrench ``(q, r_i x q)``.
     """
     for k in range(6):
-        p = k
-        big = abs(A[k, k])
-        for i in range(k + 1, 6):
-            if abs(A[i, k]) > big:
-                big = abs(A[i, k])
-                p = i
-        piv[k] = p
-        if big == 0.0 or not math.isfinite(big):
-            return False
-        if p != k:
-            for j in range(6):
-                tmp = A[k, j]
-                A[k, j] = A[p, j]
-                A[p, j] = tmp
-        inv = 1.0 / A[k, k]
-        dinv[k] = inv
-        for i in range(k + 1, 6):
-            f = A[i, k] * inv
-            A[i, k] = f
-            if f != 0.0:
-                for j in range(k + 1, 6):
-                    A[i, j] -= f * A[k, j]
-    return True
+        leg_inertial[k] = 0.0
+        leg_gravity[k] = 0.0
+    for i in range(6):
+        mc, ec, ic, mp, ep, ip = legs[i, 0], legs[i, 1], legs[i, 2], legs[i, 3], legs[i, 4], legs[i, 5]
+        L = lengths[n, i]
+        Ld = speeds[n, i]
+        Ldd = accels[n, i]
+        ux, uy, uz = J[n, i, 0], J[n, i, 1], J[n, i, 2]
+        inv = 1.0 / L
+        udx = (vA[i, 0] - Ld * ux) * inv
+        udy = (vA[i, 1] - Ld * uy) * inv
+        udz = (vA[i, 2] - Ld * uz) * inv
+        uddx = (aA[i, 0] - Ldd * ux - 2.0 * Ld * udx) * inv
+        uddy = (aA[i, 1] - Ldd * uy - 2.0 * Ld * udy) * inv
+        uddz = (aA[i, 2] - Ldd * uz - 2.0 * Ld * udz) * inv
+        # COM accelerations of cylinder and piston
+        acx, acy, acz = ec * uddx, ec * uddy, ec * uddz
+        sp = L - ep
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        # inertial part: X = e_c m_c a_cyl + (L - e_p) m_p a_pis + (I_c + I_p) u''; S = u x X
+        it = ic + ip
+        Xx = ec * mc * acx + sp * mp * apx + it * uddx
+        Xy = ec * mc * acy + sp * mp * apy + it * uddy
+        Xz = ec * mc * acz + sp * mp * apz + it * uddz
+        # gravity part: X_g = -(e_c m_c + (L - e_p) m_p) g
+        mg = ec * mc + sp * mp
+        # r_i = R a_i, the moment arm of the platform joint about O'
+        rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
+        ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
+        rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
+        for part in range(2):
+            if part == 0:
+                x0, x1, x2 = Xx, Xy, Xz
+                axial = mp * (apx * ux + apy * uy + apz * uz)
+                out = leg_inertial
+            else:
+                x0, x1, x2 = -mg * gx, -mg * gy, -mg * gz
+                axial = -mp * (gx * ux + gy * uy + gz * uz)
+                out = leg_gravity
+            # f_perp = ((u x X) / L) x u = (X - (X.u) u) / L
+            xu = x0 * ux + x1 * uy + x2 * uz
+            qx = (x0 - xu * ux) * inv + axial * ux
+            qy = (x1 - xu * uy) * inv + axial * uy
+            qz = (x2 - xu * uz) * inv + axial * uz
+            q[part, n, i, 0], q[part, n, i, 1], q[part, n, i, 2] = qx, qy, qz
+            out[0] += qx
+            out[1] += qy
+            out[2] += qz
+            out[3] += ry * qz - rz * qy
+            out[4] += rz * qx - rx * qz
+            out[5] += rx * qy - ry * qx
+        # sum of m_k (a_k - g) over the leg's two bodies (for the base joint force)
+        q[2, n, i, 0] = mc * (acx - gx) + mp * (apx - gx)
+        q[2, n, i, 1] = mc * (acy - gy) + mp * (apy - gy)
+        q[2, n, i, 2] = mc * (acz - gz) + mp * (apz - gz)
 
 
 @njit(**_JIT)
-def _lu_solve(LU, piv, dinv, X):
-    """Solve in place LU X = rhs for every column of X (6, m) at once.
+def _invert_transpose(J, n, M):
+    """Invert J[n]^T by Gauss-Jordan elimination with partial pivoting.
 
-    The columns are independent, so the innermost loop over them keeps the CPU busy while
-    each column's substitution waits on its previous rows.
-    """
-    m = 9  # compile-time constant: three wrench parts + six identity columns
-    for k in range(6):
-        p = piv[k]
-        if p != k:
-            for c in range(m):
-                tmp = X[k, c]
-                X[k, c] = X[p, c]
-                X[p, c] = tmp
-    for i in range(1, 6):
-        for j in range(i):
-            f = LU[i, j]
-            for c in range(m):
-                X[i, c] -= f * X[j, c]
-    for i in range(5, -1, -1):
-        for j in range(i + 1, 6):
-            f = LU[i, j]
-            for c in range(m):
-                X[i, c] -= f * X[j, c]
-        d = dinv[i]
-        for c in range(m):
-            X[i, c] *= d
-
-
-@njit(**_JIT)
-def _solve_wrenches(J, n, A, piv, dinv, X, wrench_parts, force_parts):
-    """Solve J[n]^T F = wrench for the three wrench parts of sample n.
-
-    Returns the 1-norm condition number of J[n]^T (exact: the inverse comes from the same
-    LU factors, solved alongside), or inf (forces NaN) if J[n] is exactly singular.
+    M (6, 12) is scratch: on success its right half holds (J[n]^T)^-1.  Returns the 1-norm
+    condition number of J[n]^T (exact, from the inverse itself), or inf if it is exactly
+    singular.  Every loop has a fixed trip count, which lets the compiler unroll it; this is
+    faster than LU with separate substitutions for the three right-hand sides plus the six
+    needed for the condition number.
     """
     norm = 0.0
-    for j in range(6):  # 1-norm of J^T = max row sum of |J|
-        srow = 0.0
-        for i in range(6):
-            A[i, j] = J[n, j, i]
-            srow += abs(J[n, j, i])
+    for i in range(6):
+        srow = 0.0  # 1-norm of J^T = max row sum of |J|
+        for j in range(6):
+            M[i, j] = J[n, j, i]
+            M[i, 6 + j] = 1.0 if i == j else 0.0
+            srow += abs(J[n, i, j])
         if srow > norm:
             norm = srow
-    if not _lu_factor(A, piv, dinv):
-        for k in range(3):
-            for i in range(6):
-                force_parts[k, n, i] = np.nan
-        return np.inf
-    # right-hand sides: the three wrench parts, then the identity (for the inverse's norm)
-    for i in range(6):
-        for k in range(3):
-            X[i, k] = wrench_parts[k, n, i]
-        for c in range(6):
-            X[i, 3 + c] = 1.0 if c == i else 0.0
-    _lu_solve(A, piv, dinv, X)
-    for k in range(3):
+    for k in range(6):
+        p = k
+        big = abs(M[k, k])
+        for i in range(k + 1, 6):
+            if abs(M[i, k]) > big:
+                big = abs(M[i, k])
+                p = i
+        if big == 0.0 or not math.isfinite(big):
+            return np.inf
+        if p != k:
+            for j in range(12):
+                tmp = M[k, j]
+                M[k, j] = M[p, j]
+                M[p, j] = tmp
+        inv = 1.0 / M[k, k]
+        for j in range(12):
+            M[k, j] *= inv
         for i in range(6):
-            force_parts[k, n, i] = X[i, k]
+            if i != k:
+                f = M[i, k]
+                if f != 0.0:
+                    for j in range(12):
+                        M[i, j] -= f * M[k, j]
     inv_norm = 0.0
-    for c in range(6):
+    for j in range(6):
         col = 0.0
         for i in range(6):
-            col += abs(X[i, 3 + c])
+            col += abs(M[i, 6 + j])
         if col > inv_norm:
             inv_norm = col
     return norm * inv_norm
 
 
 @njit(**_JIT)
-def inverse_dynamics_batch(
-    pose, rate, accel, a, b, mass, com, inertia, gravity,
-    load_force, load_moment, load_point, load_in_platform,
-    lengths, speeds, accels, J, wrench_parts, force_parts, forces, cond1,
-):
-    """Massless-leg inverse dynamics for N samples (Newton-Euler of the platform).
+def _solve_wrenches(J, n, M, rhs, force_parts):
+    """Solve J[n]^T F = rhs[k] for the three wrench parts k of sample n.
 
-    Parameters (shapes): pose, rate, accel (N, 6); a, b (6, 3); mass scalar; com (3,) in the
-    platform frame; inertia (3, 3) about the COM, platform axes; gravity (3,) base frame;
-    load_force, load_moment (K, M, 3) with M = 1 (constant) or N; load_point (K, 3) platform
-    frame; load_in_platform (K,) bool, True if the load components turn with the platform.
+    Returns the 1-norm condition number of J[n]^T, or inf (forces NaN) if J[n] is exactly
+    singular.
+    """
+    cond = _invert_transpose(J, n, M)
+    if not math.isfinite(cond):
+        for k in range(3):
+            for i in range(6):
+                force_parts[k, n, i] = np.nan
+        return np.inf
+    for k in range(3):
+        for i in range(6):
+            acc = 0.0
+            for j in range(6):
+                acc += M[i, 6 + j] * rhs[k, j]
+            force_parts[k, n, i] = acc
+    return cond
+
+
+@njit(**_JIT)
+def inverse_dynamics_batch(
+    pose, rate, accel, euler, a, b, mass, com, inertia, gravity,
+    load_force, load_moment, load_point, load_in_platform, legs, has_legs,
+    lengths, speeds, accels, J, wrench_parts, force_parts, forces, cond1, leg_q,
+):
+    """Inverse dynamics for N samples: Newton-Euler of the platform, plus the legs' inertia.
+
+    Parameters (shapes): pose, rate, accel, euler: the motion, in Euler form (pose (N, 6),
+    Euler-angle rates) or twist form (position and rotation (N, 12), base-frame twist and
+    twist acceleration (N, 6)), see :func:`_load_sample`; a, b (6, 3); mass scalar; com (3,) in the platform
+    frame; inertia (3, 3) about the COM, platform axes; gravity (3,) base frame; load_force,
+    load_moment (K, M, 3) with M = 1 (constant) or N; load_point (K, 3) platform frame;
+    load_in_platform (K,) bool, True if the load components turn with the platform; legs
+    (6, 6) rows (m_c, e_c, I_c, m_p, e_p, I_p) per leg; has_legs: False skips the legs.
 
     Outputs (filled): lengths, speeds, accels (N, 6); J (N, 6, 6); wrench_parts (3, N, 6)
-    = the wrench the legs must apply at O' (force; moment about O', base components) split
-    into inertial, gravity and external parts; force_parts (3, N, 6) the leg forces of each
-    part; forces (N, 6) their sum; cond1 (N,) the 1-norm condition number of J^T.
+    = the wrench the legs must apply to the platform at O' (force; moment about O', base
+    components) split into inertial, gravity and external parts; force_parts (3, N, 6) the
+    actuator forces of each part (with massive legs: the platform's wrench plus the legs'
+    own); forces (N, 6) their sum; cond1 (N,) the 1-norm condition number of J^T; leg_q
+    (3, N, 6, 3), only if has_legs: see :func:`_leg_dynamics`.
     """
+    p = np.empty(3)
     R = np.empty((3, 3))
-    A = np.empty((6, 6))
-    piv = np.empty(6, np.int64)
-    dinv = np.empty(6)
-    X = np.empty((6, 9))
+    tw = np.empty(6)
+    twa = np.empty(6)
+    M = np.empty((6, 12))
+    vA = np.empty((6, 3))
+    aA = np.empty((6, 3))
+    rhs = np.empty((3, 6))
+    leg_in = np.zeros(6)
+    leg_g = np.zeros(6)
     cx, cy, cz = com[0], com[1], com[2]
     gx, gy, gz = gravity[0], gravity[1], gravity[2]
     I = inertia
     n_loads = load_force.shape[0]
     per_sample = load_force.shape[1] > 1
     for n in range(pose.shape[0]):
-        wx, wy, wz, bx, by, bz, w0, w1, w2, a0, a1, a2 = _frame(pose, rate, accel, n, R)
-        _legs(pose, rate, accel, n, a, b, R, wx, wy, wz, bx, by, bz, lengths, speeds, accels, J)
+        _load_sample(pose, rate, accel, n, euler, p, R, tw, twa)
+        _legs(p, R, tw, twa, n, a, b, lengths, speeds, accels, J, vA, aA)
+        R00, R01, R02 = R[0, 0], R[0, 1], R[0, 2]
+        R10, R11, R12 = R[1, 0], R[1, 1], R[1, 2]
+        R20, R21, R22 = R[2, 0], R[2, 1], R[2, 2]
+        wx, wy, wz = tw[3], tw[4], tw[5]
+        bx, by, bz = twa[3], twa[4], twa[5]
+        # body-frame angular velocity and acceleration: R^T omega, R^T alpha
+        w0 = R00 * wx + R10 * wy + R20 * wz
+        w1 = R01 * wx + R11 * wy + R21 * wz
+        w2 = R02 * wx + R12 * wy + R22 * wz
+        a0 = R00 * bx + R10 * by + R20 * bz
+        a1 = R01 * bx + R11 * by + R21 * bz
+        a2 = R02 * bx + R12 * by + R22 * bz
         # rho = R c_b; centre of mass acceleration a_c = a + al x rho + w x (w x rho)
-        rx = R[0, 0] * cx + R[0, 1] * cy + R[0, 2] * cz
-        ry = R[1, 0] * cx + R[1, 1] * cy + R[1, 2] * cz
-        rz = R[2, 0] * cx + R[2, 1] * cy + R[2, 2] * cz
+        rx = R00 * cx + R01 * cy + R02 * cz
+        ry = R10 * cx + R11 * cy + R12 * cz
+        rz = R20 * cx + R21 * cy + R22 * cz
         tx = wy * rz - wz * ry
         ty = wz * rx - wx * rz
         tz = wx * ry - wy * rx
-        fx = mass * (accel[n, 0] + (by * rz - bz * ry) + (wy * tz - wz * ty))
-        fy = mass * (accel[n, 1] + (bz * rx - bx * rz) + (wz * tx - wx * tz))
-        fz = mass * (accel[n, 2] + (bx * ry - by * rx) + (wx * ty - wy * tx))
+        fx = mass * (twa[0] + (by * rz - bz * ry) + (wy * tz - wz * ty))
+        fy = mass * (twa[1] + (bz * rx - bx * rz) + (wz * tx - wx * tz))
+        fz = mass * (twa[2] + (bx * ry - by * rx) + (wx * ty - wy * tx))
         # rate of angular momentum about the COM in body axes: I alpha_b + w_b x I w_b
         iw0 = I[0, 0] * w0 + I[0, 1] * w1 + I[0, 2] * w2
         iw1 = I[1, 0] * w0 + I[1, 1] * w1 + I[1, 2] * w2
@@ -320,9 +413,9 @@ def inverse_dynamics_batch(
         wp[0, n, 0] = fx
         wp[0, n, 1] = fy
         wp[0, n, 2] = fz
-        wp[0, n, 3] = R[0, 0] * h0 + R[0, 1] * h1 + R[0, 2] * h2 + (ry * fz - rz * fy)
-        wp[0, n, 4] = R[1, 0] * h0 + R[1, 1] * h1 + R[1, 2] * h2 + (rz * fx - rx * fz)
-        wp[0, n, 5] = R[2, 0] * h0 + R[2, 1] * h1 + R[2, 2] * h2 + (rx * fy - ry * fx)
+        wp[0, n, 3] = R00 * h0 + R01 * h1 + R02 * h2 + (ry * fz - rz * fy)
+        wp[0, n, 4] = R10 * h0 + R11 * h1 + R12 * h2 + (rz * fx - rx * fz)
+        wp[0, n, 5] = R20 * h0 + R21 * h1 + R22 * h2 + (rx * fy - ry * fx)
         # gravity: the legs must supply -m g at the COM
         fx = -mass * gx
         fy = -mass * gy
@@ -342,19 +435,19 @@ def inverse_dynamics_batch(
             m0, m1, m2 = load_moment[k, j, 0], load_moment[k, j, 1], load_moment[k, j, 2]
             if load_in_platform[k]:
                 f0, f1, f2 = (
-                    R[0, 0] * f0 + R[0, 1] * f1 + R[0, 2] * f2,
-                    R[1, 0] * f0 + R[1, 1] * f1 + R[1, 2] * f2,
-                    R[2, 0] * f0 + R[2, 1] * f1 + R[2, 2] * f2,
+                    R00 * f0 + R01 * f1 + R02 * f2,
+                    R10 * f0 + R11 * f1 + R12 * f2,
+                    R20 * f0 + R21 * f1 + R22 * f2,
                 )
                 m0, m1, m2 = (
-                    R[0, 0] * m0 + R[0, 1] * m1 + R[0, 2] * m2,
-                    R[1, 0] * m0 + R[1, 1] * m1 + R[1, 2] * m2,
-                    R[2, 0] * m0 + R[2, 1] * m1 + R[2, 2] * m2,
+                    R00 * m0 + R01 * m1 + R02 * m2,
+                    R10 * m0 + R11 * m1 + R12 * m2,
+                    R20 * m0 + R21 * m1 + R22 * m2,
                 )
             p0, p1, p2 = load_point[k, 0], load_point[k, 1], load_point[k, 2]
-            qx = R[0, 0] * p0 + R[0, 1] * p1 + R[0, 2] * p2
-            qy = R[1, 0] * p0 + R[1, 1] * p1 + R[1, 2] * p2
-            qz = R[2, 0] * p0 + R[2, 1] * p1 + R[2, 2] * p2
+            qx = R00 * p0 + R01 * p1 + R02 * p2
+            qy = R10 * p0 + R11 * p1 + R12 * p2
+            qz = R20 * p0 + R21 * p1 + R22 * p2
             ex += f0
             ey += f1
             ez += f2
@@ -367,6 +460,14 @@ def inverse_dynamics_batch(
         wp[2, n, 3] = -mx
         wp[2, n, 4] = -my
         wp[2, n, 5] = -mz
-        cond1[n] = _solve_wrenches(J, n, A, piv, dinv, X, wrench_parts, force_parts)
+        for k in range(3):
+            for i in range(6):
+                rhs[k, i] = wp[k, n, i]
+        if has_legs:
+            _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz, leg_q, leg_in, leg_g)
+            for i in range(6):
+                rhs[0, i] += leg_in[i]
+                rhs[1, i] += leg_g[i]
+        cond1[n] = _solve_wrenches(J, n, M, rhs, force_parts)
         for i in range(6):
             forces[n, i] = force_parts[0, n, i] + force_parts[1, n, i] + force_parts[2, n, i]

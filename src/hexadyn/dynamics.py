@@ -29,11 +29,18 @@ from . import _kernels
 from ._arrays import as_array, as_batch
 from .errors import HexadynError, ModelError
 from .geometry import MAX_CONDITION, Hexapod
-from .kinematics import LegKinematics, _cond2, _motion_arrays, check_reachable, raise_singular, singular_samples
+from .kinematics import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from .loads import ExternalLoad, stack_loads
 from .motion import POSE_COLUMNS, Motion
 
-__all__ = ["STANDARD_GRAVITY", "InverseDynamicsResult", "inverse_dynamics", "leg_forces", "gravity_vector"]
+__all__ = [
+    "STANDARD_GRAVITY",
+    "InverseDynamicsResult",
+    "inverse_dynamics",
+    "leg_forces",
+    "task_space_dynamics",
+    "gravity_vector",
+]
 
 #: Standard gravity [m/s^2] (ISO 80000-3); Pinocchio and MuJoCo default to 9.81 instead.
 STANDARD_GRAVITY = 9.80665
@@ -70,12 +77,19 @@ class InverseDynamicsResult:
     kinematics : LegKinematics
         Leg lengths, stretch, velocities, accelerations and Jacobians.
     leg_forces : ndarray, shape (N, 6), [N]
-        Axial force of each leg; positive pushes the platform away from the base.
+        Actuator force of each leg, along its axis (the force of the prismatic joint);
+        positive pushes the platform away from the base.  With massless legs it is also the
+        force the leg exerts on the platform.
     leg_force_parts : ndarray, shape (3, N, 6), [N]
-        ``leg_forces`` split into the inertial, gravity and external parts (sum = total).
+        ``leg_forces`` split into the inertial, gravity and external parts (sum = total);
+        with massive legs the legs' own inertia and weight are in the first two.
     wrench_parts : ndarray, shape (3, N, 6), [N, N m]
         The wrench the legs must apply to the platform, (force; moment about O') in base
         components, split the same way.
+    leg_terms : ndarray, shape (3, N, 6, 3), [N], or None
+        With massive legs: per leg, the inertial and gravity parts of the force the leg needs
+        beyond its actuator force at the platform joint, and the sum of m_k (a_k - g) over its
+        bodies (see docs/theory.md); None for massless legs.
     singular : ndarray of bool, shape (N,)
         Samples flagged singular (their forces are NaN); all False unless
         ``on_singular="nan"`` was asked for.
@@ -95,6 +109,7 @@ class InverseDynamicsResult:
     singular: np.ndarray
     gravity: np.ndarray
     max_condition: float
+    leg_terms: np.ndarray | None = None
 
     # -- views -----------------------------------------------------------------------------
     @property
@@ -131,6 +146,21 @@ class InverseDynamicsResult:
     def platform_wrench(self) -> np.ndarray:
         """Total wrench the legs apply to the platform (N, 6): force [N], moment about O' [N m]."""
         return self.wrench_parts.sum(axis=0)
+
+    @cached_property
+    def platform_joint_forces(self) -> np.ndarray:
+        """Force each leg exerts on the platform at its joint A_i, (N, 6, 3) [N], base frame."""
+        f = self.leg_forces[..., None] * self.kinematics.unit_vectors
+        if self.leg_terms is not None:
+            f = f - self.leg_terms[0] - self.leg_terms[1]
+        return f
+
+    @cached_property
+    def base_joint_forces(self) -> np.ndarray:
+        """Force the base exerts on each leg at its joint B_i, (N, 6, 3) [N], base frame."""
+        if self.leg_terms is None:
+            return self.platform_joint_forces
+        return self.leg_terms[2] + self.platform_joint_forces
 
     def __len__(self) -> int:
         return self.time.shape[0]
@@ -228,10 +258,10 @@ def inverse_dynamics(
         raise ValueError(f"on_singular: expected 'raise' or 'nan', got {on_singular!r}")
     g = gravity_vector(gravity)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
-    L, Ld, Ldd, J, wrench, parts, forces, singular = _solve(
+    L, Ld, Ldd, J, wrench, parts, forces, singular, leg_q = _solve(
         hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time
     )
-    kin = LegKinematics(q, L, L - hexapod.neutral_leg_lengths, Ld, Ldd, J)
+    kin = LegKinematics(q, L, Ld, Ldd, J, hexapod.neutral_leg_lengths)
     return InverseDynamicsResult(
         time=motion.time,
         pose=q,
@@ -244,23 +274,36 @@ def inverse_dynamics(
         singular=singular,
         gravity=g,
         max_condition=float(max_condition),
+        leg_terms=leg_q,
     )
 
 
 def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time):
-    """Run the kernel on validated arrays, then the reachability and singularity checks."""
-    n = q.shape[0]
-    lf, lm, lp, lplat = stack_loads(loads, n)
+    """Inverse dynamics of validated pose arrays (Euler-angle rates)."""
+    return _solve_kernel(hexapod, q, qd, qdd, True, stack_loads(loads, q.shape[0]), g, max_condition, on_singular, time)
+
+
+def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condition, on_singular, time):
+    """Run the kernel on validated arrays, then the reachability and singularity checks.
+
+    ``euler`` selects the input form (see ``_kernels._load_sample``); ``packed_loads`` is
+    :func:`~hexadyn.loads.stack_loads` output.
+    """
+    n = pose.shape[0]
+    lf, lm, lp, lplat = packed_loads
     body = hexapod.moving_body
+    has_legs = hexapod.legs is not None
+    legs = hexapod.legs.as_array() if has_legs else np.zeros((6, 6))
+    leg_q = np.empty((3, n if has_legs else 0, 6, 3))
     L, Ld, Ldd, J = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6, 6))
     wrench = np.empty((3, n, 6))
     parts = np.empty((3, n, 6))
     forces = np.empty((n, 6))
     cond1 = np.empty(n)
     _kernels.inverse_dynamics_batch(
-        q, qd, qdd, hexapod.platform_joints, hexapod.base_joints,
-        body.mass, body.com, body.inertia, g, lf, lm, lp, lplat,
-        L, Ld, Ldd, J, wrench, parts, forces, cond1,
+        pose, rate, accel, euler, hexapod.platform_joints, hexapod.base_joints,
+        body.mass, body.com, body.inertia, g, lf, lm, lp, lplat, legs, has_legs,
+        L, Ld, Ldd, J, wrench, parts, forces, cond1, leg_q,
     )
     check_reachable(hexapod, L, time)
     bad, cond = singular_samples(J, cond1, max_condition)
@@ -271,7 +314,78 @@ def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time):
         singular[bad] = True
         forces[bad] = np.nan
         parts[:, bad] = np.nan
-    return L, Ld, Ldd, J, wrench, parts, forces, singular
+    return L, Ld, Ldd, J, wrench, parts, forces, singular, (leg_q if has_legs else None)
+
+
+def task_space_dynamics(
+    hexapod: Hexapod,
+    position: ArrayLike,
+    rotation: ArrayLike,
+    twist: ArrayLike,
+    *,
+    loads: Sequence[ExternalLoad] = (),
+    gravity: float | ArrayLike = STANDARD_GRAVITY,
+    max_condition: float = MAX_CONDITION,
+):
+    """Mass matrix and bias wrench in task space: ``J.T @ F = M @ twist_accel + h``.
+
+    Written with twists, not Euler-angle rates, so that it holds at any orientation (no
+    gimbal lock): the basis of forward dynamics.
+
+    Parameters
+    ----------
+    position : array_like, shape (3,) or (N, 3), [m]
+        Position of O' in the base frame.
+    rotation : array_like, shape (3, 3) or (N, 3, 3)
+        Platform-to-base rotation matrices.
+    twist : array_like, shape (6,) or (N, 6), [m/s, rad/s]
+        Velocity of O' and angular velocity, base components.
+
+    Returns
+    -------
+    M : ndarray, shape (N, 6, 6)  (or (6, 6) for one sample)
+        Task-space mass matrix (platform, payloads and legs), symmetric positive definite.
+    h : ndarray, shape (N, 6)  (or (6,))
+        Bias wrench: velocity terms, gravity and external loads (the actuator wrench needed
+        at zero twist acceleration).
+    J : ndarray, shape (N, 6, 6)  (or (6, 6))
+        Twist Jacobian; the actuator forces F give the wrench ``J.T @ F``.
+
+    Notes
+    -----
+    ``M @ e_k`` is the actuator wrench for the unit twist acceleration ``e_k`` at zero twist
+    and without gravity or loads; ``h`` the wrench at the given twist and zero acceleration.
+    All 7 N evaluations run in one batched kernel call.
+    """
+    pos, single = as_batch(position, (3,), "position")
+    Rm, _ = as_batch(rotation, (3, 3), "rotation")
+    tw, _ = as_batch(twist, (6,), "twist")
+    n = pos.shape[0]
+    if not (Rm.shape[0] == tw.shape[0] == n):
+        raise ValueError(f"position, rotation and twist must have the same N, got {n}, {Rm.shape[0]}, {tw.shape[0]}")
+    g = gravity_vector(gravity)
+    # samples [0, n): the bias; [n (k + 1), n (k + 2)): unit acceleration e_k, zero twist
+    pose7 = np.tile(np.concatenate([pos, Rm.reshape(n, 9)], axis=1), (7, 1))
+    tw7 = np.zeros((7 * n, 6))
+    tw7[:n] = tw
+    twa7 = np.zeros((7 * n, 6))
+    for k in range(6):
+        twa7[n * (k + 1):n * (k + 2), k] = 1.0
+    loads = tuple(loads)
+    lf, lm, lp, lplat = stack_loads(loads, n)
+    if lf.shape[1] > 1:  # per-sample loads apply to the bias samples only
+        lf = np.concatenate([lf, np.zeros((lf.shape[0], 6 * n, 3))], axis=1)
+        lm = np.concatenate([lm, np.zeros((lm.shape[0], 6 * n, 3))], axis=1)
+    _, _, _, J, _, parts, forces, _, _ = _solve_kernel(
+        hexapod, pose7, tw7, twa7, False, (lf, lm, lp, lplat), g, max_condition, "raise", None
+    )
+    Jn = J[:n]
+    # bias: everything at zero acceleration; mass matrix: inertial part of the unit cases
+    W = np.einsum("nji,nj->ni", J, np.where(np.arange(7 * n)[:, None] < n, forces, parts[0]))
+    h = W[:n]
+    M = W[n:].reshape(6, n, 6).transpose(1, 2, 0)
+    M = 0.5 * (M + M.transpose(0, 2, 1))
+    return (M[0], h[0], Jn[0]) if single else (M, h, Jn)
 
 
 def leg_forces(

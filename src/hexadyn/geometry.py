@@ -13,6 +13,7 @@ from . import _kernels
 from ._arrays import as_array
 from .errors import HexadynError, ModelError
 from .inertia import RigidBody
+from .legs import LegModel
 
 __all__ = ["Hexapod", "MAX_CONDITION"]
 
@@ -46,6 +47,9 @@ class Hexapod:
     leg_limits : array_like, shape (2,) or (6, 2), [m], optional
         ``(min_length, max_length)`` of every leg, or one row per leg.  Poses needing other
         lengths are unreachable.
+    legs : LegModel, optional
+        Mass properties of the legs (cylinder and piston); None (default) = massless legs,
+        as in the paper.  See :meth:`with_legs`.
     name : str
         Short identifier used in reports.
 
@@ -62,6 +66,7 @@ class Hexapod:
     neutral_pose: np.ndarray
     payloads: tuple[RigidBody, ...] = ()
     leg_limits: np.ndarray | None = None
+    legs: LegModel | None = None
     name: str = "custom"
 
     def __post_init__(self):
@@ -80,6 +85,15 @@ class Hexapod:
         _check_distinct(b, "base_joints")
         _check_distinct(a, "platform_joints")
         limits = None if self.leg_limits is None else _as_limits(self.leg_limits)
+        legs = self.legs
+        if legs is not None and not isinstance(legs, LegModel):
+            if isinstance(legs, (list, tuple)):
+                legs = LegModel.per_leg(legs)
+            else:
+                raise ModelError(f"legs: expected a LegModel (or six of them), got {type(legs).__name__}")
+        if legs is not None and legs.massless:
+            legs = None  # massless legs are the default model; store them one way only
+        object.__setattr__(self, "legs", legs)
         for arr in (a, b, pose) + (() if limits is None else (limits,)):
             arr.flags.writeable = False
         object.__setattr__(self, "base_joints", b)
@@ -136,9 +150,9 @@ class Hexapod:
     @cached_property
     def neutral_jacobian(self) -> np.ndarray:
         """Leg Jacobian at the neutral pose, shape (6, 6) (see :func:`hexadyn.jacobian`)."""
-        z = np.zeros((1, 6))
-        L, Ld, Ldd, J = np.empty((1, 6)), np.empty((1, 6)), np.empty((1, 6)), np.empty((1, 6, 6))
-        _kernels.kinematics_batch(self.neutral_pose[None], z, z, self.platform_joints, self.base_joints, L, Ld, Ldd, J)
+        from .kinematics import kinematics_arrays
+
+        J = kinematics_arrays(self, self.neutral_pose[None])[3]
         J.flags.writeable = False
         return J[0]
 
@@ -165,6 +179,10 @@ class Hexapod:
         pose = self.neutral_pose.copy()
         pose[2] = height
         return dataclasses.replace(self, neutral_pose=pose)
+
+    def with_legs(self, legs: LegModel | None) -> "Hexapod":
+        """A copy whose legs have the given mass properties (None: massless legs)."""
+        return dataclasses.replace(self, legs=legs)
 
     def with_leg_limits(self, limits: ArrayLike | None) -> "Hexapod":
         """A copy with leg length limits ``(min, max)`` [m], shape (2,) or (6, 2), or None."""
@@ -229,6 +247,7 @@ class Hexapod:
             and self.platform == other.platform
             and self.payloads == other.payloads
             and same_limits
+            and self.legs == other.legs
             and self.name == other.name
         )
 
@@ -239,7 +258,8 @@ class Hexapod:
         return (
             f"Hexapod(name={self.name!r}, moving mass={body.mass:.6g} kg, "
             f"neutral height={self.neutral_height:.6g} m, payloads={len(self.payloads)}, "
-            f"leg limits={'none' if self.leg_limits is None else 'set'})"
+            f"leg limits={'none' if self.leg_limits is None else 'set'}, "
+            f"legs={'massless' if self.legs is None else 'with mass'})"
         )
 
 

@@ -75,7 +75,7 @@ def jacobian(hexapod: Hexapod, pose: ArrayLike, *, wrt: Literal["twist", "pose"]
         Jacobian times ``blockdiag(I, Rot @ E)`` (E from paper Eq. 10).
     """
     q, single = _poses(pose)
-    J = _kinematics(hexapod, q, np.zeros_like(q), np.zeros_like(q))[3]
+    J = kinematics_arrays(hexapod, q)[3]
     if wrt == "pose":
         RE = rpy_matrix(q[:, 3:]) @ euler_rate_matrix(q[:, 3:])
         J = np.concatenate([J[:, :, :3], J[:, :, 3:] @ RE], axis=2)
@@ -101,10 +101,13 @@ def _cond2(J: np.ndarray) -> np.ndarray:
     return np.where(np.isfinite(c), c, np.inf)
 
 
-def _kinematics(hexapod, q, qd, qdd):
+def kinematics_arrays(hexapod, q, qd=None, qdd=None):
+    """Leg lengths, rates, accelerations (N, 6) and Jacobians (N, 6, 6) of validated arrays."""
+    qd = np.zeros_like(q) if qd is None else qd
+    qdd = np.zeros_like(q) if qdd is None else qdd
     n = q.shape[0]
     L, Ld, Ldd, J = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6, 6))
-    _kernels.kinematics_batch(q, qd, qdd, hexapod.platform_joints, hexapod.base_joints, L, Ld, Ldd, J)
+    _kernels.kinematics_batch(q, qd, qdd, True, hexapod.platform_joints, hexapod.base_joints, L, Ld, Ldd, J)
     return L, Ld, Ldd, J
 
 
@@ -117,22 +120,27 @@ class LegKinematics:
     pose : ndarray, shape (N, 6), [m, rad]
     lengths : ndarray, shape (N, 6), [m]
         Leg lengths ``L_i``.
-    stretch : ndarray, shape (N, 6), [m]
-        ``L_i`` minus the leg's length at the neutral pose (the paper's "cylinder stretch").
     velocities : ndarray, shape (N, 6), [m/s]
         ``dL_i/dt`` (positive when the leg extends).
     accelerations : ndarray, shape (N, 6), [m/s^2]
         ``d2L_i/dt2``.
     jacobian : ndarray, shape (N, 6, 6)
         Twist Jacobian (see :func:`jacobian`).
+    neutral_lengths : ndarray, shape (6,), [m]
+        Leg lengths at the hexapod's neutral pose.
     """
 
     pose: np.ndarray
     lengths: np.ndarray
-    stretch: np.ndarray
     velocities: np.ndarray
     accelerations: np.ndarray
     jacobian: np.ndarray
+    neutral_lengths: np.ndarray
+
+    @cached_property
+    def stretch(self) -> np.ndarray:
+        """``L_i`` minus the leg's neutral length (the paper's "cylinder stretch"), (N, 6) [m]."""
+        return self.lengths - self.neutral_lengths
 
     @property
     def unit_vectors(self) -> np.ndarray:
@@ -165,8 +173,8 @@ def leg_kinematics(
         Batch of N (a single pose gives N = 1).
     """
     q, qd, qdd = _motion_arrays(motion, pose_rate, pose_accel)
-    L, Ld, Ldd, J = _kinematics(hexapod, q, qd, qdd)
-    return LegKinematics(q, L, L - hexapod.neutral_leg_lengths, Ld, Ldd, J)
+    L, Ld, Ldd, J = kinematics_arrays(hexapod, q, qd, qdd)
+    return LegKinematics(q, L, Ld, Ldd, J, hexapod.neutral_leg_lengths)
 
 
 def _motion_arrays(motion, pose_rate=None, pose_accel=None):
