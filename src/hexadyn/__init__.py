@@ -7,6 +7,7 @@ the platform away from the base; arrays are batch-first.
 """
 
 from . import presets
+from .actuators import Actuator, ActuatorLimits, ElectricActuator, Friction, HydraulicCylinder
 from .dynamics import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces, task_space_dynamics
 from .errors import (
     HexadynError,
@@ -31,6 +32,11 @@ __all__ = [
     "Hexapod",
     "RigidBody",
     "LegModel",
+    "Actuator",
+    "ActuatorLimits",
+    "Friction",
+    "HydraulicCylinder",
+    "ElectricActuator",
     "ExternalLoad",
     "Motion",
     "Sinusoid",

@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike
 from . import _kernels
 from ._arrays import as_array, as_batch
 from .errors import HexadynError, ModelError
+from .actuators import Actuator, ActuatorResult, actuator_demand
 from .geometry import MAX_CONDITION, Hexapod
 from .kinematics import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from .loads import ExternalLoad, stack_loads
@@ -90,6 +91,8 @@ class InverseDynamicsResult:
         With massive legs: per leg, the inertial and gravity parts of the force the leg needs
         beyond its actuator force at the platform joint, and the sum of m_k (a_k - g) over its
         bodies (see docs/theory.md); None for massless legs.
+    actuator : Actuator or None
+        The hexapod's actuator models, if any (see :attr:`actuation`).
     singular : ndarray of bool, shape (N,)
         Samples flagged singular (their forces are NaN); all False unless
         ``on_singular="nan"`` was asked for.
@@ -110,6 +113,7 @@ class InverseDynamicsResult:
     gravity: np.ndarray
     max_condition: float
     leg_terms: np.ndarray | None = None
+    actuator: Actuator | None = None
 
     # -- views -----------------------------------------------------------------------------
     @property
@@ -148,6 +152,13 @@ class InverseDynamicsResult:
         return self.wrench_parts.sum(axis=0)
 
     @cached_property
+    def actuation(self) -> ActuatorResult | None:
+        """Actuator force with friction, pressure, flow, torque, power (None without models)."""
+        if self.actuator is None:
+            return None
+        return actuator_demand(self.actuator, self.time, self.leg_forces, self.leg_velocities, self.leg_accelerations)
+
+    @cached_property
     def platform_joint_forces(self) -> np.ndarray:
         """Force each leg exerts on the platform at its joint A_i, (N, 6, 3) [N], base frame."""
         f = self.leg_forces[..., None] * self.kinematics.unit_vectors
@@ -173,7 +184,10 @@ class InverseDynamicsResult:
         ``length_i_m``, ``stretch_i_m``, ``speed_i_m_per_s``, ``accel_i_m_per_s2``,
         ``force_i_N`` and its parts ``force_inertial_i_N``, ``force_gravity_i_N``,
         ``force_external_i_N``; the leg wrench ``wrench_fx_N`` ... ``wrench_mz_N_m``
-        (about O', base frame); ``condition_number``; ``singular``.
+        (about O', base frame); ``condition_number``; ``singular``; and with actuator models
+        ``actuator_force_i_N``, ``friction_i_N``, ``pressure_i_bar``, ``flow_i_L_per_min``,
+        ``hydraulic_power_i_W``, ``motor_speed_i_rpm``, ``motor_torque_i_N_m``,
+        ``mechanical_power_i_W``, ``electrical_power_i_W`` as they apply.
         """
         import pandas as pd
 
@@ -192,6 +206,8 @@ class InverseDynamicsResult:
         cols.update({f"wrench_{name}": wrench[:, j] for j, name in enumerate(_WRENCH_COLUMNS)})
         cols["condition_number"] = self.condition_number
         cols["singular"] = self.singular
+        if self.actuation is not None:
+            cols.update(self.actuation.columns())
         return pd.DataFrame(cols)
 
     def to_csv(self, path: str | PathLike, **kwargs) -> None:
@@ -275,6 +291,7 @@ def inverse_dynamics(
         gravity=g,
         max_condition=float(max_condition),
         leg_terms=leg_q,
+        actuator=hexapod.actuator,
     )
 
 

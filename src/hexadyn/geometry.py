@@ -14,6 +14,7 @@ from ._arrays import as_array
 from .errors import HexadynError, ModelError
 from .inertia import RigidBody
 from .legs import LegModel
+from .actuators import Actuator
 
 __all__ = ["Hexapod", "MAX_CONDITION"]
 
@@ -50,6 +51,9 @@ class Hexapod:
     legs : LegModel, optional
         Mass properties of the legs (cylinder and piston); None (default) = massless legs,
         as in the paper.  See :meth:`with_legs`.
+    actuator : Actuator, optional
+        Friction and drive (hydraulic or electric) models and ratings; results then carry the
+        actuator's force, pressure, flow, torque and power.  See :meth:`with_actuator`.
     name : str
         Short identifier used in reports.
 
@@ -67,6 +71,7 @@ class Hexapod:
     payloads: tuple[RigidBody, ...] = ()
     leg_limits: np.ndarray | None = None
     legs: LegModel | None = None
+    actuator: Actuator | None = None
     name: str = "custom"
 
     def __post_init__(self):
@@ -94,6 +99,8 @@ class Hexapod:
         if legs is not None and legs.massless:
             legs = None  # massless legs are the default model; store them one way only
         object.__setattr__(self, "legs", legs)
+        if self.actuator is not None and not isinstance(self.actuator, Actuator):
+            raise ModelError(f"actuator: expected an Actuator, got {type(self.actuator).__name__}")
         for arr in (a, b, pose) + (() if limits is None else (limits,)):
             arr.flags.writeable = False
         object.__setattr__(self, "base_joints", b)
@@ -184,6 +191,10 @@ class Hexapod:
         """A copy whose legs have the given mass properties (None: massless legs)."""
         return dataclasses.replace(self, legs=legs)
 
+    def with_actuator(self, actuator: Actuator | None) -> "Hexapod":
+        """A copy driven by ``actuator`` (friction, hydraulic or electric drive, ratings)."""
+        return dataclasses.replace(self, actuator=actuator)
+
     def with_leg_limits(self, limits: ArrayLike | None) -> "Hexapod":
         """A copy with leg length limits ``(min, max)`` [m], shape (2,) or (6, 2), or None."""
         return dataclasses.replace(self, leg_limits=limits)
@@ -248,6 +259,7 @@ class Hexapod:
             and self.payloads == other.payloads
             and same_limits
             and self.legs == other.legs
+            and self.actuator == other.actuator
             and self.name == other.name
         )
 

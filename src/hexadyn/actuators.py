@@ -1,0 +1,383 @@
+"""Actuator models: friction, hydraulic cylinders, electric linear actuators, and limits.
+
+The inverse dynamics gives each leg's axial force ``F`` (the force of the prismatic joint).
+An :class:`Actuator` turns it into what the actuator itself must deliver:
+
+* **friction** (viscous and Coulomb) opposes the leg's motion, so the actuator force is
+  ``F_act = F + c v + F_c tanh(v / v_s)`` with ``v = dL/dt`` (the smooth ``tanh`` law
+  replaces the discontinuous ``sign(v)``; ``v_s`` is the speed below which Coulomb friction
+  fades out);
+* a **hydraulic cylinder** (bore D, rod d) needs, when pushing (``F_act >= 0``), the pressure
+  ``p = (F_act + p_back A_rod) / A_cap`` on the cap side, and when pulling the pressure
+  ``p = (-F_act + p_back A_cap) / A_rod`` on the rod side, with ``A_cap = pi D^2 / 4`` and the
+  annulus ``A_rod = pi (D^2 - d^2) / 4``; it draws the oil flow ``Q = A_cap v`` when extending
+  and ``Q = A_rod |v|`` when retracting; hydraulic power ``p Q``;
+* an **electric linear actuator** (screw lead l per turn, gear ratio G motor turns per screw
+  turn, screw efficiency eta, motor and screw inertia) turns at ``omega_m = 2 pi G v / l``
+  and needs the torque ``tau = F_act l / (2 pi G eta) + J_eff domega_m/dt`` when driving the
+  load (``F_act v >= 0``), ``tau = F_act l eta / (2 pi G) + J_eff domega_m/dt`` when the load
+  drives it back, with ``J_eff = J_motor + J_screw / G^2``; mechanical power ``tau omega_m``,
+  electrical power ``P_mech / eta_motor`` when motoring, ``P_mech eta_motor`` when generating.
+
+Every parameter is one value for all legs or one per leg (shape (6,)), in SI units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .errors import ModelError
+
+__all__ = ["Friction", "HydraulicCylinder", "ElectricActuator", "ActuatorLimits", "Actuator", "ActuatorResult", "actuator_demand"]
+
+
+def _per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=False, at_most=None) -> np.ndarray:
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ModelError(f"{owner}.{name}: expected a number in {unit} or one per leg, got {value!r}") from None
+    if arr.ndim == 0:
+        arr = np.full(6, float(arr))
+    if arr.shape != (6,):
+        raise ModelError(f"{owner}.{name}: expected one value or one per leg (6,), got shape {arr.shape}")
+    for i, x in enumerate(arr):
+        if not np.isfinite(x):
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)}; must be finite")
+        if positive and x <= 0:
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be > 0")
+        if nonneg and x < 0:
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be >= 0")
+        if at_most is not None and x > at_most:
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r}; must be <= {at_most}")
+    arr.flags.writeable = False
+    return arr
+
+
+class _PerLeg:
+    """Mixin: validate and freeze per-leg fields; compare arrays in __eq__."""
+
+    _spec: dict = {}
+
+    def __post_init__(self):
+        for name, (unit, rules) in self._spec.items():
+            object.__setattr__(self, name, _per_leg(type(self).__name__, name, getattr(self, name), unit, **rules))
+        self._check()
+
+    def _check(self):
+        pass
+
+    def __eq__(self, other):
+        if type(other) is not type(self):
+            return NotImplemented
+        return all(np.array_equal(getattr(self, f.name), getattr(other, f.name)) for f in fields(self))
+
+    __hash__ = None
+
+
+@dataclass(frozen=True, eq=False)
+class Friction(_PerLeg):
+    """Viscous and Coulomb friction of each leg's prismatic joint.
+
+    Parameters
+    ----------
+    viscous : float or (6,), [N s/m]
+    coulomb : float or (6,), [N]
+        Magnitude of the Coulomb (dry) friction force.
+    smoothing_speed : float or (6,), [m/s]
+        ``v_s`` of the law ``F_c tanh(v / v_s)``; below it Coulomb friction fades smoothly to
+        zero at rest, which keeps the force continuous in time.
+    """
+
+    viscous: ArrayLike = 0.0
+    coulomb: ArrayLike = 0.0
+    smoothing_speed: ArrayLike = 1e-3
+    _spec = {"viscous": ("N s/m", dict(nonneg=True)), "coulomb": ("N", dict(nonneg=True)), "smoothing_speed": ("m/s", dict(positive=True))}
+
+    def force(self, velocity: np.ndarray) -> np.ndarray:
+        """Friction force the actuator must overcome, (N, 6) [N], for leg speeds (N, 6) [m/s]."""
+        return self.viscous * velocity + self.coulomb * np.tanh(velocity / self.smoothing_speed)
+
+
+@dataclass(frozen=True, eq=False)
+class HydraulicCylinder(_PerLeg):
+    """A double-acting hydraulic cylinder in each leg.
+
+    Parameters
+    ----------
+    bore : float or (6,), [m]
+        Piston diameter D.
+    rod : float or (6,), [m]
+        Rod diameter d, 0 <= d < D.
+    back_pressure : float or (6,), [Pa]
+        Pressure on the side that is not driving (return line / tank), >= 0.
+    """
+
+    bore: ArrayLike = 0.05
+    rod: ArrayLike = 0.025
+    back_pressure: ArrayLike = 0.0
+    _spec = {"bore": ("m", dict(positive=True)), "rod": ("m", dict(nonneg=True)), "back_pressure": ("Pa", dict(nonneg=True))}
+
+    def _check(self):
+        bad = np.flatnonzero(self.rod >= self.bore)
+        if bad.size:
+            i = int(bad[0])
+            raise ModelError(f"HydraulicCylinder.rod: leg {i + 1} rod {float(self.rod[i])!r} m must be smaller than the bore {float(self.bore[i])!r} m")
+
+    @property
+    def cap_area(self) -> np.ndarray:
+        """Piston (cap-side) area pi D^2 / 4, (6,) [m^2]."""
+        return np.pi * self.bore**2 / 4.0
+
+    @property
+    def rod_area(self) -> np.ndarray:
+        """Annulus (rod-side) area pi (D^2 - d^2) / 4, (6,) [m^2]."""
+        return np.pi * (self.bore**2 - self.rod**2) / 4.0
+
+
+@dataclass(frozen=True, eq=False)
+class ElectricActuator(_PerLeg):
+    """An electric linear actuator (motor, optional gearbox, ball or roller screw) per leg.
+
+    Parameters
+    ----------
+    lead : float or (6,), [m]
+        Screw travel per screw revolution.
+    gear_ratio : float or (6,)
+        Motor revolutions per screw revolution (1 = direct drive), > 0.
+    efficiency : float or (6,)
+        Mechanical efficiency of screw and gearbox, in (0, 1].
+    motor_inertia : float or (6,), [kg m^2]
+        Rotor inertia (and anything on the motor shaft).
+    screw_inertia : float or (6,), [kg m^2]
+        Screw inertia (on the screw shaft; reflected to the motor by 1 / G^2).
+    motor_efficiency : float or (6,)
+        Electrical-to-mechanical efficiency of the motor and drive, in (0, 1].
+    """
+
+    lead: ArrayLike = 0.005
+    gear_ratio: ArrayLike = 1.0
+    efficiency: ArrayLike = 0.9
+    motor_inertia: ArrayLike = 0.0
+    screw_inertia: ArrayLike = 0.0
+    motor_efficiency: ArrayLike = 1.0
+    _spec = {
+        "lead": ("m", dict(positive=True)),
+        "gear_ratio": ("", dict(positive=True)),
+        "efficiency": ("", dict(positive=True, at_most=1.0)),
+        "motor_inertia": ("kg m^2", dict(nonneg=True)),
+        "screw_inertia": ("kg m^2", dict(nonneg=True)),
+        "motor_efficiency": ("", dict(positive=True, at_most=1.0)),
+    }
+
+
+@dataclass(frozen=True)
+class ActuatorLimits:
+    """Ratings to check a motion against; None leaves a quantity unchecked.
+
+    Parameters
+    ----------
+    force : float, [N]
+        Largest actuator force magnitude.
+    speed : float, [m/s]
+        Largest leg speed magnitude.
+    pressure : float, [Pa]
+        Largest pressure (supply pressure available).
+    flow : float, [m^3/s]
+        Largest total oil flow of all six legs (pump and valve capacity).
+    torque : float, [N m]
+        Largest motor torque magnitude.
+    motor_speed : float, [rad/s]
+        Largest motor speed magnitude.
+    """
+
+    force: float | None = None
+    speed: float | None = None
+    pressure: float | None = None
+    flow: float | None = None
+    torque: float | None = None
+    motor_speed: float | None = None
+
+    def __post_init__(self):
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if value is None:
+                continue
+            try:
+                value = float(value)
+            except (TypeError, ValueError):
+                raise ModelError(f"ActuatorLimits.{f.name}: expected a number, got {value!r}") from None
+            if not (np.isfinite(value) and value > 0):
+                raise ModelError(f"ActuatorLimits.{f.name}: must be a positive finite number, got {value!r}")
+            object.__setattr__(self, f.name, value)
+
+
+@dataclass(frozen=True, eq=False)
+class Actuator:
+    """How the legs are driven: friction, a hydraulic or an electric drive, and ratings.
+
+    Give at most one of ``hydraulic`` and ``electric``.  Mounted on a hexapod with
+    :meth:`hexadyn.Hexapod.with_actuator`; every inverse-dynamics result of that hexapod
+    then carries :class:`ActuatorResult` as ``result.actuation``.
+    """
+
+    friction: Friction | None = None
+    hydraulic: HydraulicCylinder | None = None
+    electric: ElectricActuator | None = None
+    limits: ActuatorLimits | None = None
+    name: str = ""
+
+    def __post_init__(self):
+        for field_name, cls in (("friction", Friction), ("hydraulic", HydraulicCylinder), ("electric", ElectricActuator), ("limits", ActuatorLimits)):
+            value = getattr(self, field_name)
+            if value is not None and not isinstance(value, cls):
+                raise ModelError(f"Actuator.{field_name}: expected a {cls.__name__}, got {type(value).__name__}")
+        if self.hydraulic is not None and self.electric is not None:
+            raise ModelError("Actuator: give either hydraulic or electric, not both")
+
+    def __eq__(self, other):
+        if not isinstance(other, Actuator):
+            return NotImplemented
+        return all(getattr(self, f.name) == getattr(other, f.name) for f in fields(self))
+
+    __hash__ = None
+
+
+@dataclass(frozen=True, eq=False)
+class ActuatorResult:
+    """What the actuators must deliver over a motion (arrays (N, 6), SI units).
+
+    Attributes
+    ----------
+    force : actuator force, leg force plus friction [N]
+    friction : friction force [N]
+    pressure, flow, hydraulic_power : with a hydraulic drive: pressure of the driving side
+        [Pa], oil flow drawn [m^3/s], power drawn from the supply [W]; else None
+    cap_side : with a hydraulic drive: True where the cap side drives (pushing), bool (N, 6)
+    motor_speed, motor_torque, electrical_power : with an electric drive [rad/s, N m, W]
+    mechanical_power : actuator force times leg speed [W] (motor shaft power with an
+        electric drive)
+    """
+
+    time: np.ndarray
+    force: np.ndarray
+    friction: np.ndarray
+    mechanical_power: np.ndarray
+    pressure: np.ndarray | None = None
+    cap_side: np.ndarray | None = None
+    flow: np.ndarray | None = None
+    hydraulic_power: np.ndarray | None = None
+    motor_speed: np.ndarray | None = None
+    motor_torque: np.ndarray | None = None
+    electrical_power: np.ndarray | None = None
+    limits: ActuatorLimits | None = None
+    speed: np.ndarray | None = None
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """Table columns with units in the names (pressure in bar, flow in L/min, ...)."""
+        out: dict[str, np.ndarray] = {}
+        series = [
+            ("actuator_force", "N", self.force, 1.0),
+            ("friction", "N", self.friction, 1.0),
+            ("pressure", "bar", self.pressure, 1e-5),
+            ("flow", "L_per_min", self.flow, 6e4),
+            ("hydraulic_power", "W", self.hydraulic_power, 1.0),
+            ("motor_speed", "rpm", self.motor_speed, 60.0 / (2 * np.pi)),
+            ("motor_torque", "N_m", self.motor_torque, 1.0),
+            ("mechanical_power", "W", self.mechanical_power, 1.0),
+            ("electrical_power", "W", self.electrical_power, 1.0),
+        ]
+        for stem, unit, data, factor in series:
+            if data is not None:
+                out.update({f"{stem}_{i + 1}_{unit}": data[:, i] * factor for i in range(6)})
+        return out
+
+    def summary(self) -> dict:
+        """Per leg peak and RMS values, totals, and margins against the limits.
+
+        Margins are ``1 - peak / limit``: positive = headroom, negative = over the limit.
+        """
+
+        def peak(x):
+            return np.abs(x).max(axis=0)
+
+        def rms(x):
+            return np.sqrt((x**2).mean(axis=0))
+
+        legs = []
+        lim = self.limits or ActuatorLimits()
+        for i in range(6):
+            leg = {
+                "leg": i + 1,
+                "peak_actuator_force_N": float(peak(self.force)[i]),
+                "rms_actuator_force_N": float(rms(self.force)[i]),
+                "peak_friction_N": float(peak(self.friction)[i]),
+                "peak_mechanical_power_W": float(self.mechanical_power[:, i].max()),
+            }
+            if self.pressure is not None:
+                leg["peak_pressure_bar"] = float(self.pressure[:, i].max() * 1e-5)
+                leg["peak_flow_L_per_min"] = float(self.flow[:, i].max() * 6e4)
+                leg["peak_hydraulic_power_W"] = float(self.hydraulic_power[:, i].max())
+            if self.motor_torque is not None:
+                leg["peak_motor_torque_N_m"] = float(peak(self.motor_torque)[i])
+                leg["rms_motor_torque_N_m"] = float(rms(self.motor_torque)[i])
+                leg["peak_motor_speed_rpm"] = float(peak(self.motor_speed)[i] * 60 / (2 * np.pi))
+                leg["peak_electrical_power_W"] = float(self.electrical_power[:, i].max())
+            margins = {}
+            if lim.force is not None:
+                margins["force"] = 1.0 - leg["peak_actuator_force_N"] / lim.force
+            if lim.speed is not None and self.speed is not None:
+                margins["speed"] = 1.0 - float(peak(self.speed)[i]) / lim.speed
+            if lim.pressure is not None and self.pressure is not None:
+                margins["pressure"] = 1.0 - float(self.pressure[:, i].max()) / lim.pressure
+            if lim.torque is not None and self.motor_torque is not None:
+                margins["torque"] = 1.0 - float(peak(self.motor_torque)[i]) / lim.torque
+            if lim.motor_speed is not None and self.motor_speed is not None:
+                margins["motor_speed"] = 1.0 - float(peak(self.motor_speed)[i]) / lim.motor_speed
+            leg["margins"] = margins
+            legs.append(leg)
+        out: dict = {"legs": legs}
+        if self.pressure is not None:
+            total_flow = self.flow.sum(axis=1)
+            out["supply_pressure_needed_bar"] = float(self.pressure.max() * 1e-5)
+            out["supply_flow_needed_L_per_min"] = float(total_flow.max() * 6e4)
+            out["peak_total_hydraulic_power_W"] = float(self.hydraulic_power.sum(axis=1).max())
+            if lim.flow is not None:
+                out["flow_margin"] = 1.0 - float(total_flow.max()) / lim.flow
+        if self.electrical_power is not None:
+            out["peak_total_electrical_power_W"] = float(self.electrical_power.sum(axis=1).max())
+        out["over_limit"] = sorted({k for leg in legs for k, m in leg["margins"].items() if m < 0} | ({"flow"} if out.get("flow_margin", 1.0) < 0 else set()))
+        return out
+
+
+def actuator_demand(actuator: Actuator, time: np.ndarray, leg_force: np.ndarray, speed: np.ndarray, accel: np.ndarray) -> ActuatorResult:
+    """Evaluate the actuator models for leg forces, speeds and accelerations (N, 6), SI."""
+    friction = actuator.friction.force(speed) if actuator.friction is not None else np.zeros_like(leg_force)
+    force = leg_force + friction
+    kw: dict = {}
+    mech = force * speed
+    hyd = actuator.hydraulic
+    if hyd is not None:
+        push = force >= 0.0
+        A_cap, A_rod, pb = hyd.cap_area, hyd.rod_area, hyd.back_pressure
+        pressure = np.where(push, (force + pb * A_rod) / A_cap, (-force + pb * A_cap) / A_rod)
+        extending = speed >= 0.0
+        flow = np.where(extending, A_cap * speed, -A_rod * speed)
+        filling_drives = extending == push
+        power = np.where(filling_drives, pressure, pb) * flow
+        kw.update(pressure=pressure, cap_side=push, flow=flow, hydraulic_power=power)
+    ele = actuator.electric
+    if ele is not None:
+        k = 2.0 * np.pi * ele.gear_ratio / ele.lead  # motor rad per metre of leg travel
+        omega = k * speed
+        omega_dot = k * accel
+        j_eff = ele.motor_inertia + ele.screw_inertia / ele.gear_ratio**2
+        driving = force * speed >= 0.0
+        load_torque = np.where(driving, force / (k * ele.efficiency), force * ele.efficiency / k)
+        torque = load_torque + j_eff * omega_dot
+        mech = torque * omega
+        electrical = np.where(mech >= 0.0, mech / ele.motor_efficiency, mech * ele.motor_efficiency)
+        kw.update(motor_speed=omega, motor_torque=torque, electrical_power=electrical)
+    return ActuatorResult(time=time, force=force, friction=friction, mechanical_power=mech, limits=actuator.limits, speed=speed, **kw)
