@@ -89,6 +89,8 @@ def test_inverse_dynamics_result_carries_actuation_and_margins(tanaka):
     np.testing.assert_allclose(df["pressure_2_bar"], a.pressure[:, 1] * 1e-5)
     s = a.summary()
     leg2 = s["legs"][1]
+    assert leg2["peak_pressure_bar"] == pytest.approx(a.pressure[:, 1].max() * 1e-5)
+    assert leg2["rms_actuator_force_N"] == pytest.approx(np.sqrt((a.force[:, 1] ** 2).mean()))
     assert leg2["margins"]["force"] == pytest.approx(1 - np.abs(a.force[:, 1]).max() / 20.0)
     assert leg2["margins"]["speed"] == pytest.approx(1 - np.abs(r.leg_velocities[:, 1]).max() / 0.15)
     assert s["supply_flow_needed_L_per_min"] == pytest.approx(a.flow.sum(axis=1).max() * 6e4)
@@ -110,3 +112,25 @@ def test_inverse_dynamics_result_carries_actuation_and_margins(tanaka):
 def test_validation(build, message):
     with pytest.raises(ModelError, match=message):
         build()
+
+
+def test_summary_over_chunks_equals_summary_of_the_whole(tanaka):
+    from hexadyn.actuators import ActuatorSummary
+
+    act = Actuator(friction=Friction(viscous=10.0), electric=ElectricActuator(lead=0.004, motor_inertia=2e-5),
+                   limits=ActuatorLimits(torque=0.05, motor_speed=300.0, force=15.0))
+    h = tanaka.with_actuator(act)
+    m = Motion.sinusoidal(h, {"yaw": Sinusoid(0.5, 1.0), "heave": Sinusoid(0.02, 2.0)}, duration=1.0, sample_rate=300)
+    whole = inverse_dynamics(h, m).actuation.summary()
+    acc = ActuatorSummary()
+    for start in range(0, len(m), 70):
+        acc.add(inverse_dynamics(h, m[start:start + 70]).actuation)
+    chunked = acc.as_dict()
+    assert chunked.keys() == whole.keys()
+    for a, b in zip(chunked["legs"], whole["legs"]):
+        assert a.keys() == b.keys()
+        for k in a:
+            if k != "margins":
+                assert a[k] == pytest.approx(b[k], rel=1e-12)
+        assert a["margins"] == pytest.approx(b["margins"], rel=1e-12)
+    assert whole["peak_total_electrical_power_W"] == pytest.approx(chunked["peak_total_electrical_power_W"])

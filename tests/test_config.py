@@ -115,3 +115,64 @@ def test_every_problem_is_listed():
     assert len(info.value.problems) == 3
     assert "and 2 more problems" in str(info.value)
     assert all(p.startswith("many.toml: hexapod.") for p in info.value.problems)
+
+
+def test_legs_and_actuator_sections_build_the_models():
+    from hexadyn import Actuator, ActuatorLimits, Friction, HydraulicCylinder, LegModel
+
+    cfg = load_config(EXAMPLES / "hydraulic_tanaka2015.toml")
+    legs = cfg.hexapod.legs
+    assert legs == LegModel(cylinder_mass=1.0, cylinder_com=0.07, cylinder_inertia=2.5e-3, piston_mass=0.45,
+                            piston_com=0.09, piston_inertia=1.2e-3, name="assumed cylinder 32/18 mm")
+    act = cfg.hexapod.actuator
+    for got, want in ((act.hydraulic, HydraulicCylinder(bore=0.032, rod=0.018, back_pressure=3e5)),
+                      (act.friction, Friction(viscous=40.0, coulomb=3.0, smoothing_speed=1e-3))):
+        for name in ("bore", "rod", "back_pressure") if isinstance(got, HydraulicCylinder) else ("viscous", "coulomb", "smoothing_speed"):
+            np.testing.assert_allclose(getattr(got, name), getattr(want, name), rtol=1e-14)
+    assert (act.limits.force, act.limits.speed, act.limits.torque) == (500.0, 0.5, None)
+    assert act.limits.pressure == pytest.approx(70e5) and act.limits.flow == pytest.approx(80e-3 / 60)
+    assert isinstance(act.limits, ActuatorLimits)
+    assert isinstance(act, Actuator)
+
+
+def test_per_leg_values_and_electric_drive():
+    cfg = loads_config(HEAD + '[legs]\ncylinder_mass = ["1 kg", "1.1 kg", "1.2 kg", "1.3 kg", "1.4 kg", "1.5 kg"]\n'
+                       'cylinder_com = "5 cm"\n[actuator.electric]\nlead = "5 mm"\ngear_ratio = 2\n'
+                       'motor_inertia = "1.2 kg*cm^2"\n[actuator.limits]\ntorque = "1.5 N*m"\nmotor_speed = "3000 rpm"\n')
+    np.testing.assert_allclose(cfg.hexapod.legs.cylinder_mass, [1.0, 1.1, 1.2, 1.3, 1.4, 1.5])
+    e = cfg.hexapod.actuator.electric
+    assert e.lead[0] == pytest.approx(0.005) and e.gear_ratio[0] == 2.0 and e.motor_inertia[0] == pytest.approx(1.2e-4)
+    assert cfg.hexapod.actuator.limits.motor_speed == pytest.approx(100 * np.pi)
+
+
+def test_round_trip_with_legs_and_actuator():
+    from hexadyn import Actuator, ActuatorLimits, ElectricActuator, Friction, LegModel
+
+    hexapod = (presets.tanaka2015()
+               .with_legs(LegModel(cylinder_mass=[1, 2, 3, 4, 5, 6], cylinder_com=0.05, piston_mass=0.3, piston_com=0.1,
+                                   piston_inertia=1e-3, name="legs"))
+               .with_actuator(Actuator(friction=Friction(viscous=10.0, coulomb=[1, 1, 1, 2, 2, 2]),
+                                       electric=ElectricActuator(lead=0.004, gear_ratio=3.0, motor_inertia=1e-5),
+                                       limits=ActuatorLimits(force=200.0, torque=0.8), name="drive")))
+    assert loads_config(dump_config(hexapod)).hexapod == hexapod
+
+
+@pytest.mark.parametrize(
+    "snippet, message",
+    [
+        ('[legs]\npiston_mass = "-1 kg"\n', r"legs.piston_mass \(line \d+\): leg 1 is -1.0 kg; must be >= 0"),
+        ('[legs]\ncylinder_com = "2 kg"\n', r"legs.cylinder_com \(line \d+\): '2 kg' is not a length"),
+        ('[legs]\ncylinder_mass = [1, 2]\n', r"legs.cylinder_mass \(line \d+\): expected 6 values \(one mass per leg\)"),
+        ('[legs]\npiston_weight = 1\n', r"legs.piston_weight \(line \d+\): unknown key; did you mean 'piston_inertia'|legs.piston_weight .*unknown key"),
+        ('[actuator.hydraulic]\nbore = "20 mm"\nrod = "25 mm"\n', r"actuator.hydraulic.rod \(line \d+\): leg 1 rod 0.025 m must be smaller than the bore 0.02 m"),
+        ('[actuator.hydraulic]\nbore = "32 mm"\n', r"actuator.hydraulic.rod.*missing \(required\)"),
+        ('[actuator.hydraulic]\nbore = "32 mm"\nrod = "18 mm"\nback_pressure = "3 kg"\n', r"actuator.hydraulic.back_pressure \(line \d+\): '3 kg' is not a pressure"),
+        ('[actuator.electric]\nlead = "5 mm"\nefficiency = 1.5\n', r"actuator.electric.efficiency \(line \d+\): leg 1 is 1.5; must be <= 1.0"),
+        ('[actuator.hydraulic]\nbore = "32 mm"\nrod = "18 mm"\n[actuator.electric]\nlead = "5 mm"\n', r"actuator.*not both"),
+        ('[actuator.limits]\nflow = "20 bar"\n', r"actuator.limits.flow \(line \d+\): '20 bar' is not a flow"),
+        ('[actuator.friction]\nviscous = "40 N"\n', r"actuator.friction.viscous \(line \d+\): '40 N' is not a damping"),
+    ],
+)
+def test_bad_legs_and_actuator_sections(snippet, message):
+    with pytest.raises(ConfigError, match=message):
+        loads_config(HEAD + snippet, path="rig.toml")

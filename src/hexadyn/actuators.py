@@ -31,7 +31,16 @@ from numpy.typing import ArrayLike
 
 from .errors import ModelError
 
-__all__ = ["Friction", "HydraulicCylinder", "ElectricActuator", "ActuatorLimits", "Actuator", "ActuatorResult", "actuator_demand"]
+__all__ = [
+    "Friction",
+    "HydraulicCylinder",
+    "ElectricActuator",
+    "ActuatorLimits",
+    "Actuator",
+    "ActuatorResult",
+    "ActuatorSummary",
+    "actuator_demand",
+]
 
 
 def _per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=False, at_most=None) -> np.ndarray:
@@ -297,58 +306,103 @@ class ActuatorResult:
     def summary(self) -> dict:
         """Per leg peak and RMS values, totals, and margins against the limits.
 
-        Margins are ``1 - peak / limit``: positive = headroom, negative = over the limit.
+        See :class:`ActuatorSummary` (this is its result for this one batch of samples).
         """
+        acc = ActuatorSummary()
+        acc.add(self)
+        return acc.as_dict()
 
-        def peak(x):
-            return np.abs(x).max(axis=0)
 
-        def rms(x):
-            return np.sqrt((x**2).mean(axis=0))
+class ActuatorSummary:
+    """Running peak / RMS statistics of :class:`ActuatorResult` chunks, and margins.
 
-        legs = []
+    Margins are ``1 - peak / limit``: positive = headroom, negative = over the limit.
+    """
+
+    # (name in the output, attribute of ActuatorResult, unit factor, statistic)
+    _SERIES = (
+        ("actuator_force_N", "force", 1.0, "absmax"),
+        ("friction_N", "friction", 1.0, "absmax"),
+        ("mechanical_power_W", "mechanical_power", 1.0, "max"),
+        ("pressure_bar", "pressure", 1e-5, "max"),
+        ("flow_L_per_min", "flow", 6e4, "max"),
+        ("hydraulic_power_W", "hydraulic_power", 1.0, "max"),
+        ("motor_torque_N_m", "motor_torque", 1.0, "absmax"),
+        ("motor_speed_rpm", "motor_speed", 60.0 / (2.0 * np.pi), "absmax"),
+        ("electrical_power_W", "electrical_power", 1.0, "max"),
+    )
+    _RMS = {"force": "rms_actuator_force_N", "motor_torque": "rms_motor_torque_N_m"}
+    # margin name -> (limit attribute, peak key, SI factor from the peak key's unit)
+    _MARGINS = {
+        "force": ("force", "peak_actuator_force_N", 1.0),
+        "speed": ("speed", "peak_speed_m_per_s", 1.0),
+        "pressure": ("pressure", "peak_pressure_bar", 1e5),
+        "torque": ("torque", "peak_motor_torque_N_m", 1.0),
+        "motor_speed": ("motor_speed", "peak_motor_speed_rpm", 2.0 * np.pi / 60.0),
+    }
+
+    def __init__(self):
+        self.n = 0
+        self.peak: dict[str, np.ndarray] = {}
+        self.sum_sq: dict[str, np.ndarray] = {}
+        self.totals = {"flow": 0.0, "hydraulic_power": 0.0, "electrical_power": 0.0}
+        self.has = {"flow": False, "hydraulic_power": False, "electrical_power": False}
+        self.limits: ActuatorLimits | None = None
+
+    def add(self, result: ActuatorResult) -> None:
+        """Fold in the next chunk of samples."""
+        self.n += result.force.shape[0]
+        self.limits = result.limits
+        for key, attr, factor, stat in self._SERIES:
+            data = getattr(result, attr)
+            if data is None:
+                continue
+            x = (np.abs(data) if stat == "absmax" else data).max(axis=0) * factor
+            self.peak[key] = np.maximum(self.peak.get(key, np.full(6, -np.inf)), x)
+        if result.speed is not None:
+            x = np.abs(result.speed).max(axis=0)
+            self.peak["speed_m_per_s"] = np.maximum(self.peak.get("speed_m_per_s", np.zeros(6)), x)
+        for attr in self._RMS:
+            data = getattr(result, attr)
+            if data is not None:
+                self.sum_sq[attr] = self.sum_sq.get(attr, np.zeros(6)) + (data * data).sum(axis=0)
+        for attr in self.totals:
+            data = getattr(result, attr)
+            if data is not None:
+                self.has[attr] = True
+                self.totals[attr] = max(self.totals[attr], float(data.sum(axis=1).max()))
+
+    def as_dict(self) -> dict:
+        """JSON-ready summary; every key names its unit."""
         lim = self.limits or ActuatorLimits()
+        legs = []
         for i in range(6):
-            leg = {
-                "leg": i + 1,
-                "peak_actuator_force_N": float(peak(self.force)[i]),
-                "rms_actuator_force_N": float(rms(self.force)[i]),
-                "peak_friction_N": float(peak(self.friction)[i]),
-                "peak_mechanical_power_W": float(self.mechanical_power[:, i].max()),
-            }
-            if self.pressure is not None:
-                leg["peak_pressure_bar"] = float(self.pressure[:, i].max() * 1e-5)
-                leg["peak_flow_L_per_min"] = float(self.flow[:, i].max() * 6e4)
-                leg["peak_hydraulic_power_W"] = float(self.hydraulic_power[:, i].max())
-            if self.motor_torque is not None:
-                leg["peak_motor_torque_N_m"] = float(peak(self.motor_torque)[i])
-                leg["rms_motor_torque_N_m"] = float(rms(self.motor_torque)[i])
-                leg["peak_motor_speed_rpm"] = float(peak(self.motor_speed)[i] * 60 / (2 * np.pi))
-                leg["peak_electrical_power_W"] = float(self.electrical_power[:, i].max())
+            leg: dict = {"leg": i + 1}
+            for key, value in self.peak.items():
+                leg[f"peak_{key}"] = float(value[i])
+            for attr, key in self._RMS.items():
+                if attr in self.sum_sq:
+                    leg[key] = float(np.sqrt(self.sum_sq[attr][i] / max(self.n, 1)))
             margins = {}
-            if lim.force is not None:
-                margins["force"] = 1.0 - leg["peak_actuator_force_N"] / lim.force
-            if lim.speed is not None and self.speed is not None:
-                margins["speed"] = 1.0 - float(peak(self.speed)[i]) / lim.speed
-            if lim.pressure is not None and self.pressure is not None:
-                margins["pressure"] = 1.0 - float(self.pressure[:, i].max()) / lim.pressure
-            if lim.torque is not None and self.motor_torque is not None:
-                margins["torque"] = 1.0 - float(peak(self.motor_torque)[i]) / lim.torque
-            if lim.motor_speed is not None and self.motor_speed is not None:
-                margins["motor_speed"] = 1.0 - float(peak(self.motor_speed)[i]) / lim.motor_speed
+            for name, (limit_attr, key, to_si) in self._MARGINS.items():
+                limit = getattr(lim, limit_attr)
+                if limit is not None and key in leg:
+                    margins[name] = 1.0 - leg[key] * to_si / limit
             leg["margins"] = margins
             legs.append(leg)
         out: dict = {"legs": legs}
-        if self.pressure is not None:
-            total_flow = self.flow.sum(axis=1)
-            out["supply_pressure_needed_bar"] = float(self.pressure.max() * 1e-5)
-            out["supply_flow_needed_L_per_min"] = float(total_flow.max() * 6e4)
-            out["peak_total_hydraulic_power_W"] = float(self.hydraulic_power.sum(axis=1).max())
+        if self.has["flow"]:
+            out["supply_pressure_needed_bar"] = float(self.peak["pressure_bar"].max())
+            out["supply_flow_needed_L_per_min"] = self.totals["flow"] * 6e4
+            out["peak_total_hydraulic_power_W"] = self.totals["hydraulic_power"]
             if lim.flow is not None:
-                out["flow_margin"] = 1.0 - float(total_flow.max()) / lim.flow
-        if self.electrical_power is not None:
-            out["peak_total_electrical_power_W"] = float(self.electrical_power.sum(axis=1).max())
-        out["over_limit"] = sorted({k for leg in legs for k, m in leg["margins"].items() if m < 0} | ({"flow"} if out.get("flow_margin", 1.0) < 0 else set()))
+                out["flow_margin"] = 1.0 - self.totals["flow"] / lim.flow
+        if self.has["electrical_power"]:
+            out["peak_total_electrical_power_W"] = self.totals["electrical_power"]
+        over = {k for leg in legs for k, m in leg["margins"].items() if m < 0}
+        if out.get("flow_margin", 1.0) < 0:
+            over.add("flow")
+        out["over_limit"] = sorted(over)
         return out
 
 

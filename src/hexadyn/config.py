@@ -41,6 +41,11 @@ _EXAMPLES = {
     "force": "'20 N'",
     "moment": "'1.5 N*m'",
     "acceleration": "'9.81 m/s^2'",
+    "speed": "'0.2 m/s'",
+    "pressure": "'210 bar'",
+    "flow": "'20 L/min'",
+    "damping": "'50 N*s/m'",
+    "angular_speed": "'3000 rpm'",
     "dimensionless": "1e6",
 }
 
@@ -136,6 +141,17 @@ def _mat(rows: int, cols: int, dim: str, what: str):
     return BeforeValidator(validate)
 
 
+def _per_leg(dim: str):
+    """One quantity for every leg, or a list of six (leg 1 first)."""
+
+    def validate(value: Any, info: ValidationInfo):
+        if isinstance(value, list):
+            return _vec((dim,) * 6, f"one {dim} per leg").func(value, info)
+        return _quantity(value, dim, _units(info))
+
+    return BeforeValidator(validate)
+
+
 def _inertia(value: Any, info: ValidationInfo):
     """3 principal moments (diagonal) or a 3 x 3 tensor."""
     if isinstance(value, list) and len(value) == 3 and not any(isinstance(v, list) for v in value):
@@ -182,6 +198,17 @@ Joints = Annotated[tuple[tuple[float, float, float], ...], _mat(6, 3, "length", 
 Inertia = Annotated[tuple[tuple[float, float, float], ...], BeforeValidator(_inertia)]
 Gravity = Annotated[tuple[float, float, float], BeforeValidator(_gravity)]
 Limits = Annotated[tuple[Any, ...], BeforeValidator(_limits)]
+Speed = Annotated[float, _q("speed")]
+Force = Annotated[float, _q("force")]
+Pressure = Annotated[float, _q("pressure")]
+Flow = Annotated[float, _q("flow")]
+Torque = Annotated[float, _q("moment")]
+AngularSpeed = Annotated[float, _q("angular_speed")]
+PerLeg = Any  # a float or a tuple of six floats, validated by _per_leg
+
+
+def _leg(dim: str):
+    return Annotated[PerLeg, _per_leg(dim)]
 
 
 # -- schema ------------------------------------------------------------------------------
@@ -203,6 +230,11 @@ class UnitsSpec(_Section):
     force: str | None = None
     moment: str | None = None
     acceleration: str | None = None
+    speed: str | None = None
+    pressure: str | None = None
+    flow: str | None = None
+    damping: str | None = None
+    angular_speed: str | None = None
 
     @model_validator(mode="after")
     def _known(self):
@@ -254,6 +286,62 @@ class HexapodSpec(_Section):
                 missing += [f"platform.{k}" for k in ("mass", "inertia") if getattr(self.platform, k) is None]
             if missing:
                 raise ValueError(f"without a preset, give {', '.join(missing)}")
+        return self
+
+
+class LegsSpec(_Section):
+    """Leg mass properties (LegModel); each a value for all legs or a list of six."""
+
+    name: str = ""
+    cylinder_mass: _leg("mass") = 0.0
+    cylinder_com: _leg("length") = 0.0
+    cylinder_inertia: _leg("inertia") = 0.0
+    piston_mass: _leg("mass") = 0.0
+    piston_com: _leg("length") = 0.0
+    piston_inertia: _leg("inertia") = 0.0
+
+
+class FrictionSpec(_Section):
+    viscous: _leg("damping") = 0.0
+    coulomb: _leg("force") = 0.0
+    smoothing_speed: _leg("speed") = 1e-3
+
+
+class HydraulicSpec(_Section):
+    bore: _leg("length")
+    rod: _leg("length")
+    back_pressure: _leg("pressure") = 0.0
+
+
+class ElectricSpec(_Section):
+    lead: _leg("length")
+    gear_ratio: _leg("dimensionless") = 1.0
+    efficiency: _leg("dimensionless") = 0.9
+    motor_inertia: _leg("inertia") = 0.0
+    screw_inertia: _leg("inertia") = 0.0
+    motor_efficiency: _leg("dimensionless") = 1.0
+
+
+class RatingsSpec(_Section):
+    force: Force | None = None
+    speed: Speed | None = None
+    pressure: Pressure | None = None
+    flow: Flow | None = None
+    torque: Torque | None = None
+    motor_speed: AngularSpeed | None = None
+
+
+class ActuatorSpec(_Section):
+    name: str = ""
+    friction: FrictionSpec | None = None
+    hydraulic: HydraulicSpec | None = None
+    electric: ElectricSpec | None = None
+    limits: RatingsSpec | None = None
+
+    @model_validator(mode="after")
+    def _one_drive(self):
+        if self.hydraulic is not None and self.electric is not None:
+            raise ValueError("give [actuator.hydraulic] or [actuator.electric], not both")
         return self
 
 
@@ -353,6 +441,8 @@ class ConfigSpec(_Section):
     units: UnitsSpec | None = None
     hexapod: HexapodSpec
     payload: Annotated[list[PayloadSpec], BeforeValidator(_as_list)] = []
+    legs: LegsSpec | None = None
+    actuator: ActuatorSpec | None = None
     gravity: Gravity | None = None
     motion: MotionSpec | None = None
     load: Annotated[list[LoadSpec], BeforeValidator(_as_list)] = []
@@ -597,6 +687,7 @@ def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str
     from .dynamics import STANDARD_GRAVITY
     from .geometry import Hexapod
     from .inertia import RigidBody
+    from .legs import LegModel
     from .loads import ExternalLoad
 
     h = spec.hexapod
@@ -634,6 +725,13 @@ def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str
             hexapod = hexapod.with_payload(body)
         except HexadynError as exc:
             raise _wrap(where, lines, key, exc) from None
+    if spec.legs is not None:
+        try:
+            hexapod = hexapod.with_legs(LegModel(**dict(spec.legs)))
+        except HexadynError as exc:
+            raise _wrap(where, lines, "legs", _strip_owner(exc, "LegModel")) from None
+    if spec.actuator is not None:
+        hexapod = hexapod.with_actuator(_build_actuator(spec.actuator, where, lines))
     gravity = np.array(spec.gravity if spec.gravity is not None else (0.0, 0.0, -STANDARD_GRAVITY))
     motion = None
     if spec.motion is not None:
@@ -659,6 +757,27 @@ def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str
         hexapod=hexapod, motion=motion, loads=tuple(loads), gravity=gravity,
         max_condition=spec.analysis.max_condition, spec=spec,
     )
+
+
+def _strip_owner(exc: Exception, owner: str) -> str:
+    """'LegModel.piston_mass: leg 3 ...' -> 'piston_mass: leg 3 ...' (the key is the config's)."""
+    msg = str(exc)
+    return msg[len(owner) + 1:] if msg.startswith(owner + ".") else msg
+
+
+def _build_actuator(a: ActuatorSpec, where, lines):
+    from .actuators import Actuator, ActuatorLimits, ElectricActuator, Friction, HydraulicCylinder
+
+    parts = {}
+    for key, cls, spec in (("friction", Friction, a.friction), ("hydraulic", HydraulicCylinder, a.hydraulic),
+                           ("electric", ElectricActuator, a.electric), ("limits", ActuatorLimits, a.limits)):
+        if spec is None:
+            continue
+        try:
+            parts[key] = cls(**dict(spec))
+        except HexadynError as exc:
+            raise _wrap(where, lines, f"actuator.{key}", _strip_owner(exc, cls.__name__)) from None
+    return Actuator(name=a.name, **parts)
 
 
 def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path, units):
@@ -788,7 +907,9 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
     doc: dict[str, Any] = {
         "schema_version": SCHEMA_VERSION,
         "units": {"length": "m", "angle": "rad", "mass": "kg", "inertia": "kg*m^2", "time": "s",
-                  "frequency": "Hz", "force": "N", "moment": "N*m", "acceleration": "m/s^2"},
+                  "frequency": "Hz", "force": "N", "moment": "N*m", "acceleration": "m/s^2",
+                  "speed": "m/s", "pressure": "Pa", "flow": "m^3/s", "damping": "N*s/m",
+                  "angular_speed": "rad/s"},
     }
     hx: dict[str, Any] = {"name": h.name, "neutral_pose": floats(h.neutral_pose),
                           "base_joints": floats(h.base_joints), "platform_joints": floats(h.platform_joints)}
@@ -800,6 +921,12 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
     if h.payloads:
         doc["payload"] = [{"name": b.name, "mass": float(b.mass), "com": floats(b.com), "inertia": floats(b.inertia)}
                           for b in h.payloads]
+    if h.legs is not None:
+        from .legs import _FIELDS
+
+        doc["legs"] = {"name": h.legs.name, **{f: floats(getattr(h.legs, f)) for f in _FIELDS}}
+    if h.actuator is not None:
+        doc["actuator"] = _dump_actuator(h.actuator, floats)
     if gravity is not None:
         doc["gravity"] = floats(gravity)
     if motion is not None:
@@ -815,3 +942,16 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
     if max_condition is not None:
         doc["analysis"] = {"max_condition": float(max_condition)}
     return "# hexadyn config (schema_version 1), written by hexadyn.config.dump_config; SI units\n" + tomli_w.dumps(doc)
+
+
+def _dump_actuator(act, floats) -> dict:
+    import dataclasses
+
+    out: dict[str, Any] = {"name": act.name}
+    for key in ("friction", "hydraulic", "electric"):
+        part = getattr(act, key)
+        if part is not None:
+            out[key] = {f.name: floats(getattr(part, f.name)) for f in dataclasses.fields(part)}
+    if act.limits is not None:
+        out["limits"] = {k: v for k, v in dataclasses.asdict(act.limits).items() if v is not None}
+    return out

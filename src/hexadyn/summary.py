@@ -28,6 +28,7 @@ class LegSummary:
         self.worst_condition_time = 0.0
         self.t0 = None
         self.t1 = None
+        self.actuators = None
 
     def add(self, result) -> None:
         """Fold in an :class:`~hexadyn.InverseDynamicsResult` (a chunk of consecutive samples)."""
@@ -47,6 +48,11 @@ class LegSummary:
         self.peak_force = np.where(better, absF[k, np.arange(6)], self.peak_force)
         self.peak_force_time = np.where(better, t[k], self.peak_force_time)
         self.sum_sq_force += (F * F).sum(axis=0)
+        if result.actuation is not None:
+            from .actuators import ActuatorSummary
+
+            self.actuators = self.actuators or ActuatorSummary()
+            self.actuators.add(result.actuation)
         c = result.condition_number
         j = int(np.argmax(c))
         if c[j] > self.worst_condition:
@@ -71,7 +77,7 @@ class LegSummary:
                 "rms_force_N": float(rms[i]),
                 "worst_condition_number": self.worst_condition,
             })
-        return {
+        out = {
             "samples": self.n,
             "time_span_s": [self.t0, self.t1],
             "worst_condition_number": self.worst_condition,
@@ -80,3 +86,6 @@ class LegSummary:
             "units": {"length": "m", "speed": "m/s", "force": "N", "time": "s",
                       "condition_number": "1 (2-norm of the twist Jacobian, shared by all legs)"},
         }
+        if self.actuators is not None:
+            out["actuators"] = self.actuators.as_dict()
+        return out

@@ -22,6 +22,10 @@ DIMENSIONS: dict[str, str] = {
     "moment": "N * m",
     "acceleration": "m / s**2",
     "speed": "m / s",
+    "pressure": "Pa",
+    "flow": "m**3 / s",
+    "damping": "N * s / m",
+    "angular_speed": "rad / s",
     "dimensionless": "",
 }
 

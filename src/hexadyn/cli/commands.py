@@ -239,8 +239,35 @@ def _check_one(config: Path) -> None:
             lines.append(f"  {leg['leg']:>3}  {leg['min_length_m'] * 1e3:15.3f}  {leg['max_length_m'] * 1e3:15.3f}  "
                          f"{leg['stroke_used_m'] * 1e3:11.3f}  {leg['peak_speed_m_per_s'] * 1e3:17.3f}  {leg['peak_force_N']:14.3f}")
         lines.append(f"  worst condition number {d['worst_condition_number']:.4g} (t = {d['worst_condition_time_s']:.6g} s)")
+        if "actuators" in d:
+            lines.extend(_actuator_lines(d["actuators"]))
     lines.append(f"OK: {config} is valid")
     typer.echo("\n".join(lines))
+
+
+def _actuator_lines(a: dict) -> list[str]:
+    """The actuator part of a summary: peaks per leg, supply needs, limits exceeded."""
+    legs = a["legs"]
+    keys = [k for k in ("peak_actuator_force_N", "peak_pressure_bar", "peak_flow_L_per_min",
+                        "peak_motor_torque_N_m", "peak_motor_speed_rpm") if k in legs[0]]
+    out = ["actuators:", "  leg  " + "  ".join(f"{k.removeprefix('peak_'):>20}" for k in keys) + "  margins"]
+    for leg in legs:
+        margins = ", ".join(f"{k} {m:+.0%}" for k, m in leg["margins"].items()) or "no ratings"
+        out.append(f"  {leg['leg']:>3}  " + "  ".join(f"{leg[k]:20.4g}" for k in keys) + f"  {margins}")
+    if "supply_pressure_needed_bar" in a:
+        out.append(f"  supply: {a['supply_pressure_needed_bar']:.4g} bar, {a['supply_flow_needed_L_per_min']:.4g} L/min, "
+                   f"peak hydraulic power {a['peak_total_hydraulic_power_W']:.4g} W")
+    if "peak_total_electrical_power_W" in a:
+        out.append(f"  peak electrical power {a['peak_total_electrical_power_W']:.4g} W")
+    out.append("  over the ratings: " + (", ".join(a["over_limit"]) if a["over_limit"] else "none"))
+    return out
+
+
+def _per_leg_text(values, factor: float, unit: str) -> str:
+    """'1.2 kg' when every leg has the same value, else '(1, 1.1, ...) kg'."""
+    v = [float(x) * factor for x in values]
+    text = f"{v[0]:.6g}" if all(x == v[0] for x in v) else "(" + ", ".join(f"{x:.6g}" for x in v) + ")"
+    return f"{text} {unit}".rstrip()
 
 
 def _describe(cfg) -> str:
@@ -267,6 +294,28 @@ def _describe(cfg) -> str:
                    + (f" ({p.name})" if p.name else ""))
     out.append(f"  moving body: {body.mass:.6g} kg, COM ({', '.join(f'{v * 1e3:.6g}' for v in body.com)}) mm, "
                f"principal inertia ({', '.join(f'{v * 1e6:.6g}' for v in np.linalg.eigvalsh(body.inertia))}) kg mm^2")
+    if h.legs is None:
+        out.append("  legs: massless")
+    else:
+        lg = h.legs
+        out.append(f"  legs: {lg.total_mass.sum():.6g} kg in all" + (f" ({lg.name})" if lg.name else "")
+                   + f"; cylinder {_per_leg_text(lg.cylinder_mass, 1, 'kg')} at {_per_leg_text(lg.cylinder_com, 1e3, 'mm')} from B_i, "
+                   f"piston {_per_leg_text(lg.piston_mass, 1, 'kg')} at {_per_leg_text(lg.piston_com, 1e3, 'mm')} from A_i")
+    if h.actuator is not None:
+        act = h.actuator
+        parts = []
+        if act.friction is not None:
+            parts.append(f"friction {_per_leg_text(act.friction.viscous, 1, 'N s/m')} + {_per_leg_text(act.friction.coulomb, 1, 'N')} Coulomb")
+        if act.hydraulic is not None:
+            parts.append(f"hydraulic bore {_per_leg_text(act.hydraulic.bore, 1e3, 'mm')}, rod {_per_leg_text(act.hydraulic.rod, 1e3, 'mm')}")
+        if act.electric is not None:
+            parts.append(f"electric lead {_per_leg_text(act.electric.lead, 1e3, 'mm')}, gear {_per_leg_text(act.electric.gear_ratio, 1, '')}")
+        if act.limits is not None:
+            import dataclasses
+
+            set_limits = [k for k, v in dataclasses.asdict(act.limits).items() if v is not None]
+            parts.append(f"ratings for {', '.join(set_limits)}")
+        out.append("actuator: " + ("; ".join(parts) if parts else "no models") + (f" ({act.name})" if act.name else ""))
     out.append(f"gravity: ({', '.join(f'{v:.6g}' for v in cfg.gravity)}) m/s^2")
     out.append(f"motion: {cfg.describe_motion()}")
     if cfg.loads:
