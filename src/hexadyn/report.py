@@ -36,6 +36,7 @@ __all__ = [
     "LegSeries",
     "ReportSection",
     "OPTIONAL_SERIES",
+    "actuator_series",
     "LEG_COLORS",
     "scene_figure",
     "time_series_figure",
@@ -96,13 +97,31 @@ class LegSeries:
         object.__setattr__(self, "values", arr)
 
 
-#: Result attributes drawn automatically when present (actuator models may add them):
-#: (attribute, key, label, display unit, SI-to-display factor).
+#: Series of an actuator model drawn automatically when present (``result.actuation``, see
+#: :mod:`hexadyn.actuators`): (attribute, key, label, display unit, SI-to-display factor,
+#: name of the matching ``ActuatorLimits`` field or None).
 OPTIONAL_SERIES = (
-    ("leg_pressures", "pressure", "Pressure", "bar", 1e-5),
-    ("leg_flows", "flow", "Flow", "L/min", 6e4),
-    ("motor_torques", "torque", "Motor torque", "N m", 1.0),
+    ("force", "actuator_force", "Actuator force (with friction)", "N", 1.0, "force"),
+    ("pressure", "pressure", "Pressure", "bar", 1e-5, "pressure"),
+    ("flow", "flow", "Flow", "L/min", 6e4, None),
+    ("motor_torque", "motor_torque", "Motor torque", "N m", 1.0, "torque"),
+    ("motor_speed", "motor_speed", "Motor speed", "rpm", 60.0 / (2 * np.pi), "motor_speed"),
 )
+
+
+def actuator_series(result) -> list[LegSeries]:
+    """The actuator model's per-leg series of ``result`` (none without a model)."""
+    act = getattr(result, "actuation", None)
+    if act is None:
+        return []
+    limits = getattr(act, "limits", None)
+    out = []
+    for attr, key, label, unit, scale, limit in OPTIONAL_SERIES:
+        values = getattr(act, attr, None)
+        if values is not None:
+            lim = None if limits is None or limit is None else getattr(limits, limit, None)
+            out.append(LegSeries(key, label, unit, values, scale, lim))
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -131,12 +150,7 @@ class ReportSection:
 
     def series(self) -> list[LegSeries]:
         """Every extra series: those found on the result, then ``extra_series``."""
-        out = []
-        for attr, key, label, unit, scale in OPTIONAL_SERIES:
-            values = getattr(self.result, attr, None)
-            if values is not None:
-                out.append(LegSeries(key, label, unit, values, scale))
-        return out + list(self.extra_series)
+        return actuator_series(self.result) + list(self.extra_series)
 
 
 # -- figures -----------------------------------------------------------------------------
@@ -321,7 +335,7 @@ def scene_figure(hexapod, result, *, max_frames: int = 150, title: str = ""):
     fig.update_layout(
         title=dict(text=title or "Hexapod (dimensions in mm)"),
         height=640,
-        margin=dict(l=0, r=0, t=50, b=0),
+        margin=dict(l=0, r=0, t=50, b=80),
         scene=dict(
             xaxis=dict(title=dict(text="x [mm]"), range=[lo[0], hi[0]]),
             yaxis=dict(title=dict(text="y [mm]"), range=[lo[1], hi[1]]),
@@ -724,6 +738,9 @@ def build_report(
         raise ValueError(f"plotlyjs: expected 'gzip' or 'plain', got {plotlyjs!r}")
     if int(max_frames) < 2:
         raise ValueError(f"max_frames: must be >= 2, got {max_frames!r}")
+    limits = getattr(getattr(hexapod, "actuator", None), "limits", None)
+    if speed_limit is None and limits is not None:
+        speed_limit = limits.speed  # the actuator's force rating is checked on the actuator force row
     sections = list(sections)
     if not sections:
         raise ValueError("sections: at least one analysed motion is needed")
@@ -835,9 +852,16 @@ class _Decimated:
     def __init__(self, result, stride: int):
         sel = slice(None, None, stride)
         for name in ("time", "pose", "leg_lengths", "leg_stretch", "leg_velocities", "leg_forces",
-                     "condition_number", *(a for a, *_ in OPTIONAL_SERIES)):
-            value = getattr(result, name, None)
-            setattr(self, name, None if value is None else np.asarray(value)[sel])
+                     "condition_number"):
+            setattr(self, name, np.asarray(getattr(result, name))[sel])
+        act = getattr(result, "actuation", None)
+        self.actuation = None
+        if act is not None:
+            from types import SimpleNamespace
+
+            self.actuation = SimpleNamespace(limits=act.limits, **{
+                a: (None if getattr(act, a, None) is None else np.asarray(getattr(act, a))[sel])
+                for a, *_ in OPTIONAL_SERIES})
 
 
 def report_for_reproduce(results: dict, hexapod, *, gravity: float, samples_per_period: int, **kwargs) -> str:
