@@ -15,6 +15,13 @@ from .pinocchio_model import (
     platform_wrench,
     rotation_matrices,
 )
+from .pinocchio_legs import (
+    ClosedChainModel,
+    ClosedChainResult,
+    build_closed_chain_model,
+    closed_chain_dynamics,
+    closed_chain_state,
+)
 
 __all__ = [
     "build_model",
@@ -24,4 +31,9 @@ __all__ = [
     "rotation_matrices",
     "body_rates",
     "pinocchio_state",
+    "ClosedChainModel",
+    "ClosedChainResult",
+    "build_closed_chain_model",
+    "closed_chain_state",
+    "closed_chain_dynamics",
 ]
