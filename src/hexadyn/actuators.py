@@ -188,6 +188,9 @@ class ActuatorLimits:
 
     Parameters
     ----------
+    stroke : (min_length, max_length), or six such rows, [m]
+        Leg length range (of the whole leg, joint to joint); the design analyses use it where
+        given, else the hexapod's ``leg_limits``.
     force : float, [N]
         Largest actuator force magnitude.
     speed : float, [m/s]
@@ -202,6 +205,7 @@ class ActuatorLimits:
         Largest motor speed magnitude.
     """
 
+    stroke: tuple | None = None
     force: float | None = None
     speed: float | None = None
     pressure: float | None = None
@@ -210,9 +214,17 @@ class ActuatorLimits:
     motor_speed: float | None = None
 
     def __post_init__(self):
+        if self.stroke is not None:
+            from .geometry import _as_limits
+
+            try:
+                rows = _as_limits(self.stroke)
+            except ModelError as exc:
+                raise ModelError(f"ActuatorLimits.stroke: {str(exc).removeprefix('leg_limits: ')}") from None
+            object.__setattr__(self, "stroke", tuple(tuple(float(x) for x in row) for row in rows))
         for f in fields(self):
             value = getattr(self, f.name)
-            if value is None:
+            if value is None or f.name == "stroke":
                 continue
             try:
                 value = float(value)

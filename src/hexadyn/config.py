@@ -323,6 +323,7 @@ class ElectricSpec(_Section):
 
 
 class RatingsSpec(_Section):
+    stroke: Limits | None = None
     force: Force | None = None
     speed: Speed | None = None
     pressure: Pressure | None = None
@@ -953,5 +954,5 @@ def _dump_actuator(act, floats) -> dict:
         if part is not None:
             out[key] = {f.name: floats(getattr(part, f.name)) for f in dataclasses.fields(part)}
     if act.limits is not None:
-        out["limits"] = {k: v for k, v in dataclasses.asdict(act.limits).items() if v is not None}
+        out["limits"] = {k: (floats(v) if k == "stroke" else v) for k, v in dataclasses.asdict(act.limits).items() if v is not None}
     return out

@@ -297,5 +297,5 @@ def _as_limits(limits: ArrayLike) -> np.ndarray:
     for i in range(6):
         lo, hi = arr[i]
         if not (np.isfinite(lo) and np.isfinite(hi) and 0.0 < lo < hi):
-            raise ModelError(f"leg_limits: leg {i + 1} needs 0 < min < max (finite, m), got ({lo!r}, {hi!r})")
+            raise ModelError(f"leg_limits: leg {i + 1} needs 0 < min < max (finite, m), got ({float(lo)!r}, {float(hi)!r})")
     return arr
