@@ -686,6 +686,25 @@ def _envelope_violation(hexapod, limits, motion, joints, clearance, max_conditio
     return None
 
 
+def _bisect_amplitude(violation, top, rtol, samples, start=0.0):
+    """Largest amplitude in [start, top] with no violation, and the limit broken just above."""
+    binding = violation(top) if top > 0 else "stroke"
+    if binding is None:
+        # the single-axis travel range binds: name the limit just beyond it
+        return top, violation(top * (1.0 + 10 * rtol) + 1e-9) or "stroke"
+    lo, hi = start, top
+    if lo > 0 and violation(lo) is not None:
+        lo = 0.0
+    while hi - lo > rtol * hi:
+        mid = 0.5 * (lo + hi)
+        v = violation(mid)
+        if v is None:
+            lo = mid
+        else:
+            hi, binding = mid, v
+    return lo, binding
+
+
 def motion_envelope(
     hexapod: Hexapod,
     limits: ActuatorLimits | None = None,
@@ -706,7 +725,10 @@ def motion_envelope(
     pose (one period, ``samples_per_period`` samples) is checked against stroke, joint,
     clearance and singularity limits and, through the inverse dynamics (payloads, leg
     inertia, friction and loads included), against the speed and force ratings.  Bisection
-    on the amplitude to ``rtol`` (relative); ``binding`` names the limit broken just above it.
+    on the amplitude to ``rtol`` (relative), then again on a 16 times finer time grid near
+    the result; the reported amplitude keeps a margin of ``2 (pi / n)^2`` (relative, n the
+    fine grid's samples per period) for peaks between samples.  ``binding`` names the limit
+    broken just above it.
 
     Notes
     -----
@@ -727,21 +749,19 @@ def motion_envelope(
                 return _envelope_violation(hexapod, limits, _sinusoid_motion(hexapod, name, A, f, samples_per_period),
                                            joints, clearance, max_condition, loads, gravity)
 
-            binding = violation(top) if top > 0 else "stroke"
-            if binding is None:
-                # the single-axis travel range binds: name the limit just beyond it
-                amp = top
-                binding = violation(top * (1.0 + 10 * rtol) + 1e-9) or "stroke"
-            else:
-                lo, hi = 0.0, top
-                while hi - lo > rtol * hi:
-                    mid = 0.5 * (lo + hi)
-                    v = violation(mid)
-                    if v is None:
-                        lo = mid
-                    else:
-                        hi, binding = mid, v
-                amp = lo
+            amp, binding = _bisect_amplitude(violation, top, rtol, samples_per_period)
+            # the peak of a sampled sinusoid falls short of the true peak by up to about
+            # (pi / n)^2 / 2 relative: refine on a grid 16 times finer, then keep that margin
+            fine = 16 * samples_per_period
+
+            def violation_fine(A):
+                return _envelope_violation(hexapod, limits, _sinusoid_motion(hexapod, name, A, f, fine),
+                                           joints, clearance, max_condition, loads, gravity)
+
+            if amp > 0:
+                amp, binding_fine = _bisect_amplitude(violation_fine, min(top, amp * (1 + 100 * rtol)), rtol, fine, start=amp * (1 - 100 * rtol))
+                binding = binding_fine or binding
+                amp /= 1.0 + 2.0 * (np.pi / fine) ** 2
             w = 2 * np.pi * f
             rows.append({"axis": name, "frequency_Hz": float(f), "amplitude": amp,
                          "amplitude_unit": "rad" if name in ("roll", "pitch", "yaw") else "m",
