@@ -437,6 +437,45 @@ class AnalysisSpec(_Section):
     max_condition: Number = 1e6
 
 
+_DESIGN_AXES = ("x", "y", "z", "roll", "pitch", "yaw", "surge", "sway", "heave")
+
+
+class DesignSpec(_Section):
+    """Limits and settings of the design analyses (``hexadyn workspace``, ``hexadyn envelope``).
+
+    stroke, speed and force default to ``[actuator.limits]``; stroke then to the hexapod's
+    leg_limits.  The joint angles default to 90 deg (no joint points below its mounting
+    plane, which also excludes the mirror-image workspace below the base).
+    """
+
+    stroke: Limits | None = None
+    speed: Speed | None = None
+    force: Force | None = None
+    base_max_angle: Angle | None = math.pi / 2
+    platform_max_angle: Angle | None = math.pi / 2
+    clearance: Length = 0.0
+    max_condition: Number | None = None
+    frequencies: list[Frequency] = [0.1, 0.2, 0.5, 1.0, 2.0, 5.0]
+    axes: list[str] = ["x", "y", "z", "roll", "pitch", "yaw"]
+    workspace_samples: int = 2**18
+    orientation: Annotated[tuple[float, float, float], _vec(("angle",) * 3, "roll, pitch, yaw")] = (0.0, 0.0, 0.0)
+
+    @model_validator(mode="after")
+    def _valid(self):
+        bad = [a for a in self.axes if a not in _DESIGN_AXES]
+        if bad:
+            raise ValueError(f"axes: unknown axis {bad[0]!r}; valid: x, y, z, roll, pitch, yaw (or surge, sway, heave)")
+        if not self.frequencies or any(not f > 0 for f in self.frequencies):
+            raise ValueError(f"frequencies: expected a non-empty list of positive frequencies, got {list(self.frequencies)}")
+        if self.workspace_samples < 16:
+            raise ValueError(f"workspace_samples: expected at least 16, got {self.workspace_samples}")
+        if self.clearance < 0:
+            raise ValueError(f"clearance: must be >= 0 m, got {self.clearance}")
+        if self.max_condition is not None and not self.max_condition > 1:
+            raise ValueError(f"max_condition: must be > 1, got {self.max_condition}")
+        return self
+
+
 class ConfigSpec(_Section):
     schema_version: int
     units: UnitsSpec | None = None
@@ -448,6 +487,7 @@ class ConfigSpec(_Section):
     motion: MotionSpec | None = None
     load: Annotated[list[LoadSpec], BeforeValidator(_as_list)] = []
     analysis: AnalysisSpec = AnalysisSpec()
+    design: DesignSpec = DesignSpec()
 
     @model_validator(mode="before")
     @classmethod
@@ -485,6 +525,7 @@ class Config:
     gravity: np.ndarray
     max_condition: float
     spec: ConfigSpec = field(repr=False)
+    design: Any = field(default=None, repr=False)
 
     def describe_motion(self) -> str:
         """One line saying what the motion is."""
@@ -757,6 +798,7 @@ def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str
         path=Path(where) if where != "<config>" else None,
         hexapod=hexapod, motion=motion, loads=tuple(loads), gravity=gravity,
         max_condition=spec.analysis.max_condition, spec=spec,
+        design=_build_design(spec.design, hexapod, where, lines),
     )
 
 
@@ -764,6 +806,51 @@ def _strip_owner(exc: Exception, owner: str) -> str:
     """'LegModel.piston_mass: leg 3 ...' -> 'piston_mass: leg 3 ...' (the key is the config's)."""
     msg = str(exc)
     return msg[len(owner) + 1:] if msg.startswith(owner + ".") else msg
+
+
+@dataclass(frozen=True, eq=False)
+class DesignSettings:
+    """The ``[design]`` table as library objects: what the design analyses take (SI).
+
+    ``limits`` (ActuatorLimits: stroke, speed, force; from ``[design]``, else
+    ``[actuator.limits]``), ``joints`` (JointLimits), ``clearance`` [m], ``max_condition``
+    (scaled; None: unchecked), ``frequencies`` [Hz] and ``axes`` of the envelope,
+    ``workspace_samples``, ``orientation`` (3,) [rad] of the workspace.
+    """
+
+    limits: Any
+    joints: Any
+    clearance: float
+    max_condition: float | None
+    frequencies: tuple
+    axes: tuple
+    workspace_samples: int
+    orientation: tuple
+
+    def options(self) -> dict:
+        """Keyword arguments common to the design analyses: joints, clearance, max_condition."""
+        return {"joints": self.joints, "clearance": self.clearance, "max_condition": self.max_condition}
+
+
+def _build_design(d: DesignSpec, hexapod, where, lines) -> DesignSettings:
+    from .actuators import ActuatorLimits
+    from .design import JointLimits
+
+    rated = hexapod.actuator.limits if hexapod.actuator is not None and hexapod.actuator.limits is not None else None
+    values = {k: getattr(d, k) if getattr(d, k) is not None else (getattr(rated, k) if rated is not None else None)
+              for k in ("stroke", "speed", "force")}
+    try:
+        limits = ActuatorLimits(**values)
+    except HexadynError as exc:
+        raise _wrap(where, lines, "design", _strip_owner(exc, "ActuatorLimits")) from None
+    try:
+        joints = JointLimits(base_max_angle=d.base_max_angle, platform_max_angle=d.platform_max_angle)
+    except HexadynError as exc:
+        raise _wrap(where, lines, "design", _strip_owner(exc, "JointLimits")) from None
+    axes = tuple(_AXIS_KEYS[a] for a in d.axes)
+    return DesignSettings(limits=limits, joints=joints, clearance=d.clearance, max_condition=d.max_condition,
+                          frequencies=tuple(d.frequencies), axes=axes, workspace_samples=d.workspace_samples,
+                          orientation=tuple(d.orientation))
 
 
 def _build_actuator(a: ActuatorSpec, where, lines):
