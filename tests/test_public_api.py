@@ -5,11 +5,13 @@ import hexadyn
 
 def test_top_level_names_are_pinned():
     assert sorted(hexadyn.__all__) == sorted([
-        "__version__", "presets", "Hexapod", "RigidBody", "LegModel", "task_space_dynamics", "Actuator", "ActuatorLimits", "Friction",
+        "__version__", "presets", "design", "Hexapod", "RigidBody", "LegModel", "task_space_dynamics", "Actuator", "ActuatorLimits", "Friction",
         "HydraulicCylinder", "ElectricActuator", "ExternalLoad", "Motion", "Sinusoid",
         "LegKinematics", "InverseDynamicsResult", "STANDARD_GRAVITY", "inverse_dynamics",
         "leg_forces", "leg_kinematics", "leg_lengths", "leg_vectors", "jacobian",
-        "condition_number", "HexadynError", "ModelError", "MotionError", "ShapeError",
+        "condition_number", "forward_kinematics", "FKStatus", "ForwardKinematicsResult",
+        "ForwardKinematicsError", "forward_dynamics", "ForwardDynamicsResult", "SimulationStatus", "TimedLoad",
+        "simulate_tracking", "PIDController", "ServoActuator", "TrackingResult", "HexadynError", "ModelError", "MotionError", "ShapeError",
         "SingularPoseError", "UnreachablePoseError",
     ])
     for name in hexadyn.__all__:

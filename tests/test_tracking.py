@@ -7,7 +7,7 @@ import pytest
 
 import hexadyn
 from hexadyn import ExternalLoad, LegModel, Motion, Sinusoid
-from hexadyn.control import Actuator, PIDController, plot_tracking, simulate_tracking, tracking_study
+from hexadyn.control import ServoActuator, PIDController, plot_tracking, simulate_tracking, tracking_study
 from hexadyn.errors import ModelError
 from hexadyn.simulate import TimedLoad
 
@@ -30,7 +30,7 @@ def test_feedforward_reduces_tracking_error(surge):
 
 def test_saturation_is_respected(surge):
     hexapod, motion = surge
-    act = Actuator(force_limit=12.0, speed_limit=0.25, bandwidth=40.0)
+    act = ServoActuator(force_limit=12.0, speed_limit=0.25, bandwidth=40.0)
     res = simulate_tracking(hexapod, motion, actuator=act)
     assert np.all(np.abs(res.command) <= 12.0 + 1e-12)
     assert np.all(np.abs(res.leg_forces) <= 12.0 + 1e-9)  # a first-order lag cannot overshoot
@@ -78,7 +78,7 @@ def test_study_ratios():
 
 def test_bad_settings():
     with pytest.raises(ModelError, match="speed_limit: needs force_limit"):
-        Actuator(speed_limit=1.0)
+        ServoActuator(speed_limit=1.0)
     with pytest.raises(ModelError, match="kp"):
         PIDController(kp=-1)
     with pytest.raises(ModelError, match="feedforward"):

@@ -6,9 +6,10 @@ platform joint A_i and the base joint B_i of the paper's Table 1; a positive leg
 the platform away from the base; arrays are batch-first.
 """
 
-from . import presets
+from . import design, presets
 from .actuators import Actuator, ActuatorLimits, ElectricActuator, Friction, HydraulicCylinder
 from .dynamics import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces, task_space_dynamics
+from .control import PIDController, ServoActuator, TrackingResult, simulate_tracking
 from .errors import (
     HexadynError,
     ModelError,
@@ -17,18 +18,21 @@ from .errors import (
     SingularPoseError,
     UnreachablePoseError,
 )
+from .forward_kinematics import FKStatus, ForwardKinematicsError, ForwardKinematicsResult, forward_kinematics
 from .geometry import Hexapod
 from .inertia import RigidBody
 from .legs import LegModel
 from .kinematics import LegKinematics, condition_number, jacobian, leg_kinematics, leg_lengths, leg_vectors
 from .loads import ExternalLoad
 from .motion import Motion, Sinusoid
+from .simulate import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
 
 __version__ = "0.1.0"
 
 __all__ = [
     "__version__",
     "presets",
+    "design",
     "Hexapod",
     "RigidBody",
     "LegModel",
@@ -51,6 +55,18 @@ __all__ = [
     "leg_vectors",
     "jacobian",
     "condition_number",
+    "forward_kinematics",
+    "FKStatus",
+    "ForwardKinematicsResult",
+    "ForwardKinematicsError",
+    "forward_dynamics",
+    "ForwardDynamicsResult",
+    "SimulationStatus",
+    "TimedLoad",
+    "simulate_tracking",
+    "PIDController",
+    "ServoActuator",
+    "TrackingResult",
     "HexadynError",
     "ModelError",
     "MotionError",

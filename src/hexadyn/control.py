@@ -8,7 +8,7 @@ The loop (one control period ``dt`` between consecutive samples of the desired m
    where the feed-forward ``F_ff`` is ``"full"``: the leg forces of
    :func:`hexadyn.inverse_dynamics` for the desired motion ("computed force"), ``"gravity"``:
    the static forces at the desired pose, or ``"none"``;
-3. saturate (:class:`Actuator`): ``|F| <= force_limit``, and a linear force-speed envelope for
+3. saturate (:class:`ServoActuator`): ``|F| <= force_limit``, and a linear force-speed envelope for
    ``speed_limit`` (an actuator cannot push further in the direction it already moves at its
    no-load speed: ``F <= F_max (1 - dL/v_max)`` when extending, ``F >= -F_max (1 + dL/v_max)``
    when retracting); the integrator stops while saturated (anti-windup);
@@ -49,7 +49,7 @@ from .simulate import (
     _timed,
 )
 
-__all__ = ["PIDController", "Actuator", "TrackingResult", "simulate_tracking", "plot_tracking", "tracking_study"]
+__all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "plot_tracking", "tracking_study"]
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
@@ -97,22 +97,22 @@ class PIDController:
 
 
 @dataclass(frozen=True, eq=False)
-class Actuator:
-    """Actuator limits: peak force [N], no-load speed [m/s], force bandwidth [Hz] (None: ideal)."""
+class ServoActuator:
+    """Servo limits of the simulated actuators: peak force [N], no-load speed [m/s], force bandwidth [Hz] (None: ideal)."""
 
     force_limit: ArrayLike | None = None
     speed_limit: ArrayLike | None = None
     bandwidth: float | None = None
 
     def __post_init__(self):
-        object.__setattr__(self, "force_limit", _per_leg(self.force_limit, "Actuator.force_limit", "N", positive=True))
-        object.__setattr__(self, "speed_limit", _per_leg(self.speed_limit, "Actuator.speed_limit", "m/s", positive=True))
+        object.__setattr__(self, "force_limit", _per_leg(self.force_limit, "ServoActuator.force_limit", "N", positive=True))
+        object.__setattr__(self, "speed_limit", _per_leg(self.speed_limit, "ServoActuator.speed_limit", "m/s", positive=True))
         if self.speed_limit is not None and self.force_limit is None:
-            raise ModelError("Actuator.speed_limit: needs force_limit too (the force-speed envelope starts at it)")
+            raise ModelError("ServoActuator.speed_limit: needs force_limit too (the force-speed envelope starts at it)")
         if self.bandwidth is not None:
             bw = float(self.bandwidth)
             if not (np.isfinite(bw) and bw > 0):
-                raise ModelError(f"Actuator.bandwidth: must be > 0 Hz, got {self.bandwidth!r}")
+                raise ModelError(f"ServoActuator.bandwidth: must be > 0 Hz, got {self.bandwidth!r}")
             object.__setattr__(self, "bandwidth", bw)
 
     @property
@@ -147,7 +147,7 @@ class TrackingResult:
     saturated: np.ndarray
     simulation: object
     controller: PIDController
-    actuator: Actuator
+    actuator: ServoActuator
 
     @cached_property
     def pose_error(self) -> np.ndarray:
@@ -285,7 +285,7 @@ def simulate_tracking(
     motion: Motion,
     *,
     controller: PIDController = PIDController(),
-    actuator: Actuator = Actuator(),
+    actuator: ServoActuator = ServoActuator(),
     loads: Sequence[ExternalLoad] = (),
     disturbances: Sequence[TimedLoad | ExternalLoad] = (),
     gravity: float | ArrayLike = STANDARD_GRAVITY,
@@ -304,7 +304,7 @@ def simulate_tracking(
         Desired motion; the controller runs at its sample instants (a uniform grid, e.g.
         ``sample_rate=1000`` for a 1 kHz controller).
     controller : PIDController
-    actuator : Actuator
+    actuator : ServoActuator
     loads : sequence of ExternalLoad
         Known constant loads: they act on the platform and enter the feed-forward.
     disturbances : sequence of TimedLoad or ExternalLoad
@@ -443,7 +443,7 @@ def tracking_study(
     hexapod: Hexapod | None = None,
     *,
     controller: PIDController = PIDController(),
-    actuator: Actuator = Actuator(force_limit=200.0, speed_limit=1.0, bandwidth=50.0),
+    actuator: ServoActuator = ServoActuator(force_limit=200.0, speed_limit=1.0, bandwidth=50.0),
     cases: Sequence[tuple[str, float, float]] = (("surge", 0.090, 0.5), ("surge", 0.090, 1.0),
                                                   ("yaw", float(np.deg2rad(30.0)), 0.5),
                                                   ("yaw", float(np.deg2rad(30.0)), 1.0)),
