@@ -40,7 +40,7 @@ def test_report_10000_samples_is_a_few_mb_and_offline(long_result):
     assert len(result.time) == 10001
     text = build_report(hexapod, [ReportSection("surge", result, axes=("x",))])
     size = len(text.encode("utf-8"))
-    assert size < 5.0e6, f"{size / 1e6:.2f} MB"  # measured 4.3 MB: 2.0 MB plotly.js (gzip) + data in full + 150 frames
+    assert size < 5.0e6, f"{size / 1e6:.2f} MB"  # measured 4.74 MB: 2.0 MB plotly.js (gzip) + data in full + 150 frames
     # plotly.js is inside, and is the real bundle
     packed = re.search(r'id="plotlyjs-gzip-base64">([^<]+)</script>', text).group(1)
     from plotly.offline import get_plotlyjs
