@@ -106,6 +106,10 @@ def _table(sets: list[dict], results: list[dict]):
     columns = list(pkeys) + list(mkeys) + ["error"]
     rows = [{**p, **{k: r.get(k, np.nan) for k in mkeys}, "error": r.get("error")} for p, r in zip(sets, results)]
     frame = pd.DataFrame(rows, columns=columns)
+    for c in mkeys:  # yes/no metrics with failed rows: nullable booleans (round-trip through Parquet)
+        col = frame[c]
+        if col.dtype == object and col.notna().any() and all(isinstance(v, (bool, np.bool_)) for v in col.dropna()):
+            frame[c] = col.astype("boolean")
     frame["error"] = frame["error"].astype(object).where(frame["error"].notna(), None)
     return frame
 
