@@ -26,6 +26,8 @@ DIMENSIONS: dict[str, str] = {
     "flow": "m**3 / s",
     "damping": "N * s / m",
     "angular_speed": "rad / s",
+    "stiffness": "N / m",
+    "integral_gain": "N / (m * s)",
     "dimensionless": "",
 }
 
