@@ -46,6 +46,8 @@ _EXAMPLES = {
     "flow": "'20 L/min'",
     "damping": "'50 N*s/m'",
     "angular_speed": "'3000 rpm'",
+    "stiffness": "'2e4 N/m'",
+    "integral_gain": "'1000 N/(m*s)'",
     "dimensionless": "1e6",
 }
 
@@ -476,6 +478,83 @@ class DesignSpec(_Section):
         return self
 
 
+class DisturbanceSpec(_Section):
+    """A sudden load on the platform, unknown to the controller: acts from start until stop."""
+
+    name: str = ""
+    force: Vec3Force | None = None
+    moment: Vec3Moment | None = None
+    point: Vec3Length = (0.0, 0.0, 0.0)
+    frame: Literal["base", "platform"] = "base"
+    start: Time = 0.0
+    stop: Time | None = None
+
+
+class ControllerSpec(_Section):
+    """Leg-space PID (PIDController); gains one value for all legs or a list of six."""
+
+    kp: _leg("stiffness") = 2.0e4
+    kd: _leg("damping") = 300.0
+    ki: _leg("integral_gain") = 0.0
+    feedforward: Literal["full", "gravity", "none"] = "full"
+
+
+class ServoSpec(_Section):
+    """Servo limits of the simulated actuators (ServoActuator); omitted: ideal."""
+
+    force_limit: _leg("force") | None = None
+    speed_limit: _leg("speed") | None = None
+    bandwidth: Frequency | None = None
+
+
+def _sim_forces(value: Any, info: ValidationInfo):
+    """leg_forces: "inverse_dynamics", one force for every leg, or a list of six."""
+    if isinstance(value, str) and value.strip() == "inverse_dynamics":
+        return "inverse_dynamics"
+    if isinstance(value, list):
+        return _vec(("force",) * 6, "one force per leg").func(value, info)
+    try:
+        return (_quantity(value, "force", _units(info)),) * 6
+    except ValueError as exc:
+        raise ValueError(f"expected \"inverse_dynamics\", a force or a list of 6 forces ({exc})") from None
+
+
+_SIM_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+_TRACKING_KEYS = ("controller", "servo", "disturbance", "length_noise", "velocity_noise", "seed", "substeps")
+_FORWARD_KEYS = ("t_span", "duration", "sample_rate", "initial_velocity", "leg_forces", "leg_forces_file", "units",
+                 "interpolation", "method", "rtol", "atol", "max_step")
+
+
+class SimulationSpec(_Section):
+    """The ``[simulation]`` table of ``hexadyn simulate`` (see docs/config.md)."""
+
+    kind: Literal["tracking", "forward"]
+    initial_offset: Pose6 | None = None
+    # tracking
+    controller: ControllerSpec | None = None
+    servo: ServoSpec | None = None
+    disturbance: Annotated[list[DisturbanceSpec], BeforeValidator(_as_list)] = []
+    length_noise: Length = 0.0
+    velocity_noise: Speed = 0.0
+    seed: int | None = 0
+    substeps: int = 4
+    # forward
+    t_span: Annotated[tuple[float, float], _vec(("time",) * 2, "t0, t1")] | None = None
+    duration: Time | None = None
+    sample_rate: Frequency | None = None
+    initial_velocity: Annotated[tuple[float, float, float, float, float, float],
+                                _vec(("speed",) * 3 + ("angular_speed",) * 3,
+                                     "vx, vy, vz, roll rate, pitch rate, yaw rate")] | None = None
+    leg_forces: Annotated[Any, BeforeValidator(_sim_forces)] = None
+    leg_forces_file: str | None = None
+    units: dict[str, str] | None = None
+    interpolation: Literal["cubic", "linear", "previous"] = "cubic"
+    method: str = "DOP853"
+    rtol: Number = 1e-8
+    atol: Number = 1e-10
+    max_step: Time | None = None
+
+
 class ConfigSpec(_Section):
     schema_version: int
     units: UnitsSpec | None = None
@@ -488,6 +567,7 @@ class ConfigSpec(_Section):
     load: Annotated[list[LoadSpec], BeforeValidator(_as_list)] = []
     analysis: AnalysisSpec = AnalysisSpec()
     design: DesignSpec = DesignSpec()
+    simulation: SimulationSpec | None = None
 
     @model_validator(mode="before")
     @classmethod
@@ -516,6 +596,10 @@ class Config:
     max_condition : float
     spec : ConfigSpec
         The validated file contents (SI floats).
+    design : DesignSettings
+        The ``[design]`` table.
+    simulation : SimulationSettings or None
+        The ``[simulation]`` table (``hexadyn simulate``); None if absent.
     """
 
     path: Path | None
@@ -526,6 +610,7 @@ class Config:
     max_condition: float
     spec: ConfigSpec = field(repr=False)
     design: Any = field(default=None, repr=False)
+    simulation: Any = field(default=None, repr=False)
 
     def describe_motion(self) -> str:
         """One line saying what the motion is."""
@@ -799,6 +884,7 @@ def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str
         hexapod=hexapod, motion=motion, loads=tuple(loads), gravity=gravity,
         max_condition=spec.analysis.max_condition, spec=spec,
         design=_build_design(spec.design, hexapod, where, lines),
+        simulation=_build_simulation(spec.simulation, spec, hexapod, motion, loads, where, lines, base, units),
     )
 
 
@@ -973,6 +1059,166 @@ def _load_file(ls: LoadSpec, motion, where, lines, key, base, units):
                           f"{ls.file}: covers t = {t[0]:.6g}..{t[-1]:.6g} s but the motion runs over {mt[0]:.6g}..{mt[-1]:.6g} s"))
     series = np.column_stack([np.interp(mt, t, cols[n]) if n in cols else np.zeros(mt.size) for n in names])
     return series[:, :3], series[:, 3:]
+
+
+@dataclass(frozen=True, eq=False)
+class SimulationSettings:
+    """The ``[simulation]`` table as library objects (SI), for ``hexadyn simulate``.
+
+    ``kind`` is ``"tracking"`` (:func:`hexadyn.simulate_tracking` of the config's motion) or
+    ``"forward"`` (:func:`hexadyn.forward_dynamics`).  Tracking: ``controller``
+    (PIDController), ``servo`` (ServoActuator), ``disturbances`` (TimedLoad),
+    ``length_noise`` [m], ``velocity_noise`` [m/s], ``seed``, ``substeps``.  Forward:
+    ``t_span`` (t0, t1) [s], ``sample_rate`` [Hz] (None: the motion's samples),
+    ``leg_forces`` ("inverse_dynamics", (6,) or (M, 6) [N]) with ``force_times`` (M,) [s],
+    ``interpolation``, ``initial_velocity`` (6,) or None, ``method``, ``rtol``, ``atol``,
+    ``max_step``.  Both: ``initial_offset`` (6,) [m, rad] added to the start pose (the
+    motion's first pose, else the neutral pose), or None.
+    """
+
+    kind: str
+    initial_offset: tuple | None = None
+    controller: Any = None
+    servo: Any = None
+    disturbances: tuple = ()
+    length_noise: float = 0.0
+    velocity_noise: float = 0.0
+    seed: int | None = 0
+    substeps: int = 4
+    t_span: tuple | None = None
+    sample_rate: float | None = None
+    leg_forces: Any = None
+    force_times: Any = None
+    interpolation: str = "cubic"
+    initial_velocity: tuple | None = None
+    method: str = "DOP853"
+    rtol: float = 1e-8
+    atol: float = 1e-10
+    max_step: float = math.inf
+
+    def tracking_options(self) -> dict:
+        """Keyword arguments of :func:`hexadyn.simulate_tracking` set by the table (not loads, gravity)."""
+        return {"controller": self.controller, "actuator": self.servo, "disturbances": self.disturbances,
+                "length_noise": self.length_noise, "velocity_noise": self.velocity_noise, "seed": self.seed,
+                "substeps": self.substeps}
+
+
+def _build_simulation(s: SimulationSpec | None, spec: ConfigSpec, hexapod, motion, loads, where, lines, base, units):
+    if s is None:
+        return None
+    from .control import PIDController, ServoActuator
+    from .loads import ExternalLoad
+    from .simulate import TimedLoad
+
+    def fail(key, msg):
+        return ConfigError(_located(where, key, lines, msg))
+
+    other = _FORWARD_KEYS if s.kind == "tracking" else _TRACKING_KEYS
+    for key in other:
+        if key in s.model_fields_set:
+            raise fail(f"simulation.{key}", f"only used with kind = {'forward' if s.kind == 'tracking' else 'tracking'!r}; "
+                                            f"this is kind = {s.kind!r}")
+    varying = [k for k, ld in enumerate(loads) if ld.samples != 1]
+    if varying:
+        raise fail(f"load[{varying[0]}].file", "a simulation takes constant loads only; use [[simulation.disturbance]] "
+                                              "for a load switched on and off")
+    if motion is None and (s.kind == "tracking" or s.leg_forces in (None, "inverse_dynamics") and s.leg_forces_file is None):
+        need = "the desired motion" if s.kind == "tracking" else "leg_forces = \"inverse_dynamics\" (the default)"
+        raise ConfigError(f"{where}: motion: missing; [simulation] kind = {s.kind!r} needs a [motion] table ({need})")
+    if s.kind == "tracking":
+        ctl = s.controller or ControllerSpec()
+        try:
+            controller = PIDController(ctl.kp, ctl.kd, ctl.ki, ctl.feedforward)
+        except HexadynError as exc:
+            raise _wrap(where, lines, "simulation.controller", _strip_owner(exc, "PIDController")) from None
+        sv = s.servo or ServoSpec()
+        try:
+            servo = ServoActuator(sv.force_limit, sv.speed_limit, sv.bandwidth)
+        except HexadynError as exc:
+            raise _wrap(where, lines, "simulation.servo", _strip_owner(exc, "ServoActuator")) from None
+        for key in ("length_noise", "velocity_noise"):
+            if getattr(s, key) < 0:
+                raise fail(f"simulation.{key}", f"must be >= 0, got {getattr(s, key)!r}")
+        if s.substeps < 1:
+            raise fail("simulation.substeps", f"must be >= 1, got {s.substeps}")
+        dist = []
+        for k, d in enumerate(s.disturbance):
+            key = f"simulation.disturbance[{k}]"
+            if d.force is None and d.moment is None:
+                raise fail(key, "give force and/or moment")
+            stop = math.inf if d.stop is None else d.stop
+            if not stop > d.start:
+                raise fail(f"{key}.stop", f"must come after start ({d.start:.6g} s), got {stop:.6g} s")
+            try:
+                ld = ExternalLoad(force=d.force or (0.0, 0.0, 0.0), moment=d.moment or (0.0, 0.0, 0.0),
+                                  point=d.point, frame=d.frame, name=d.name)
+                dist.append(TimedLoad(ld, start=d.start, stop=stop))
+            except HexadynError as exc:
+                raise _wrap(where, lines, key, exc) from None
+        return SimulationSettings(kind="tracking", initial_offset=s.initial_offset, controller=controller, servo=servo,
+                                  disturbances=tuple(dist), length_noise=s.length_noise, velocity_noise=s.velocity_noise,
+                                  seed=s.seed, substeps=s.substeps)
+    # forward
+    method = {m.lower(): m for m in _SIM_METHODS}.get(s.method.lower())
+    if method is None:
+        close = difflib.get_close_matches(s.method, _SIM_METHODS, n=1)
+        raise fail("simulation.method", f"unknown integrator {s.method!r}; {f'did you mean {close[0]!r}? ' if close else ''}"
+                                        f"valid: {', '.join(_SIM_METHODS)}")
+    for key in ("rtol", "atol", "max_step", "sample_rate"):
+        v = getattr(s, key)
+        if v is not None and not v > 0:
+            raise fail(f"simulation.{key}", f"must be > 0, got {v!r}")
+    if s.leg_forces is not None and s.leg_forces_file is not None:
+        raise fail("simulation.leg_forces", "give leg_forces or leg_forces_file, not both")
+    if s.units is not None and s.leg_forces_file is None:
+        raise fail("simulation.units", "only used with leg_forces_file")
+    if s.t_span is not None and s.duration is not None:
+        raise fail("simulation.duration", "give t_span or duration, not both")
+    force_times = None
+    if s.leg_forces_file is not None:
+        dims = {"time": "time", **{f"f{i}": "force" for i in range(1, 7)}}
+        key = "simulation.leg_forces_file"
+        try:
+            cols = _read_columns(s.leg_forces_file, s.units, dims, where, lines, "simulation", base, units)
+        except ConfigError as exc:  # _read_columns names the key simulation.file
+            m = re.match(rf"^{re.escape(where)}: simulation\.file(?: \(line \d+\))?: (.*)$", str(exc), re.S)
+            if m is None:
+                raise
+            raise fail(key, m.group(1)) from None
+        missing = [k for k in dims if k not in cols]
+        if missing:
+            raise fail(key, f"{s.leg_forces_file}: missing column(s) {', '.join(missing)}; expected time_s, f1_N, ..., f6_N")
+        force_times = cols["time"]
+        if force_times.size < 2 or np.any(np.diff(force_times) <= 0):
+            raise fail(key, f"{s.leg_forces_file}: time column must be strictly increasing, with at least 2 rows")
+        forces = np.column_stack([cols[f"f{i}"] for i in range(1, 7)])
+        span = (float(force_times[0]), float(force_times[-1]))
+    elif s.leg_forces is None or s.leg_forces == "inverse_dynamics":
+        forces = "inverse_dynamics"
+        span = (float(motion.time[0]), float(motion.time[-1]))
+    else:
+        forces = np.array(s.leg_forces, dtype=float)
+        span = (float(motion.time[0]), float(motion.time[-1])) if motion is not None else None
+    if s.t_span is not None:
+        t_span = tuple(s.t_span)
+        if not t_span[1] > t_span[0]:
+            raise fail("simulation.t_span", f"t1 must come after t0, got [{t_span[0]:.6g}, {t_span[1]:.6g}] s")
+    elif s.duration is not None:
+        if not s.duration > 0:
+            raise fail("simulation.duration", f"must be > 0, got {s.duration!r}")
+        t_span = ((span or (0.0, 0.0))[0], (span or (0.0, 0.0))[0] + s.duration)
+    elif span is not None:
+        t_span = span
+    else:
+        raise fail("simulation", "give duration (or t_span): constant leg forces and no [motion] give no end time")
+    if isinstance(forces, str) and (t_span[0] < motion.time[0] - 1e-12 or t_span[1] > motion.time[-1] + 1e-9):
+        raise fail("simulation.t_span" if s.t_span is not None else "simulation.duration",
+                   f"leg_forces = \"inverse_dynamics\" covers the motion's t = {motion.time[0]:.6g}..{motion.time[-1]:.6g} s, "
+                   f"not {t_span[0]:.6g}..{t_span[1]:.6g} s")
+    return SimulationSettings(kind="forward", initial_offset=s.initial_offset, t_span=t_span, sample_rate=s.sample_rate,
+                              leg_forces=forces, force_times=force_times, interpolation=s.interpolation,
+                              initial_velocity=s.initial_velocity, method=method, rtol=s.rtol, atol=s.atol,
+                              max_step=math.inf if s.max_step is None else s.max_step)
 
 
 # -- writing -----------------------------------------------------------------------------
