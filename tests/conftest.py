@@ -2,8 +2,16 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
+from hypothesis import settings
+
+# No wall-clock deadlines: machines here are shared and noisy, and the first call of a numba
+# kernel loads it from the cache.  In CI, derandomize so that every run checks the same cases.
+settings.register_profile("hexadyn", deadline=None, derandomize=bool(os.environ.get("CI")))
+settings.load_profile("hexadyn")
 
 import hexadyn
 from hexadyn import Hexapod, RigidBody, presets
