@@ -266,24 +266,13 @@ def _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz,
 
 
 @njit(**_JIT)
-def _invert_transpose(J, n, M):
-    """Invert J[n]^T by Gauss-Jordan elimination with partial pivoting.
+def _gauss_jordan(M):
+    """Invert the left half of M (6, 12) in place, partial pivoting; the right half must hold
+    the identity and ends up holding the inverse.  Returns False if exactly singular.
 
-    M (6, 12) is scratch: on success its right half holds (J[n]^T)^-1.  Returns the 1-norm
-    condition number of J[n]^T (exact, from the inverse itself), or inf if it is exactly
-    singular.  Every loop has a fixed trip count, which lets the compiler unroll it; this is
-    faster than LU with separate substitutions for the three right-hand sides plus the six
-    needed for the condition number.
+    Every loop has a fixed trip count, which lets the compiler unroll it; this is faster than
+    LU with separate substitutions for several right-hand sides.
     """
-    norm = 0.0
-    for i in range(6):
-        srow = 0.0  # 1-norm of J^T = max row sum of |J|
-        for j in range(6):
-            M[i, j] = J[n, j, i]
-            M[i, 6 + j] = 1.0 if i == j else 0.0
-            srow += abs(J[n, i, j])
-        if srow > norm:
-            norm = srow
     for k in range(6):
         p = k
         big = abs(M[k, k])
@@ -292,7 +281,7 @@ def _invert_transpose(J, n, M):
                 big = abs(M[i, k])
                 p = i
         if big == 0.0 or not math.isfinite(big):
-            return np.inf
+            return False
         if p != k:
             for j in range(12):
                 tmp = M[k, j]
@@ -307,6 +296,12 @@ def _invert_transpose(J, n, M):
                 if f != 0.0:
                     for j in range(12):
                         M[i, j] -= f * M[k, j]
+    return True
+
+
+@njit(**_JIT)
+def _inverse_cond1(norm, M):
+    """1-norm condition number from a matrix's 1-norm and its inverse in M[:, 6:]."""
     inv_norm = 0.0
     for j in range(6):
         col = 0.0
@@ -315,6 +310,44 @@ def _invert_transpose(J, n, M):
         if col > inv_norm:
             inv_norm = col
     return norm * inv_norm
+
+
+@njit(**_JIT)
+def cond1(J, M):
+    """1-norm condition number of a 6 x 6 matrix J (exact, by inversion); M (6, 12) scratch."""
+    norm = 0.0
+    for j in range(6):
+        col = 0.0
+        for i in range(6):
+            col += abs(J[i, j])
+            M[i, j] = J[i, j]
+            M[i, 6 + j] = 1.0 if i == j else 0.0
+        if col > norm:
+            norm = col
+    if not _gauss_jordan(M):
+        return np.inf
+    return _inverse_cond1(norm, M)
+
+
+@njit(**_JIT)
+def _invert_transpose(J, n, M):
+    """Invert J[n]^T into M[:, 6:] (M (6, 12) scratch).
+
+    Returns the 1-norm condition number of J[n]^T (exact, from the inverse itself), or inf if
+    it is exactly singular.
+    """
+    norm = 0.0
+    for i in range(6):
+        srow = 0.0  # 1-norm of J^T = max row sum of |J|
+        for j in range(6):
+            M[i, j] = J[n, j, i]
+            M[i, 6 + j] = 1.0 if i == j else 0.0
+            srow += abs(J[n, i, j])
+        if srow > norm:
+            norm = srow
+    if not _gauss_jordan(M):
+        return np.inf
+    return _inverse_cond1(norm, M)
 
 
 @njit(**_JIT)

@@ -39,6 +39,8 @@ from numba import njit
 from numpy.typing import ArrayLike
 
 from ._arrays import as_array, as_batch
+from ._kernels import cond1 as _cond1
+from ._kernels import rotation
 from .errors import HexadynError, ShapeError
 from .geometry import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
@@ -294,22 +296,6 @@ def _jacobians(hexapod: Hexapod, pos: np.ndarray, R: np.ndarray) -> np.ndarray:
 
 
 @njit(**_JIT)
-def _rpy_matrix(phi, theta, psi, R):
-    cf, sf = math.cos(phi), math.sin(phi)
-    ct, st = math.cos(theta), math.sin(theta)
-    cp, sp = math.cos(psi), math.sin(psi)
-    R[0, 0] = cp * ct
-    R[0, 1] = cp * st * sf - sp * cf
-    R[0, 2] = cp * st * cf + sp * sf
-    R[1, 0] = sp * ct
-    R[1, 1] = sp * st * sf + cp * cf
-    R[1, 2] = sp * st * cf - cp * sf
-    R[2, 0] = -st
-    R[2, 1] = ct * sf
-    R[2, 2] = ct * cf
-
-
-@njit(**_JIT)
 def _rpy_batch(R, out):
     """Roll, pitch, yaw of rotation matrices (N, 3, 3) -> out (N, 3); pitch by atan2 (accurate
     near +-90 deg); at exact gimbal lock roll = 0 and the rotation goes to yaw."""
@@ -398,52 +384,6 @@ def _solve6(J, rhs, x, A):
 
 
 @njit(**_JIT)
-def _cond1(J, M):
-    """1-norm condition number of J (6, 6) by Gauss-Jordan inversion (M (6, 12) scratch)."""
-    norm = 0.0
-    for j in range(6):
-        col = 0.0
-        for i in range(6):
-            col += abs(J[i, j])
-            M[i, j] = J[i, j]
-            M[i, 6 + j] = 0.0
-        M[j, 6 + j] = 1.0
-        if col > norm:
-            norm = col
-    for k in range(6):
-        p = k
-        big = abs(M[k, k])
-        for i in range(k + 1, 6):
-            if abs(M[i, k]) > big:
-                big = abs(M[i, k])
-                p = i
-        if big == 0.0 or not math.isfinite(big):
-            return np.inf
-        if p != k:
-            for j in range(12):
-                t = M[k, j]
-                M[k, j] = M[p, j]
-                M[p, j] = t
-        inv = 1.0 / M[k, k]
-        for j in range(12):
-            M[k, j] *= inv
-        for i in range(6):
-            if i != k:
-                fct = M[i, k]
-                if fct != 0.0:
-                    for j in range(12):
-                        M[i, j] -= fct * M[k, j]
-    inv_norm = 0.0
-    for j in range(6):
-        col = 0.0
-        for i in range(6):
-            col += abs(M[i, 6 + j])
-        if col > inv_norm:
-            inv_norm = col
-    return norm * inv_norm
-
-
-@njit(**_JIT)
 def _rotate(dx, dy, dz, alpha, R, out):
     """out = exp(alpha [d]x) @ R (Rodrigues)."""
     wx, wy, wz = alpha * dx, alpha * dy, alpha * dz
@@ -529,7 +469,7 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
             gi = n if n_guess > 1 else 0
             for i in range(3):
                 p[i] = guess[gi, i]
-            _rpy_matrix(guess[gi, 3], guess[gi, 4], guess[gi, 5], R)
+            rotation(guess[gi, 3], guess[gi, 4], guess[gi, 5], R)
         tgt = target[n]
         s = _residual(p, R, a, b, tgt, f, J)
         for i in range(6):

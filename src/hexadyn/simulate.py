@@ -46,7 +46,8 @@ from numpy.typing import ArrayLike
 from ._arrays import as_array, as_batch
 from .dynamics import STANDARD_GRAVITY, gravity_vector
 from .errors import HexadynError, ModelError, SingularPoseError, UnreachablePoseError
-from .forward_kinematics import _cond1, _rpy_batch
+from ._kernels import cond1 as _cond1
+from .forward_kinematics import _rpy_batch
 from .geometry import MAX_CONDITION, Hexapod
 from .loads import ExternalLoad
 from .motion import POSE_COLUMNS
