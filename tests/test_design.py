@@ -69,13 +69,16 @@ def _grid_volume(hexapod, box, n, lo_len, hi_len):
     poses = np.concatenate([P, np.zeros_like(P)], axis=1)
     L = _lengths_numpy(hexapod, poses)
     inside = ((L >= lo_len) & (L <= hi_len)).all(axis=1)
+    inside &= ((P[:, None, 2] + hexapod.platform_joints[:, 2]) > hexapod.base_joints[:, 2]).all(axis=1)  # above the base
     return inside.mean() * np.prod(box[1] - box[0])
 
 
 def test_workspace_volume_against_an_independent_grid_with_convergence(tanaka):
     w = design.workspace_volume(tanaka, LIMITS, samples=2**18)
-    g1 = _grid_volume(tanaka, w.box, 50, 0.16, 0.26)
-    g2 = _grid_volume(tanaka, w.box, 100, 0.16, 0.26)
+    c = tanaka.base_joints - tanaka.platform_joints  # independent box: every leg within 0.26 m
+    box = np.array([(c - 0.26).max(axis=0), (c + 0.26).min(axis=0)])
+    g1 = _grid_volume(tanaka, box, 50, 0.16, 0.26)
+    g2 = _grid_volume(tanaka, box, 100, 0.16, 0.26)
     grid_err = abs(g2 - g1)  # the midpoint grid converges ~ h: the finer one is within this
     assert abs(w.volume - g2) < 4 * w.standard_error + grid_err
     assert w.relative_error < 5e-3
@@ -90,10 +93,14 @@ def test_workspace_points_respect_the_limits_and_box_contains_all(tanaka, rng):
     poses = np.concatenate([w.points, np.zeros_like(w.points)], axis=1)
     L = _lengths_numpy(tanaka, poses)
     assert len(w.points) > 1000 and ((L >= 0.16) & (L <= 0.26)).all()
+    # only the workspace above the base: every platform joint above its base joint
+    A_z = w.points[:, None, 2] + tanaka.platform_joints[:, 2]
+    assert (A_z > tanaka.base_joints[:, 2]).all()
     # no feasible point lies outside the box: sample a larger box
     big = w.box.mean(0) + (w.box - w.box.mean(0)) * 1.5
     P = big[0] + rng.uniform(size=(200000, 3)) * (big[1] - big[0])
     ok = design.feasible(tanaka, np.concatenate([P, np.zeros_like(P)], axis=1), LIMITS).ok
+    ok &= ((P[:, None, 2] + tanaka.platform_joints[:, 2]) > tanaka.base_joints[:, 2]).all(axis=1)  # above the base
     inside = ((P >= w.box[0]) & (P <= w.box[1])).all(axis=1)
     assert ok.any() and not (ok & ~inside).any()
 

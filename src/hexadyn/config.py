@@ -237,6 +237,8 @@ class UnitsSpec(_Section):
     flow: str | None = None
     damping: str | None = None
     angular_speed: str | None = None
+    stiffness: str | None = None
+    integral_gain: str | None = None
 
     @model_validator(mode="after")
     def _known(self):

@@ -332,7 +332,11 @@ def _position_box(hexapod: Hexapod, orientation: np.ndarray, lmax: np.ndarray) -
     """A box certainly containing every reachable position of O' at this orientation.
 
     Leg i reaches p only if |p + R a_i - b_i| <= Lmax_i: p lies in the ball of radius Lmax_i
-    about c_i = b_i - R a_i; the box bounds the intersection of the balls.
+    about c_i = b_i - R a_i; the box bounds the intersection of the balls.  The platform stays
+    on its neutral side of the base: if every leg points up from its base joint at the neutral
+    pose, every platform joint stays above its base joint (p_z > max_i c_i,z), and the mirror
+    image of the workspace below the base, which the leg lengths alone would allow, is cut
+    off (likewise for a hanging hexapod).
     """
     if not np.all(np.isfinite(lmax)):
         raise ModelError("workspace: needs a maximum leg length (ActuatorLimits.stroke or the hexapod's leg_limits)")
@@ -341,6 +345,11 @@ def _position_box(hexapod: Hexapod, orientation: np.ndarray, lmax: np.ndarray) -
     c = hexapod.base_joints - hexapod.platform_joints @ rpy_matrix(orientation).T
     lo = (c - lmax[:, None]).max(axis=0)
     hi = (c + lmax[:, None]).min(axis=0)
+    up = hexapod.neutral_jacobian[:, 2]  # z components of the legs' unit vectors
+    if np.all(up > 0):
+        lo[2] = max(lo[2], float(c[:, 2].max()))
+    elif np.all(up < 0):
+        hi[2] = min(hi[2], float(c[:, 2].min()))
     return lo, hi
 
 
@@ -408,6 +417,10 @@ def workspace_volume(
     keep_points: int = 20_000,
 ) -> WorkspaceResult:
     """Volume of the constant-orientation workspace (positions of O' where every limit holds).
+
+    Only positions on the neutral side of the base count (every leg pointing up from its base
+    joint for an upright hexapod): the leg lengths alone would also admit a mirror image of
+    the workspace below the base, which no real platform reaches.
 
     Parameters
     ----------
