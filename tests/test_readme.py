@@ -23,3 +23,16 @@ def test_ci_runs_the_readme_test_command():
     assert test_command == "python3 -m pytest"
     ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
     assert test_command in ci.splitlines()
+
+
+def test_every_command_in_the_readme_table_exists():
+    import shutil
+    import subprocess
+
+    commands = re.findall(r"^\| `hexadyn ([a-z]+(?: mjcf)?)", README, flags=re.M)
+    assert len(commands) >= 5
+    exe = shutil.which("hexadyn")
+    assert exe, "the hexadyn console script is not installed (pip install -e .)"
+    for cmd in commands:
+        out = subprocess.run([exe, *cmd.split(), "--help"], capture_output=True, text=True, timeout=120)
+        assert out.returncode == 0, f"hexadyn {cmd} --help failed: {out.stderr}"
