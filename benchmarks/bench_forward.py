@@ -19,20 +19,12 @@ import argparse
 import time
 
 import numpy as np
+from _timing import best_of
 
 import hexadyn
 from hexadyn import Motion, Sinusoid, inverse_dynamics, leg_lengths
 from hexadyn.forward_kinematics import forward_kinematics
 from hexadyn.simulate import forward_dynamics
-
-
-def best_of(fn, repeat: int) -> float:
-    best = np.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def main() -> None:

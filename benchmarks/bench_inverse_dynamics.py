@@ -16,23 +16,13 @@ Single-threaded: numba kernels are serial and BLAS is not used on the hot path.
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
+from _timing import best_of
 
 import hexadyn
 from hexadyn import ExternalLoad, LegModel, Motion, RigidBody, inverse_dynamics, leg_forces
 from hexadyn.rotation import body_angular_acceleration, body_angular_velocity, rpy_matrix
-
-
-def best_of(fn, repeat: int) -> float:
-    """Best wall time of ``repeat`` calls [s] (the least disturbed by other load)."""
-    best = np.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def random_motion(hexapod, n: int, rng) -> Motion:

@@ -78,3 +78,17 @@ def leg_forces(hexapod, pose, rate, accel, gravity=9.80665, loads=()):
     F = np.linalg.solve(A, np.concatenate([f_legs, n_legs_c]))
     wrench_O = np.concatenate([f_legs, n_legs_c + np.cross(rho, f_legs)])
     return F, wrench_O
+
+
+def platform_energy(hexapod, motion, g):
+    """Kinetic plus potential energy of the moving body per sample, from exact rates (Eq. 10)."""
+    body = hexapod.moving_body
+    E = np.empty(len(motion))
+    for n in range(len(motion)):
+        q, qd = motion.pose[n], motion.pose_rate[n]
+        R = rot(q[3:])
+        wb = omega_body(q[3:], qd[3:])
+        rho = R @ body.com
+        v_c = qd[:3] + np.cross(R @ wb, rho)
+        E[n] = 0.5 * body.mass * v_c @ v_c + 0.5 * wb @ body.inertia @ wb - body.mass * g @ (q[:3] + rho)
+    return E

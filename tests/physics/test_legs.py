@@ -120,19 +120,6 @@ def _leg_energy(hexapod, motion, legs, g):
     return E
 
 
-def _platform_energy(hexapod, motion, g):
-    body = hexapod.moving_body
-    E = np.zeros(len(motion))
-    for n in range(len(motion)):
-        q, qd = motion.pose[n], motion.pose_rate[n]
-        R = reference.rot(q[3:])
-        wb = reference.omega_body(q[3:], qd[3:])
-        rho = R @ body.com
-        v_c = qd[:3] + np.cross(R @ wb, rho)
-        E[n] = 0.5 * body.mass * v_c @ v_c + 0.5 * wb @ body.inertia @ wb - body.mass * g @ (q[:3] + rho)
-    return E
-
-
 @pytest.mark.parametrize("seed", range(3))
 def test_power_balance_with_leg_inertia(tanaka, seed):
     rng = np.random.default_rng(100 + seed)
@@ -144,7 +131,7 @@ def test_power_balance_with_leg_inertia(tanaka, seed):
     r = inverse_dynamics(hexapod, _motion(hexapod, t), loads=[load], gravity=g)
     p_act = (r.leg_forces * r.leg_velocities).sum(axis=1)
     h = 2e-4
-    E = {k: _leg_energy(hexapod, _motion(hexapod, t + k * h), legs, g) + _platform_energy(hexapod, _motion(hexapod, t + k * h), g) for k in (-2, -1, 1, 2)}
+    E = {k: _leg_energy(hexapod, _motion(hexapod, t + k * h), legs, g) + reference.platform_energy(hexapod, _motion(hexapod, t + k * h), g) for k in (-2, -1, 1, 2)}
     dE = (E[-2] - 8 * E[-1] + 8 * E[1] - E[2]) / (12 * h)
     # external power of the tool load
     m = _motion(hexapod, t)

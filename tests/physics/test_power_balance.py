@@ -15,20 +15,6 @@ def _random_components(rng):
     return comps
 
 
-def _energy(hexapod, motion, g):
-    body = hexapod.moving_body
-    E = np.empty(len(motion))
-    for n in range(len(motion)):
-        q, qd = motion.pose[n], motion.pose_rate[n]
-        R = reference.rot(q[3:])
-        wb = reference.omega_body(q[3:], qd[3:])
-        rho = R @ body.com
-        v_c = qd[:3] + np.cross(R @ wb, rho)
-        c = q[:3] + rho
-        E[n] = 0.5 * body.mass * v_c @ v_c + 0.5 * wb @ body.inertia @ wb - body.mass * g @ c
-    return E
-
-
 def _external_power(motion, loads):
     P = np.zeros(len(motion))
     for n in range(len(motion)):
@@ -60,7 +46,7 @@ def test_power_balance_along_random_smooth_motions(tanaka, seed):
     p_legs = (result.leg_forces * result.leg_velocities).sum(axis=1)
     # dE/dt by a fourth-order central difference of the exactly sampled energy
     h = 2e-4
-    E = {k: _energy(hexapod, Motion.sinusoidal(hexapod, comps, time=t + k * h), g) for k in (-2, -1, 1, 2)}
+    E = {k: reference.platform_energy(hexapod, Motion.sinusoidal(hexapod, comps, time=t + k * h), g) for k in (-2, -1, 1, 2)}
     dE = (E[-2] - 8 * E[-1] + 8 * E[1] - E[2]) / (12 * h)
     p_ext = _external_power(motion, loads)
     scale = np.abs(p_legs).max()
@@ -83,6 +69,6 @@ def test_power_balance_resolves_a_small_modelling_error(tanaka):
     wrong = inverse_dynamics(hexapod, motion, gravity=9.81)
     p_legs = (wrong.leg_forces * wrong.leg_velocities).sum(axis=1)
     h = 2e-4
-    E = {k: _energy(hexapod, Motion.sinusoidal(hexapod, comps, time=t + k * h), g) for k in (-2, -1, 1, 2)}
+    E = {k: reference.platform_energy(hexapod, Motion.sinusoidal(hexapod, comps, time=t + k * h), g) for k in (-2, -1, 1, 2)}
     dE = (E[-2] - 8 * E[-1] + 8 * E[1] - E[2]) / (12 * h)
     assert np.abs(p_legs - dE).max() > 1e4 * 1e-8 * np.abs(p_legs).max()
