@@ -62,6 +62,33 @@ def body_rates(phi, theta, dphi, dtheta, dpsi, ddphi, ddtheta, ddpsi):
 
 
 @njit(**_JIT)
+def leg_row(p, R, a, b, i, J, n):
+    """Leg i of the pose (p, R): writes its twist-Jacobian row [u, r x u] into J[n, i].
+
+    Returns ``(length, ux, uy, uz, rx, ry, rz)`` with ``r = R a_i`` (paper Eq. 1:
+    ``l_i = p + R a_i - b_i``).  The one place the leg geometry is computed.
+    """
+    rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
+    ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
+    rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
+    lx = p[0] + rx - b[i, 0]
+    ly = p[1] + ry - b[i, 1]
+    lz = p[2] + rz - b[i, 2]
+    length = math.sqrt(lx * lx + ly * ly + lz * lz)
+    inv = 1.0 / length
+    ux = lx * inv
+    uy = ly * inv
+    uz = lz * inv
+    J[n, i, 0] = ux
+    J[n, i, 1] = uy
+    J[n, i, 2] = uz
+    J[n, i, 3] = ry * uz - rz * uy
+    J[n, i, 4] = rz * ux - rx * uz
+    J[n, i, 5] = rx * uy - ry * ux
+    return length, ux, uy, uz, rx, ry, rz
+
+
+@njit(**_JIT)
 def _load_sample(pose, rate, accel, n, euler, p, R, tw, twa):
     """Fill the per-sample scratch p, R, tw, twa from sample n of the inputs.
 
@@ -99,24 +126,8 @@ def _legs(p, R, tw, twa, n, a, b, lengths, speeds, accels, J, vA, aA):
     wx, wy, wz = tw[3], tw[4], tw[5]
     bx, by, bz = twa[3], twa[4], twa[5]
     for i in range(6):
-        # r = R a_i (base components of the platform joint offset)
-        rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
-        ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
-        rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
-        lx = p[0] + rx - b[i, 0]
-        ly = p[1] + ry - b[i, 1]
-        lz = p[2] + rz - b[i, 2]
-        length = math.sqrt(lx * lx + ly * ly + lz * lz)
+        length, ux, uy, uz, rx, ry, rz = leg_row(p, R, a, b, i, J, n)
         inv = 1.0 / length
-        ux = lx * inv
-        uy = ly * inv
-        uz = lz * inv
-        J[n, i, 0] = ux
-        J[n, i, 1] = uy
-        J[n, i, 2] = uz
-        J[n, i, 3] = ry * uz - rz * uy
-        J[n, i, 4] = rz * ux - rx * uz
-        J[n, i, 5] = rx * uy - ry * ux
         # velocity of joint A_i: v + w x r
         tx = wy * rz - wz * ry
         ty = wz * rx - wx * rz

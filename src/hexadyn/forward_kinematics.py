@@ -40,7 +40,7 @@ from numpy.typing import ArrayLike
 
 from ._arrays import as_array, as_batch
 from ._kernels import cond1 as _cond1
-from ._kernels import rotation
+from ._kernels import leg_row, rotation
 from .errors import HexadynError, ShapeError
 from .geometry import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
@@ -317,22 +317,9 @@ def _rpy_batch(R, out):
 def _residual(p, R, a, b, target, f, J):
     """Fill f (6,) = lengths - target and the twist Jacobian J (6, 6); return sum f^2."""
     s = 0.0
+    J3 = J.reshape((1, 6, 6))
     for i in range(6):
-        rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
-        ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
-        rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
-        lx = p[0] + rx - b[i, 0]
-        ly = p[1] + ry - b[i, 1]
-        lz = p[2] + rz - b[i, 2]
-        L = math.sqrt(lx * lx + ly * ly + lz * lz)
-        inv = 1.0 / L
-        ux, uy, uz = lx * inv, ly * inv, lz * inv
-        J[i, 0] = ux
-        J[i, 1] = uy
-        J[i, 2] = uz
-        J[i, 3] = ry * uz - rz * uy
-        J[i, 4] = rz * ux - rx * uz
-        J[i, 5] = rx * uy - ry * ux
+        L = leg_row(p, R, a, b, i, J3, 0)[0]
         f[i] = L - target[i]
         s += f[i] * f[i]
     return s

@@ -47,6 +47,7 @@ from ._arrays import as_array, as_batch
 from .dynamics import STANDARD_GRAVITY, gravity_vector
 from .errors import HexadynError, ModelError, SingularPoseError, UnreachablePoseError
 from ._kernels import cond1 as _cond1
+from ._kernels import leg_row
 from .forward_kinematics import _rpy_batch
 from .geometry import MAX_CONDITION, Hexapod
 from .loads import ExternalLoad
@@ -184,19 +185,9 @@ def _legs_state(y, a, b, R, L, Ld, J):
     """Rotation, leg lengths, rates and twist Jacobian of state y; returns |q|."""
     nq = _quat_matrix(y[3:7], R)
     vx, vy, vz, wx, wy, wz = y[7], y[8], y[9], y[10], y[11], y[12]
+    J3 = J.reshape((1, 6, 6))
     for i in range(6):
-        rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
-        ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
-        rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
-        lx = y[0] + rx - b[i, 0]
-        ly = y[1] + ry - b[i, 1]
-        lz = y[2] + rz - b[i, 2]
-        length = math.sqrt(lx * lx + ly * ly + lz * lz)
-        ux, uy, uz = lx / length, ly / length, lz / length
-        J[i, 0], J[i, 1], J[i, 2] = ux, uy, uz
-        J[i, 3] = ry * uz - rz * uy
-        J[i, 4] = rz * ux - rx * uz
-        J[i, 5] = rx * uy - ry * ux
+        length, ux, uy, uz, rx, ry, rz = leg_row(y, R, a, b, i, J3, 0)
         L[i] = length
         Ld[i] = ux * (vx + wy * rz - wz * ry) + uy * (vy + wz * rx - wx * rz) + uz * (vz + wx * ry - wy * rx)
     return nq
