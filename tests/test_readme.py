@@ -36,3 +36,10 @@ def test_every_command_in_the_readme_table_exists():
     for cmd in commands:
         out = subprocess.run([exe, *cmd.split(), "--help"], capture_output=True, text=True, timeout=120)
         assert out.returncode == 0, f"hexadyn {cmd} --help failed: {out.stderr}"
+
+
+def test_every_example_file_named_in_the_readme_exists():
+    names = set(re.findall(r"\b(examples/[\w/.-]+\.(?:toml|csv))", README))
+    assert names
+    missing = sorted(n for n in names if not (ROOT / n).is_file())
+    assert not missing, f"README names missing example files: {missing}"
