@@ -19,8 +19,9 @@ pin = pytest.importorskip(
 )
 
 import hexadyn  # noqa: E402
-from hexadyn import ExternalLoad, Hexapod, Motion, RigidBody, inverse_dynamics, presets  # noqa: E402
+from hexadyn import ExternalLoad, Hexapod, Motion, inverse_dynamics, presets  # noqa: E402
 from hexadyn.crosscheck import pinocchio_model as pm  # noqa: E402
+from crosscheck_random import random_body, random_symmetric, with_random_payloads  # noqa: E402
 
 pytestmark = pytest.mark.crosscheck
 
@@ -29,47 +30,6 @@ G0 = 9.80665
 
 
 # -- random inputs -------------------------------------------------------------------------
-
-
-def random_inertia(rng, scale: float) -> np.ndarray:
-    """Full symmetric inertia R diag(I1, I2, I3) R^T obeying the triangle inequality [kg m^2]."""
-    s = rng.uniform(0.05, 1.0, 3) * scale  # second moments sum m x^2 etc. (> 0)
-    principal = np.array([s[1] + s[2], s[0] + s[2], s[0] + s[1]])  # triangle inequality holds
-    R = Rotation.random(random_state=rng).as_matrix()
-    inertia = R @ np.diag(principal) @ R.T
-    return 0.5 * (inertia + inertia.T)
-
-
-def random_body(rng, name: str = "") -> RigidBody:
-    mass = rng.uniform(0.2, 25.0)
-    com = np.array([rng.uniform(-0.25, 0.25), rng.uniform(-0.25, 0.25), rng.uniform(-0.1, 0.4)])
-    return RigidBody(mass=mass, com=com, inertia=random_inertia(rng, mass * 0.02), name=name)
-
-
-def with_random_payloads(rng, hexapod: Hexapod, max_payloads: int = 3) -> Hexapod:
-    for k in range(rng.integers(1, max_payloads + 1)):
-        hexapod = hexapod.with_payload(random_body(rng, f"payload {k}"))
-    return hexapod
-
-
-def random_symmetric(rng) -> Hexapod:
-    """A random, well-conditioned three-fold symmetric hexapod with an off-centre platform COM."""
-    while True:
-        try:
-            hexapod = Hexapod.symmetric(
-                base_radius=rng.uniform(0.2, 0.7),
-                platform_radius=rng.uniform(0.1, 0.45),
-                base_spacing=np.deg2rad(rng.uniform(8.0, 50.0)),
-                platform_spacing=np.deg2rad(rng.uniform(8.0, 50.0)),
-                neutral_height=rng.uniform(0.3, 0.9),
-                platform=random_body(rng, "platform"),
-                base_z=rng.uniform(-0.05, 0.05),
-                platform_z=rng.uniform(-0.08, 0.02),
-            )
-        except hexadyn.ModelError:
-            continue
-        if np.linalg.cond(hexapod.neutral_jacobian) < 50.0:
-            return hexapod
 
 
 def random_poses(rng, hexapod: Hexapod, n: int) -> np.ndarray:

@@ -13,7 +13,6 @@ import sys
 
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
 
 pin = pytest.importorskip(
     "pinocchio",
@@ -33,6 +32,7 @@ from hexadyn import (  # noqa: E402
 )
 from hexadyn.crosscheck import pinocchio_legs as pl  # noqa: E402
 from hexadyn.crosscheck import pinocchio_model as pm  # noqa: E402
+import crosscheck_random as cr  # noqa: E402
 
 pytestmark = pytest.mark.crosscheck
 
@@ -43,25 +43,20 @@ G0 = 9.80665
 # -- random inputs -------------------------------------------------------------------------
 
 
-def random_inertia(rng, scale: float) -> np.ndarray:
-    """Full symmetric inertia obeying the triangle inequality [kg m^2]."""
-    s = rng.uniform(0.05, 1.0, 3) * scale
-    principal = np.array([s[1] + s[2], s[0] + s[2], s[0] + s[1]])
-    R = Rotation.random(random_state=rng).as_matrix()
-    inertia = R @ np.diag(principal) @ R.T
-    return 0.5 * (inertia + inertia.T)
+# this file's bodies: a little lighter and closer to O' than the free-flyer check's
+_BODY = dict(mass=(0.5, 20.0), com_xy=0.2, com_z=(-0.1, 0.3))
 
 
 def random_body(rng, name: str = "") -> RigidBody:
-    mass = rng.uniform(0.5, 20.0)
-    com = np.array([rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.1, 0.3)])
-    return RigidBody(mass=mass, com=com, inertia=random_inertia(rng, mass * 0.02), name=name)
+    return cr.random_body(rng, name, **_BODY)
 
 
 def with_random_payloads(rng, hexapod: Hexapod, max_payloads: int = 2) -> Hexapod:
-    for k in range(rng.integers(1, max_payloads + 1)):
-        hexapod = hexapod.with_payload(random_body(rng, f"payload {k}"))
-    return hexapod
+    return cr.with_random_payloads(rng, hexapod, max_payloads, **_BODY)
+
+
+def random_symmetric(rng) -> Hexapod:
+    return cr.random_symmetric(rng, **_BODY)
 
 
 def random_legs(rng) -> LegModel:
@@ -75,26 +70,6 @@ def random_legs(rng) -> LegModel:
         piston_inertia=rng.uniform(0.0, 0.03, 6),
         name="random",
     )
-
-
-def random_symmetric(rng) -> Hexapod:
-    """A random, well-conditioned three-fold symmetric hexapod with an off-centre platform COM."""
-    while True:
-        try:
-            hexapod = Hexapod.symmetric(
-                base_radius=rng.uniform(0.2, 0.7),
-                platform_radius=rng.uniform(0.1, 0.45),
-                base_spacing=np.deg2rad(rng.uniform(8.0, 50.0)),
-                platform_spacing=np.deg2rad(rng.uniform(8.0, 50.0)),
-                neutral_height=rng.uniform(0.3, 0.9),
-                platform=random_body(rng, "platform"),
-                base_z=rng.uniform(-0.05, 0.05),
-                platform_z=rng.uniform(-0.08, 0.02),
-            )
-        except hexadyn.ModelError:
-            continue
-        if np.linalg.cond(hexapod.neutral_jacobian) < 50.0:
-            return hexapod
 
 
 def random_motion(rng, hexapod: Hexapod, n: int) -> Motion:
