@@ -8,9 +8,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .errors import ShapeError
+from .errors import ModelError, ShapeError
 
-__all__ = ["as_array", "as_batch"]
+__all__ = ["as_array", "as_batch", "per_leg"]
 
 
 def _describe(shape) -> str:
@@ -60,3 +60,29 @@ def _check_finite(arr: np.ndarray, name: str) -> None:
         bad = np.argwhere(~np.isfinite(arr))[0]
         where = "[" + ", ".join(str(int(i)) for i in bad) + "]"
         raise ShapeError(f"{name}: every value must be finite; {name}{where} is {arr[tuple(bad)]}")
+
+
+def per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=False, at_most=None) -> np.ndarray:
+    """One value for every leg, or six (leg 1 first), as a read-only (6,) float array.
+
+    Errors (:class:`~hexadyn.errors.ModelError`) name ``owner.name``, the leg and the rule.
+    """
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ModelError(f"{owner}.{name}: expected a number in {unit} or one per leg, got {value!r}") from None
+    if arr.ndim == 0:
+        arr = np.full(6, float(arr))
+    if arr.shape != (6,):
+        raise ModelError(f"{owner}.{name}: expected one value or one per leg (6,), got shape {arr.shape}")
+    for i, x in enumerate(arr):
+        if not np.isfinite(x):
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)}; must be finite")
+        if positive and x <= 0:
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be > 0")
+        if nonneg and x < 0:
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be >= 0")
+        if at_most is not None and x > at_most:
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r}; must be <= {at_most}")
+    arr.flags.writeable = False
+    return arr

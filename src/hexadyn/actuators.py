@@ -29,6 +29,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._arrays import per_leg as _per_leg
 from .errors import ModelError
 
 __all__ = [
@@ -41,28 +42,6 @@ __all__ = [
     "ActuatorSummary",
     "actuator_demand",
 ]
-
-
-def _per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=False, at_most=None) -> np.ndarray:
-    try:
-        arr = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ModelError(f"{owner}.{name}: expected a number in {unit} or one per leg, got {value!r}") from None
-    if arr.ndim == 0:
-        arr = np.full(6, float(arr))
-    if arr.shape != (6,):
-        raise ModelError(f"{owner}.{name}: expected one value or one per leg (6,), got shape {arr.shape}")
-    for i, x in enumerate(arr):
-        if not np.isfinite(x):
-            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)}; must be finite")
-        if positive and x <= 0:
-            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be > 0")
-        if nonneg and x < 0:
-            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be >= 0")
-        if at_most is not None and x > at_most:
-            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r}; must be <= {at_most}")
-    arr.flags.writeable = False
-    return arr
 
 
 class _PerLeg:

@@ -34,6 +34,7 @@ from numba import njit
 from numpy.typing import ArrayLike
 
 from .dynamics import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
+from ._arrays import per_leg
 from .errors import ModelError
 from .geometry import Hexapod
 from .kinematics import leg_kinematics
@@ -59,15 +60,8 @@ def _per_leg(value, name, unit, allow_none=True, positive=False):
         if allow_none:
             return None
         raise ModelError(f"{name}: required ({unit})")
-    arr = np.array(value, dtype=float)
-    if arr.ndim == 0:
-        arr = np.full(6, float(arr))
-    if arr.shape != (6,) or not np.all(np.isfinite(arr)):
-        raise ModelError(f"{name}: expected a finite number in {unit} or one per leg (6,), got {value!r}")
-    if np.any(arr < 0) or (positive and np.any(arr <= 0)):
-        raise ModelError(f"{name}: must be {'> 0' if positive else '>= 0'} {unit}, got {value!r}")
-    arr.flags.writeable = False
-    return arr
+    owner, field = name.split(".", 1)
+    return per_leg(owner, field, value, unit, positive=positive, nonneg=True)
 
 
 @dataclass(frozen=True, eq=False)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._arrays import per_leg
 from .errors import ModelError
 
 __all__ = ["LegModel"]
@@ -64,24 +65,8 @@ class LegModel:
 
     def __post_init__(self):
         for field, unit in zip(_FIELDS, _UNITS):
-            value = getattr(self, field)
-            try:
-                arr = np.array(value, dtype=np.float64)
-            except (TypeError, ValueError):
-                raise ModelError(f"LegModel.{field}: expected a number in {unit} or 6 of them, got {value!r}") from None
-            if arr.ndim == 0:
-                arr = np.full(6, float(arr))
-            if arr.shape != (6,):
-                raise ModelError(f"LegModel.{field}: expected one value or one per leg (6,), got shape {arr.shape}")
-            bad = np.flatnonzero(~np.isfinite(arr))
-            if bad.size:
-                raise ModelError(f"LegModel.{field}: leg {bad[0] + 1} is {float(arr[bad[0]])}; every value must be finite")
-            if field.endswith(("mass", "inertia")):
-                neg = np.flatnonzero(arr < 0)
-                if neg.size:
-                    raise ModelError(f"LegModel.{field}: leg {neg[0] + 1} is {float(arr[neg[0]])!r} {unit}; must be >= 0")
-            arr.flags.writeable = False
-            object.__setattr__(self, field, arr)
+            value = per_leg("LegModel", field, getattr(self, field), unit, nonneg=field.endswith(("mass", "inertia")))
+            object.__setattr__(self, field, value)
 
     @classmethod
     def per_leg(cls, legs: Sequence["LegModel"], name: str = "") -> "LegModel":
