@@ -49,3 +49,10 @@ def random_symmetric(rng, **body) -> Hexapod:
             continue
         if np.linalg.cond(hexapod.neutral_jacobian) < 50.0:
             return hexapod
+
+
+def random_gravity(rng):
+    """A scalar (along -z) or a vector of random direction and magnitude [m/s^2]."""
+    if rng.random() < 0.25:
+        return float(rng.uniform(0.0, 20.0))
+    return rng.normal(size=3) * rng.uniform(0.0, 15.0)

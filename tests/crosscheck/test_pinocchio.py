@@ -21,7 +21,7 @@ pin = pytest.importorskip(
 import hexadyn  # noqa: E402
 from hexadyn import ExternalLoad, Hexapod, Motion, inverse_dynamics, presets  # noqa: E402
 from hexadyn.crosscheck import pinocchio_model as pm  # noqa: E402
-from crosscheck_random import random_body, random_symmetric, with_random_payloads  # noqa: E402
+from crosscheck_random import random_body, random_gravity, random_symmetric, with_random_payloads  # noqa: E402
 
 pytestmark = pytest.mark.crosscheck
 
@@ -47,13 +47,6 @@ def random_motion(rng, hexapod: Hexapod, n: int) -> Motion:
     scale = 10.0 ** rng.uniform(-2.0, 2.0, (n, 1))
     accel = scale * np.column_stack([rng.normal(0.0, 5.0, (n, 3)), rng.normal(0.0, 20.0, (n, 3))])
     return Motion(np.arange(n, dtype=float), pose, rate, accel)
-
-
-def random_gravity(rng):
-    """A scalar (along -z) or a vector of random direction and magnitude [m/s^2]."""
-    if rng.random() < 0.25:
-        return float(rng.uniform(0.0, 20.0))
-    return rng.normal(size=3) * rng.uniform(0.0, 15.0)
 
 
 def random_loads(rng, n: int, k: int | None = None) -> list[ExternalLoad]:

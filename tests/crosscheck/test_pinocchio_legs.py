@@ -33,6 +33,7 @@ from hexadyn import (  # noqa: E402
 from hexadyn.crosscheck import pinocchio_legs as pl  # noqa: E402
 from hexadyn.crosscheck import pinocchio_model as pm  # noqa: E402
 import crosscheck_random as cr  # noqa: E402
+from crosscheck_random import random_gravity  # noqa: E402
 
 pytestmark = pytest.mark.crosscheck
 
@@ -82,13 +83,6 @@ def random_motion(rng, hexapod: Hexapod, n: int) -> Motion:
     scale = 10.0 ** rng.uniform(-1.0, 1.5, (n, 1))
     accel = scale * np.column_stack([rng.normal(0.0, 5.0, (n, 3)), rng.normal(0.0, 20.0, (n, 3))])
     return Motion(np.arange(n, dtype=float), pose, rate, accel)
-
-
-def random_gravity(rng):
-    """A scalar (along -z) or a vector of random direction and magnitude [m/s^2]."""
-    if rng.random() < 0.25:
-        return float(rng.uniform(0.0, 20.0))
-    return rng.normal(size=3) * rng.uniform(0.0, 15.0)
 
 
 def random_loads(rng, n: int) -> list[ExternalLoad]:
