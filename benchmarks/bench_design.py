@@ -29,8 +29,8 @@ import numpy as np
 
 import hexadyn
 from hexadyn import ActuatorLimits, _kernels, design
-from hexadyn.kinematics import leg_lengths
-from hexadyn.sweep import expand, sweep, symmetric_metrics
+from hexadyn.kinematics.inverse import leg_lengths
+from hexadyn.design.sweep import expand, sweep, symmetric_metrics
 
 CHUNK = 1_000_000
 

@@ -23,8 +23,8 @@ from _timing import best_of
 
 import hexadyn
 from hexadyn import Motion, Sinusoid, inverse_dynamics, leg_lengths
-from hexadyn.forward_kinematics import forward_kinematics
-from hexadyn.simulate import forward_dynamics
+from hexadyn.kinematics.forward import forward_kinematics
+from hexadyn.dynamics.forward import forward_dynamics
 
 
 def main() -> None:
@@ -81,7 +81,7 @@ def main() -> None:
     print(f"  baseline: solve_ivp on a zero right-hand side, same step count: {sim_t / t_zero:.0f}x real time "
           f"(ratio hexadyn/overhead time = {t_fd / t_zero:.2f})")
     print(f"  target >= 100x real time: {'met' if sim_t / t_fd >= 100 else 'NOT met'}")
-    from hexadyn.control import simulate_tracking
+    from hexadyn.dynamics.control import simulate_tracking
 
     mt = Motion.sinusoidal(h, {"surge": Sinusoid(0.09, 1.0)}, duration=sim_t, sample_rate=1000)
     simulate_tracking(h, mt[:10])

@@ -22,7 +22,7 @@ from _timing import best_of
 
 import hexadyn
 from hexadyn import ExternalLoad, LegModel, Motion, RigidBody, inverse_dynamics, leg_forces
-from hexadyn.rotation import body_angular_acceleration, body_angular_velocity, rpy_matrix
+from hexadyn.kinematics.rotation import body_angular_acceleration, body_angular_velocity, rpy_matrix
 
 
 def random_motion(hexapod, n: int, rng) -> Motion:

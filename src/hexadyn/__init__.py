@@ -6,10 +6,11 @@ platform joint A_i and the base joint B_i of the paper's Table 1; a positive leg
 the platform away from the base; arrays are batch-first.
 """
 
-from . import design, presets
-from .actuators import Actuator, ActuatorLimits, ElectricActuator, Friction, HydraulicCylinder
-from .dynamics import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces, task_space_dynamics
-from .control import PIDController, ServoActuator, TrackingResult, simulate_tracking
+from .model import presets
+from . import design
+from .model.actuators import Actuator, ActuatorLimits, ElectricActuator, Friction, HydraulicCylinder
+from .dynamics.inverse import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces, task_space_dynamics
+from .dynamics.control import PIDController, ServoActuator, TrackingResult, simulate_tracking
 from .errors import (
     HexadynError,
     ModelError,
@@ -18,14 +19,14 @@ from .errors import (
     SingularPoseError,
     UnreachablePoseError,
 )
-from .forward_kinematics import FKStatus, ForwardKinematicsError, ForwardKinematicsResult, forward_kinematics
-from .geometry import Hexapod
-from .inertia import RigidBody
-from .legs import LegModel
-from .kinematics import LegKinematics, condition_number, jacobian, leg_kinematics, leg_lengths, leg_vectors
-from .loads import ExternalLoad
-from .motion import Motion, Sinusoid
-from .simulate import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
+from .kinematics.forward import FKStatus, ForwardKinematicsError, ForwardKinematicsResult, forward_kinematics
+from .model.hexapod import Hexapod
+from .model.rigid_body import RigidBody
+from .model.legs import LegModel
+from .kinematics.inverse import LegKinematics, condition_number, jacobian, leg_kinematics, leg_lengths, leg_vectors
+from .model.loads import ExternalLoad
+from .kinematics.motion import Motion, Sinusoid
+from .dynamics.forward import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
 
 __version__ = "0.1.0"
 

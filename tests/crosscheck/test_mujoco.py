@@ -1,8 +1,8 @@
 """The exported MJCF model in MuJoCo against hexadyn: static forces and a driven run.
 
-The MuJoCo model (:mod:`hexadyn.mjcf`) closes the six leg loops with soft ``connect``
+The MuJoCo model (:mod:`hexadyn.io.mjcf`) closes the six leg loops with soft ``connect``
 constraints; its massless-leg stand-ins (1 g per body) are given to hexadyn too
-(:func:`hexadyn.mjcf.effective_legs`), so both solve the same physics.
+(:func:`hexadyn.io.mjcf.effective_legs`), so both solve the same physics.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ mujoco = pytest.importorskip("mujoco", reason="MuJoCo is needed: pip install -e 
 
 import hexadyn  # noqa: E402
 from hexadyn import LegModel, Motion, Sinusoid, presets  # noqa: E402
-from hexadyn.mjcf import effective_legs, to_mjcf  # noqa: E402
+from hexadyn.io.mjcf import effective_legs, to_mjcf  # noqa: E402
 
 pytestmark = pytest.mark.crosscheck
 

@@ -129,13 +129,13 @@ def output_folder(out: Path, force: bool):
 
 def _publish_modes(folder: Path) -> None:
     """Give the folder the mode the umask allows (mkdtemp makes it private)."""
-    from ..export import umask
+    from .._files import umask
 
     folder.chmod(0o777 & ~umask())
 
 
 def _load(config: Path):
-    from ..config import load_config
+    from ..io.config import load_config
 
     return load_config(config)
 
@@ -183,7 +183,7 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
 @app.command("presets")
 def presets_cmd():
     """List the built-in hexapods, one line each."""
-    from .. import presets
+    from ..model import presets
 
     for name, text in presets.describe().items():
         typer.echo(f"{name:<12} {text}")
@@ -199,7 +199,7 @@ def check_cmd(
     The motion is run through the inverse dynamics too, so unreachable or singular poses are
     reported (with leg, sample and time).  Problems go to stderr, one line each.
     """
-    from ..config import ConfigError
+    from ..io.config import ConfigError
 
     debug = bool(ctx.find_root().params.get("debug"))
     failed = 0
@@ -227,7 +227,7 @@ def _check_one(config: Path) -> None:
     cfg = _load(config)
     lines = [_describe(cfg)]
     if cfg.motion is not None:
-        from ..summary import LegSummary
+        from ..dynamics.summary import LegSummary
 
         summary = LegSummary()
         for res in _analyse_chunks(cfg, config, CHUNK):
@@ -346,8 +346,8 @@ def run_cmd(
     import numpy as np
 
     from .. import __version__
-    from ..export import atomic_path, write_text
-    from ..summary import LegSummary
+    from .._files import atomic_path, write_text
+    from ..dynamics.summary import LegSummary
 
     formats = _formats(fmt) if plots else []
     _check_out(out, force)
@@ -385,7 +385,7 @@ def run_cmd(
         if plots:
             from types import SimpleNamespace
 
-            from ..plotting import plot_leg_time_series, save_figure
+            from ..viz.legs import plot_leg_time_series, save_figure
 
             data = SimpleNamespace(**{k: np.concatenate(v) for k, v in keep.items()})
             for quantity, stem in (("length", "lengths"), ("speed", "speeds"), ("force", "forces")):
@@ -421,9 +421,9 @@ def reproduce_cmd(
     """Reproduce Figures 5-7 of the paper's Section 5: PNG and SVG, their data as CSV, and summary.md."""
     import time as _time
 
-    from .. import presets
-    from .. import reproduce as rep
-    from ..export import write_dataframe, write_text
+    from ..model import presets
+    from ..papers import tanaka2015 as rep
+    from .._files import write_dataframe, write_text
     from ..units import to_si
 
     if paper != "tanaka2015":
@@ -447,7 +447,7 @@ def reproduce_cmd(
         for key, res in results.items():
             write_dataframe(res.to_dataframe(), tmp / f"{key}.csv")
             advance()
-        from ..plotting import save_figure
+        from ..viz.legs import save_figure
 
         for name, keys in rep.FIGURES.items():
             fig, _ = rep.draw_figure(name, results)
@@ -459,7 +459,7 @@ def reproduce_cmd(
         write_text(tmp / "summary.md", rep.summary_markdown(results, hexapod, gravity=g,
                                                              samples_per_period=samples_per_period, files=files))
         if report:
-            from ..report import report_for_reproduce
+            from ..viz.report import report_for_reproduce
 
             write_text(tmp / "report.html", report_for_reproduce(results, hexapod, gravity=g,
                                                                  samples_per_period=samples_per_period))
@@ -478,9 +478,9 @@ def config_dump_cmd(
     force: ForceOption = False,
 ):
     """Write a complete config (every joint, mass and inertia, SI) for a preset or a config."""
-    from .. import presets
-    from ..config import dump_config
-    from ..export import write_text
+    from ..model import presets
+    from ..io.config import dump_config
+    from .._files import write_text
 
     if (preset is None) == (config is None):
         raise CliError("config dump: give a PRESET or --config FILE (one of them)")

@@ -36,7 +36,7 @@ def workspace_cmd(
     import numpy as np
 
     from .. import design
-    from ..export import write_dataframe, write_text
+    from .._files import write_dataframe, write_text
 
     _check_out(out, force)
     cfg = _load(config)
@@ -66,8 +66,8 @@ def workspace_cmd(
                         tmp / "travel_ranges.csv")
         write_dataframe(pd.DataFrame(ws.points, columns=["x_m", "y_m", "z_m"]), tmp / "workspace_points.csv")
         if plots and ws.volume > 0:
-            from .. import design_plots as dp
-            from ..plotting import save_figure
+            from ..viz import design as dp
+            from ..viz.legs import save_figure
 
             save_figure(dp.plot_workspace_slice(ws, axis="z").figure, tmp / "workspace_slice_z.png")
             save_figure(dp.plot_workspace_slice(ws, axis="y").figure, tmp / "workspace_slice_y.png")
@@ -92,7 +92,7 @@ def envelope_cmd(
     frequency ([design] frequencies, axes) within the stroke, joint, speed and force limits,
     and the limit that binds; envelope.csv and envelope.png.  See docs/design.md."""
     from .. import design
-    from ..export import write_dataframe
+    from .._files import write_dataframe
 
     _check_out(out, force)
     cfg = _load(config)
@@ -106,8 +106,8 @@ def envelope_cmd(
     with output_folder(out, force) as tmp:
         write_dataframe(t, tmp / "envelope.csv")
         if plots:
-            from .. import design_plots as dp
-            from ..plotting import save_figure
+            from ..viz import design as dp
+            from ..viz.legs import save_figure
 
             save_figure(dp.envelope_figure(env, title=f"Motion envelope of {h.name}").figure, tmp / "envelope.png")
     typer.echo(f"motion envelope of {h.name} (largest amplitude; binding limit):")
@@ -130,7 +130,7 @@ def sweep_cmd(
     sweep.csv (+ sweep.parquet with pyarrow) and pareto.png.  See docs/design.md."""
     import time as _time
 
-    from .. import sweep as sw
+    from ..design import sweep as sw
 
     if backend is not None and backend not in sw.BACKENDS:
         raise CliError(f"--backend: expected one of {', '.join(sw.BACKENDS)}, got {backend!r}")
@@ -172,8 +172,8 @@ def sweep_cmd(
             sw.write_table(table, tmp / "sweep.parquet")
             written.append("sweep.parquet")
         if len(objectives) >= 2:
-            from .. import design_plots as dp
-            from ..plotting import save_figure
+            from ..viz import design as dp
+            from ..viz.legs import save_figure
 
             ok = table.error.isna()
             save_figure(dp.plot_pareto(table[ok], objectives[0], objectives[1], mask=table.pareto[ok],

@@ -27,8 +27,8 @@ def report_cmd(
     quantity, stretch and force against the moved axis for sinusoids, a per-leg summary with
     margins against limits, the model's parameters and the assumptions.  See docs/report.md.
     """
-    from ..export import write_text
-    from ..report import report_from_config
+    from .._files import write_text
+    from ..viz.report import report_from_config
     from ..units import to_si
 
     if plotlyjs not in ("gzip", "plain"):
@@ -71,7 +71,7 @@ def export_mjcf_cmd(
 ):
     """Write CONFIG's hexapod as a MuJoCo model (MJCF): legs with slide actuators, free
     platform, connect constraints closing the loops.  See docs/report.md."""
-    from ..mjcf import write_mjcf
+    from ..io.mjcf import write_mjcf
     from ..units import to_si
 
     if joint not in ("universal", "ball"):

@@ -25,7 +25,7 @@ def simulate_cmd(
     import time as _time
 
     from .. import __version__
-    from ..export import write_dataframe, write_text
+    from .._files import write_dataframe, write_text
 
     _check_out(out, force)
     cfg = _load(config)
@@ -45,16 +45,16 @@ def simulate_cmd(
             write_text(tmp / "config.toml", Path(config).read_text(encoding="utf-8"))
             advance(description="plotting")
             if plots:
-                from ..plotting import save_figure
+                from ..viz.legs import save_figure
 
                 title = f"{cfg.hexapod.name}: {s.kind} run"
                 if s.kind == "tracking":
-                    from ..control import plot_tracking
+                    from ..dynamics.control import plot_tracking
 
                     save_figure(plot_tracking(result, title=title).figure, tmp / "tracking.png")
                     result = result.simulation
                 if len(result):
-                    from ..simulate import plot_forward_dynamics
+                    from ..dynamics.forward import plot_forward_dynamics
 
                     save_figure(plot_forward_dynamics(result, title=title).figure,
                                 tmp / ("motion.png" if s.kind == "tracking" else "forward.png"))
@@ -84,8 +84,8 @@ def _sim_effort(time, forces) -> dict:
 def _sim_tracking(cfg, config: Path, s):
     import numpy as np
 
-    from ..control import simulate_tracking
-    from ..motion import POSE_COLUMNS
+    from ..dynamics.control import simulate_tracking
+    from ..kinematics.motion import POSE_COLUMNS
 
     initial_pose = None if s.initial_offset is None else cfg.motion.pose[0] + np.asarray(s.initial_offset)
     try:
@@ -134,10 +134,10 @@ def _sim_tracking(cfg, config: Path, s):
 def _sim_forward(cfg, config: Path, s):
     import numpy as np
 
-    from ..dynamics import inverse_dynamics
-    from ..kinematics import leg_kinematics
-    from ..motion import AXES, POSE_COLUMNS
-    from ..simulate import forward_dynamics
+    from ..dynamics.inverse import inverse_dynamics
+    from ..kinematics.inverse import leg_kinematics
+    from ..kinematics.motion import AXES, POSE_COLUMNS
+    from ..dynamics.forward import forward_dynamics
 
     m = cfg.motion
     t0, t1 = s.t_span

@@ -1,0 +1,641 @@
+"""Sweeps: evaluate a design analysis over a family of geometries, serially or in parallel.
+
+:func:`sweep` runs ``evaluate(params) -> dict`` for every parameter set and returns one
+table row per set (the parameters, then the metrics), in input order, whatever the backend:
+
+* ``"serial"``: in this process;
+* ``"process"``: a pool of worker processes on this machine (``workers``, default all cores);
+* ``"dask"``: a ``dask.distributed`` cluster (``client=``, or the current client, or a
+  temporary local cluster), the same code on many machines.
+
+Every evaluation is deterministic (the analyses seed their quasi-random samples), so the
+three backends give identical tables.  An error in one geometry (an impossible geometry,
+an unreachable neutral pose) becomes a row whose ``error`` column says what went wrong;
+the sweep goes on.
+
+:func:`symmetric_metrics` is a ready evaluator for :meth:`Hexapod.symmetric` geometries,
+:func:`pareto_front` picks the non-dominated rows, :func:`write_table` writes CSV or Parquet
+atomically, and :func:`load_sweep` reads a sweep file (TOML, units at the edge) for
+``hexadyn sweep``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import os
+import tomllib
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "sweep",
+    "expand",
+    "symmetric_metrics",
+    "SYMMETRIC_PARAMETERS",
+    "pareto_front",
+    "write_table",
+    "SweepSpec",
+    "load_sweep",
+    "EVALUATORS",
+]
+
+BACKENDS = ("serial", "process", "dask")
+
+
+# -- parameter sets ----------------------------------------------------------------------
+
+
+def expand(parameters) -> list[dict]:
+    """Parameter sets from a list of dicts (as is) or a dict of lists (their cartesian product).
+
+    In a grid, the last key varies fastest: ``{"a": [1, 2], "b": [3, 4]}`` gives
+    ``a=1,b=3; a=1,b=4; a=2,b=3; a=2,b=4``.  A scalar value in a grid is held fixed.
+    """
+    if isinstance(parameters, Mapping):
+        keys = list(parameters)
+        values = []
+        for k in keys:
+            v = parameters[k]
+            if isinstance(v, (str, bytes)) or not isinstance(v, (Sequence, np.ndarray)):
+                v = [v]
+            if len(v) == 0:
+                raise ValueError(f"parameters[{k!r}]: empty list of values")
+            values.append(list(v))
+        return [dict(zip(keys, combo)) for combo in itertools.product(*values)]
+    out = []
+    for k, p in enumerate(parameters):
+        if not isinstance(p, Mapping):
+            raise TypeError(f"parameters[{k}]: expected a dict of parameter values, got {type(p).__name__}")
+        out.append(dict(p))
+    return out
+
+
+def _evaluate_one(evaluate: Callable, params: dict, fixed: dict) -> dict:
+    """``evaluate({**fixed, **params})``; any exception becomes ``{"error": "Type: message"}``."""
+    try:
+        metrics = evaluate({**fixed, **params})
+        if not isinstance(metrics, Mapping):
+            raise TypeError(f"evaluate must return a dict of metrics, got {type(metrics).__name__}")
+        return dict(metrics)
+    except Exception as exc:  # one bad geometry must not end the sweep
+        return {"error": f"{type(exc).__name__}: {' '.join(str(exc).split())}"}
+
+
+def _evaluate_chunk(evaluate: Callable, chunk: list[dict], fixed: dict) -> list[dict]:
+    return [_evaluate_one(evaluate, p, fixed) for p in chunk]
+
+
+def _table(sets: list[dict], results: list[dict]):
+    import pandas as pd
+
+    pkeys: dict[str, None] = {}
+    for p in sets:
+        pkeys.update(dict.fromkeys(p))
+    mkeys: dict[str, None] = {}
+    for r in results:
+        mkeys.update(dict.fromkeys(k for k in r if k != "error"))
+    clash = [k for k in mkeys if k in pkeys]
+    if clash:
+        raise ValueError(f"evaluate returned metric(s) named like parameters: {', '.join(clash)}")
+    columns = list(pkeys) + list(mkeys) + ["error"]
+    rows = [{**p, **{k: r.get(k, np.nan) for k in mkeys}, "error": r.get("error")} for p, r in zip(sets, results)]
+    frame = pd.DataFrame(rows, columns=columns)
+    for c in mkeys:  # yes/no metrics with failed rows: nullable booleans (round-trip through Parquet)
+        col = frame[c]
+        if col.dtype == object and col.notna().any() and all(isinstance(v, (bool, np.bool_)) for v in col.dropna()):
+            frame[c] = col.astype("boolean")
+    frame["error"] = frame["error"].astype(object).where(frame["error"].notna(), None)
+    return frame
+
+
+# -- progress ----------------------------------------------------------------------------
+
+
+class _Progress:
+    """A rich progress bar on stderr when it is a terminal (or when forced); else silent."""
+
+    def __init__(self, total: int, show: bool | None, description: str):
+        self.bar = None
+        if show is False or total == 0:
+            return
+        from rich.console import Console
+
+        console = Console(stderr=True)
+        if show is None and not console.is_terminal:
+            return
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+        self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                            TimeElapsedColumn(), TimeRemainingColumn(), console=console, transient=True)
+        self.task = self.bar.add_task(description, total=total)
+
+    def __enter__(self):
+        if self.bar is not None:
+            self.bar.__enter__()
+        return self
+
+    def advance(self, n: int) -> None:
+        if self.bar is not None:
+            self.bar.update(self.task, advance=n)
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.__exit__(*exc)
+        return False
+
+
+# -- the sweep ---------------------------------------------------------------------------
+
+
+def sweep(
+    evaluate: Callable[[dict], dict],
+    parameters,
+    *,
+    fixed: Mapping[str, Any] | None = None,
+    backend: str = "process",
+    workers: int | None = None,
+    client=None,
+    progress: bool | None = None,
+    chunksize: int | None = None,
+):
+    """Evaluate ``evaluate`` over parameter sets; one table row per set, in input order.
+
+    Parameters
+    ----------
+    evaluate : callable
+        ``evaluate(params) -> dict`` of metrics (numbers or strings).  For the ``process``
+        and ``dask`` backends it must be picklable: a module-level function.
+    parameters : list of dict, or dict of lists
+        The parameter sets, or a grid (cartesian product, see :func:`expand`).
+    fixed : dict, optional
+        Parameters passed to every evaluation but not written to the table (limits,
+        frequencies, ...).
+    backend : {"process", "serial", "dask"}
+    workers : int, optional
+        Worker processes for ``process`` (default: all cores); workers of the temporary local
+        cluster for ``dask`` when no client is given.
+    client : dask.distributed.Client, optional
+        For ``dask``; default the current client, or a temporary ``LocalCluster``.
+    progress : bool, optional
+        Show a progress bar (rich, on stderr); default only when stderr is a terminal.
+    chunksize : int, optional
+        Parameter sets per task (default: about four tasks per worker, at most 64 sets).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Parameter columns (in the order first seen), metric columns (likewise), and
+        ``error``: None, or ``"ErrorType: message"`` for a set whose evaluation raised (its
+        metrics are NaN).
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
+    if workers is not None and (not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers: expected a positive integer, got {workers!r}")
+    if chunksize is not None and (not isinstance(chunksize, int) or chunksize < 1):
+        raise ValueError(f"chunksize: expected a positive integer, got {chunksize!r}")
+    sets = expand(parameters)
+    fixed = dict(fixed or {})
+    n = len(sets)
+    if backend == "serial":
+        results = []
+        with _Progress(n, progress, "sweep (serial)") as bar:
+            for p in sets:
+                results.append(_evaluate_one(evaluate, p, fixed))
+                bar.advance(1)
+        return _table(sets, results)
+    if backend == "process":
+        workers = workers or os.cpu_count() or 1
+        results = _run_processes(evaluate, sets, fixed, workers, _chunksize(n, workers, chunksize), progress)
+    else:
+        results = _run_dask(evaluate, sets, fixed, workers, client, chunksize, progress)
+    return _table(sets, results)
+
+
+def _chunksize(n: int, workers: int, chunksize: int | None) -> int:
+    if chunksize is not None:
+        return chunksize
+    return max(1, min(64, math.ceil(n / (4 * workers))))
+
+
+def _chunks(sets: list[dict], size: int) -> list[list[dict]]:
+    return [sets[i:i + size] for i in range(0, len(sets), size)]
+
+
+def _run_processes(evaluate, sets, fixed, workers, size, progress) -> list[dict]:
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    chunks = _chunks(sets, size)
+    if not chunks:
+        return []
+    # forkserver: workers fork from a clean server process (never from this one, which may
+    # hold threads: dask, numba, a GUI), and the server imports hexadyn only once
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["hexadyn.sweep"])
+    out: list[list[dict] | None] = [None] * len(chunks)
+    with ProcessPoolExecutor(max_workers=min(workers, len(chunks)), mp_context=ctx) as pool, \
+            _Progress(len(sets), progress, f"sweep ({workers} processes)") as bar:
+        futures = {pool.submit(_evaluate_chunk, evaluate, c, fixed): k for k, c in enumerate(chunks)}
+        for fut in as_completed(futures):
+            k = futures[fut]
+            out[k] = fut.result()
+            bar.advance(len(chunks[k]))
+    return [r for chunk in out for r in chunk]
+
+
+def _run_dask(evaluate, sets, fixed, workers, client, chunksize, progress) -> list[dict]:
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise ImportError("backend='dask' needs dask.distributed: pip install 'hexadyn[dask]'") from None
+    own = None
+    if client is None:
+        try:
+            from dask.distributed import get_client
+
+            client = get_client()
+        except ValueError:
+            own = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True)
+            client = Client(own)
+    try:
+        nthreads = sum(client.nthreads().values()) or 1
+        chunks = _chunks(sets, _chunksize(len(sets), nthreads, chunksize))
+        if not chunks:
+            return []
+        futures = client.map(_evaluate_chunk, [evaluate] * len(chunks), chunks, [fixed] * len(chunks), pure=False)
+        index = {f.key: k for k, f in enumerate(futures)}
+        out: list[list[dict] | None] = [None] * len(chunks)
+        with _Progress(len(sets), progress, f"sweep (dask, {nthreads} threads)") as bar:
+            for fut in as_completed(futures):
+                k = index[fut.key]
+                out[k] = fut.result()
+                bar.advance(len(chunks[k]))
+        return [r for chunk in out for r in chunk]
+    finally:
+        if own is not None:
+            client.close()
+            own.close()
+
+
+# -- a ready evaluator for symmetric hexapods --------------------------------------------
+
+#: Parameters of :func:`symmetric_metrics`: name -> (dimension, default, meaning).  Units in
+#: a sweep file are converted with these dimensions; inside, everything is SI.
+SYMMETRIC_PARAMETERS: dict[str, tuple[str, Any, str]] = {
+    "base_radius": ("length", None, "radius of the base joint circle"),
+    "platform_radius": ("length", None, "radius of the platform joint circle"),
+    "base_spacing": ("angle", None, "angle between the two base joints of a pair"),
+    "platform_spacing": ("angle", None, "angle between the two platform joints of a pair"),
+    "neutral_height": ("length", None, "height of O' above O at the neutral pose"),
+    "base_z": ("length", 0.0, "base joint plane above O"),
+    "platform_z": ("length", 0.0, "platform joint plane above O'"),
+    "platform_mass": ("mass", 4.0, "platform mass (a thin disc of the platform radius)"),
+    "payload_mass": ("mass", 0.0, "point-mass payload at payload_height above O'"),
+    "payload_height": ("length", 0.0, "payload position above O'"),
+    "stroke": ("length", None, "leg travel, centred on the neutral leg length"),
+    "min_length": ("length", None, "shortest leg (instead of stroke)"),
+    "max_length": ("length", None, "longest leg (instead of stroke)"),
+    "force": ("force", None, "actuator force rating"),
+    "speed": ("speed", None, "leg speed rating"),
+    "base_max_angle": ("angle", math.pi / 2, "largest base joint angle from +z"),
+    "platform_max_angle": ("angle", math.pi / 2, "largest platform joint angle from -z"),
+    "clearance": ("length", 0.0, "leg diameter (capsules must not overlap)"),
+    "max_condition": ("dimensionless", None, "largest scaled condition number"),
+    "frequencies": ("frequency", (0.5, 2.0), "envelope frequencies (a list)"),
+    "envelope_axes": ("name", ("x", "z", "yaw"), "envelope axes (a list)"),
+    "workspace_samples": ("count", 2**16, "workspace volume samples"),
+    "metrics": ("name", ("workspace", "travel", "sphere", "condition", "capacity", "envelope"),
+                "which metric groups to compute (a list)"),
+}
+
+_GEOMETRY = ("base_radius", "platform_radius", "base_spacing", "platform_spacing", "neutral_height", "base_z", "platform_z")
+_ANGULAR = ("roll", "pitch", "yaw")
+
+
+def _axis_unit(axis: str) -> str:
+    return "rad" if axis in _ANGULAR else "m"
+
+
+def symmetric_hexapod(params: Mapping[str, Any]):
+    """The :meth:`Hexapod.symmetric` geometry and :class:`ActuatorLimits` of ``params`` (SI)."""
+    from ..model.actuators import ActuatorLimits
+    from .analysis import JointLimits
+    from ..errors import ModelError
+    from ..model.hexapod import Hexapod
+    from ..model.rigid_body import RigidBody
+
+    unknown = sorted(set(params) - set(SYMMETRIC_PARAMETERS))
+    if unknown:
+        raise ModelError(f"symmetric_metrics: unknown parameter(s) {', '.join(unknown)}; valid: {', '.join(SYMMETRIC_PARAMETERS)}")
+    p = {k: params.get(k, d) for k, (_, d, _) in SYMMETRIC_PARAMETERS.items()}
+    missing = [k for k in _GEOMETRY if p[k] is None]
+    if missing:
+        raise ModelError(f"symmetric_metrics: missing parameter(s) {', '.join(missing)}")
+    hexapod = Hexapod.symmetric(**{k: float(p[k]) for k in _GEOMETRY},
+                                platform=RigidBody.disc(mass=float(p["platform_mass"]), radius=float(p["platform_radius"])),
+                                name="symmetric")
+    if p["payload_mass"]:
+        hexapod = hexapod.with_payload(RigidBody.point_mass(float(p["payload_mass"]), (0.0, 0.0, float(p["payload_height"]))))
+    L0 = hexapod.neutral_leg_lengths
+    if p["stroke"] is not None:
+        if p["min_length"] is not None or p["max_length"] is not None:
+            raise ModelError("symmetric_metrics: give stroke or min_length/max_length, not both")
+        stroke = [(L - p["stroke"] / 2, L + p["stroke"] / 2) for L in L0]
+    elif p["min_length"] is not None and p["max_length"] is not None:
+        stroke = (p["min_length"], p["max_length"])
+    else:
+        raise ModelError("symmetric_metrics: needs stroke, or min_length and max_length")
+    limits = ActuatorLimits(stroke=stroke, force=p["force"], speed=p["speed"])
+    joints = JointLimits(base_max_angle=p["base_max_angle"], platform_max_angle=p["platform_max_angle"])
+    return hexapod, limits, joints, p
+
+
+def symmetric_metrics(params: Mapping[str, Any]) -> dict:
+    """Design metrics of a :meth:`Hexapod.symmetric` geometry (every value SI).
+
+    ``params`` holds the geometry (``base_radius``, ``platform_radius``, ``base_spacing``,
+    ``platform_spacing``, ``neutral_height``, optionally ``base_z``, ``platform_z``), the
+    moving mass, and the limits (``stroke`` or ``min_length``/``max_length``, ``force``,
+    ``speed``, joint angles, ``clearance``, ``max_condition``); see
+    :data:`SYMMETRIC_PARAMETERS`.  The joint angles default to 90 deg, which excludes the
+    mirror-image workspace below the base.
+
+    Returns
+    -------
+    dict
+        ``neutral_leg_length_m``, ``neutral_feasible``, ``workspace_volume_m3`` and
+        ``workspace_error_m3``, ``travel_<axis>_min_<unit>`` / ``_max_<unit>`` for the six axes,
+        ``inscribed_sphere_m``, ``condition_number`` (scaled, 2-norm, neutral pose),
+        ``payload_capacity_kg`` (static, neutral pose; with ``force``), and per envelope axis
+        and frequency ``envelope_<axis>_<f>Hz_<unit>`` with ``..._binding``.
+    """
+    from .. import design
+
+    hexapod, limits, joints, p = symmetric_hexapod(params)
+    kw = dict(joints=joints, clearance=float(p["clearance"]),
+              max_condition=None if p["max_condition"] is None else float(p["max_condition"]))
+    groups = set(p["metrics"])
+    out: dict[str, Any] = {"neutral_leg_length_m": float(hexapod.neutral_leg_lengths.mean())}
+    ok = bool(design.feasible(hexapod, hexapod.neutral_pose, limits, **kw).ok[0])
+    out["neutral_feasible"] = ok
+    if "workspace" in groups:
+        ws = design.workspace_volume(hexapod, limits, samples=int(p["workspace_samples"]), keep_points=0, **kw)
+        out["workspace_volume_m3"] = ws.volume
+        out["workspace_error_m3"] = ws.standard_error
+    if "travel" in groups:
+        ranges = design.travel_ranges(hexapod, limits, **kw) if ok else {a: (0.0, 0.0) for a in ("x", "y", "z", *_ANGULAR)}
+        for axis, (lo, hi) in ranges.items():
+            out[f"travel_{axis}_min_{_axis_unit(axis)}"] = lo
+            out[f"travel_{axis}_max_{_axis_unit(axis)}"] = hi
+    if "sphere" in groups:
+        out["inscribed_sphere_m"] = design.inscribed_sphere(hexapod, limits, points=2048, tol=1e-5, **kw) if ok else 0.0
+    if "condition" in groups:
+        out["condition_number"] = float(design.scaled_condition_number(hexapod, hexapod.neutral_pose))
+    if "capacity" in groups and limits.force is not None:
+        out["payload_capacity_kg"] = design.payload_capacity(hexapod, limits).capacity
+    if "envelope" in groups:
+        freqs = [float(f) for f in np.atleast_1d(p["frequencies"])]
+        axes = list(p["envelope_axes"])
+        if ok:
+            env = design.motion_envelope(hexapod, limits, freqs, axes=axes, samples_per_period=128, rtol=1e-3, **kw).table
+            rows = zip(env.axis, env.frequency_Hz, env.amplitude, env.binding)
+        else:
+            rows = ((a, f, 0.0, "neutral pose infeasible") for a in axes for f in freqs)
+        for axis, f, amp, binding in rows:
+            key = f"envelope_{axis}_{f:g}Hz"
+            out[f"{key}_{_axis_unit(axis)}"] = float(amp)
+            out[f"{key}_binding"] = binding
+    return out
+
+
+#: Evaluators a sweep file can name (``evaluate = "symmetric"``) -> (function, parameters).
+EVALUATORS = {"symmetric": (symmetric_metrics, SYMMETRIC_PARAMETERS)}
+
+
+# -- Pareto front ------------------------------------------------------------------------
+
+
+def pareto_front(table, minimize: Sequence[str] = (), maximize: Sequence[str] = ()) -> np.ndarray:
+    """Boolean mask of the rows no other row dominates.
+
+    Row ``a`` dominates row ``b`` if it is at least as good in every objective and better in
+    one (smaller for ``minimize`` columns, larger for ``maximize`` ones).  Rows with a NaN in
+    an objective (failed evaluations) are never on the front; identical rows are all kept.
+    """
+    import pandas as pd
+
+    minimize, maximize = list(minimize), list(maximize)
+    if not minimize and not maximize:
+        raise ValueError("pareto_front: give at least one column to minimize or maximize")
+    frame = table if isinstance(table, pd.DataFrame) else pd.DataFrame(table)
+    missing = [c for c in minimize + maximize if c not in frame.columns]
+    if missing:
+        raise KeyError(f"pareto_front: no column(s) {', '.join(missing)}; columns: {', '.join(map(str, frame.columns))}")
+    cost = np.column_stack([frame[c].to_numpy(dtype=float) for c in minimize]
+                           + [-frame[c].to_numpy(dtype=float) for c in maximize])
+    valid = np.all(np.isfinite(cost), axis=1)
+    mask = np.zeros(len(frame), dtype=bool)
+    idx = np.flatnonzero(valid)
+    c = cost[idx]
+    keep = np.ones(idx.size, dtype=bool)
+    for k in range(idx.size):
+        if not keep[k]:
+            continue
+        dominated = np.all(c <= c[k], axis=1) & np.any(c < c[k], axis=1)
+        if dominated.any():
+            keep[k] = False
+            continue
+        # k dominates these: drop them now (fewer comparisons later)
+        worse = np.all(c >= c[k], axis=1) & np.any(c > c[k], axis=1)
+        keep &= ~worse
+    mask[idx[keep]] = True
+    return mask
+
+
+# -- writing -----------------------------------------------------------------------------
+
+
+def write_table(table, path: str | PathLike) -> Path:
+    """Write a sweep table atomically: CSV (``.csv``) or Parquet (``.parquet``, needs pyarrow)."""
+    from .._files import atomic_path, write_dataframe
+
+    p = Path(path)
+    suffix = p.suffix.lower()
+    if suffix == ".csv":
+        write_dataframe(table, p)
+    elif suffix in (".parquet", ".pq"):
+        try:
+            import pyarrow  # noqa: F401
+        except ImportError:
+            raise ImportError("writing Parquet needs pyarrow: pip install 'hexadyn[parquet]'") from None
+        with atomic_path(p) as tmp:
+            table.to_parquet(tmp, index=False)
+    else:
+        raise ValueError(f"write_table: {p}: expected a .csv or .parquet file name")
+    return p
+
+
+# -- sweep files -------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    """A sweep file, read by :func:`load_sweep`: what to evaluate over which parameter sets.
+
+    Attributes
+    ----------
+    evaluate : callable
+    parameters : list of dict
+        The varied parameter sets (SI), written to the table.
+    fixed : dict
+        Parameters common to every set (SI), not written to the table.
+    backend : str
+    workers : int or None
+    minimize, maximize : list of str
+        Objectives of the Pareto front (table columns).
+    path : Path or None
+    """
+
+    evaluate: Callable
+    parameters: list
+    fixed: dict
+    backend: str = "process"
+    workers: int | None = None
+    minimize: list = field(default_factory=list)
+    maximize: list = field(default_factory=list)
+    path: Path | None = None
+
+
+_SWEEP_KEYS = ("evaluate", "backend", "workers", "fixed", "grid", "case", "pareto")
+
+
+def load_sweep(path: str | PathLike) -> SweepSpec:
+    """Read a sweep file (TOML, ``schema_version = 1``, a ``[sweep]`` table; see docs/design.md).
+
+    Raises :class:`~hexadyn.config.ConfigError` naming the file, the key and its line.
+    """
+    from ..io.config import SCHEMA_VERSION, ConfigError, _located
+
+    p = Path(path)
+    where = str(p)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"{p}: no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{p}: cannot read ({exc})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{where}: TOML syntax error: {exc}") from None
+    lines = text.splitlines()
+
+    def fail(key: str, msg: str):
+        raise ConfigError(_located(where, key, lines, msg))
+
+    if data.get("schema_version") != SCHEMA_VERSION:
+        fail("schema_version", f"expected schema_version = {SCHEMA_VERSION}, got {data.get('schema_version')!r}")
+    extra = sorted(set(data) - {"schema_version", "sweep"})
+    if extra:
+        fail(extra[0], "unknown table or key; a sweep file has schema_version and [sweep]")
+    s = data.get("sweep")
+    if not isinstance(s, dict):
+        fail("sweep", "missing; give a [sweep] table")
+    for k in s:
+        if k not in _SWEEP_KEYS:
+            fail(f"sweep.{k}", f"unknown key; valid keys here: {', '.join(_SWEEP_KEYS)}")
+    name = s.get("evaluate", "symmetric")
+    if name not in EVALUATORS:
+        fail("sweep.evaluate", f"unknown evaluator {name!r}; valid: {', '.join(EVALUATORS)}")
+    evaluate, known = EVALUATORS[name]
+    backend = s.get("backend", "process")
+    if backend not in BACKENDS:
+        fail("sweep.backend", f"expected one of {', '.join(BACKENDS)}, got {backend!r}")
+    workers = s.get("workers")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        fail("sweep.workers", f"expected a positive integer, got {workers!r}")
+
+    def value(key: str, name: str, v):
+        if name not in known:
+            fail(key, f"unknown parameter; valid: {', '.join(known)}")
+        dim = known[name][0]
+        try:
+            return _convert(v, dim)
+        except ValueError as exc:
+            fail(key, str(exc))
+
+    fixed_raw = s.get("fixed", {})
+    if not isinstance(fixed_raw, dict):
+        fail("sweep.fixed", "expected a table of parameter = value")
+    fixed = {k: value(f"sweep.fixed.{k}", k, v) for k, v in fixed_raw.items()}
+    grid, cases = s.get("grid"), s.get("case")
+    if (grid is None) == (cases is None):
+        fail("sweep", "give [sweep.grid] (lists of values, all combinations) or [[sweep.case]] (one table per set), one of them")
+    if grid is not None:
+        if not isinstance(grid, dict) or not grid:
+            fail("sweep.grid", "expected a table of parameter = [values]")
+        g = {}
+        for k, v in grid.items():
+            if not isinstance(v, list) or not v:
+                fail(f"sweep.grid.{k}", f"expected a non-empty list of values, got {v!r}")
+            g[k] = [value(f"sweep.grid.{k}[{i}]", k, item) for i, item in enumerate(v)]
+        parameters = expand(g)
+    else:
+        if not isinstance(cases, list) or not all(isinstance(c, dict) for c in cases):
+            fail("sweep.case", "expected [[sweep.case]] tables")
+        parameters = [{k: value(f"sweep.case[{i}].{k}", k, v) for k, v in c.items()} for i, c in enumerate(cases)]
+    varied = {k for ps in parameters for k in ps}
+    both = sorted(varied & set(fixed))
+    if both:
+        fail(f"sweep.fixed.{both[0]}", "is also varied; keep it in one place")
+    if name == "symmetric":
+        missing = [k for k in _GEOMETRY if known[k][1] is None and k not in varied and k not in fixed]
+        if missing:
+            fail("sweep", f"missing parameter(s) {', '.join(missing)} (in [sweep.fixed] or [sweep.grid])")
+    pareto = s.get("pareto", {})
+    objectives = {}
+    for k in ("minimize", "maximize"):
+        v = pareto.get(k, []) if isinstance(pareto, dict) else None
+        if not isinstance(v, list) or not all(isinstance(c, str) for c in v):
+            fail(f"sweep.pareto.{k}", f"expected a list of column names, got {v!r}")
+        objectives[k] = v
+    if isinstance(pareto, dict):
+        for k in pareto:
+            if k not in ("minimize", "maximize"):
+                fail(f"sweep.pareto.{k}", "unknown key; valid keys here: minimize, maximize")
+    return SweepSpec(evaluate=evaluate, parameters=parameters, fixed=fixed, backend=backend, workers=workers,
+                     minimize=objectives["minimize"], maximize=objectives["maximize"], path=p)
+
+
+def _convert(v, dim: str):
+    """A sweep-file value in SI: quantities with units, lists of them, names, counts."""
+    from ..units import to_si
+
+    if dim == "name":
+        items = v if isinstance(v, list) else [v]
+        if not all(isinstance(x, str) for x in items):
+            raise ValueError(f"expected a name or a list of names, got {v!r}")
+        return tuple(items) if isinstance(v, list) else v
+    if dim == "count":
+        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            raise ValueError(f"expected a positive integer, got {v!r}")
+        return v
+    if isinstance(v, list):
+        return tuple(_convert(x, dim) for x in v)
+    if isinstance(v, bool) or not isinstance(v, (int, float, str)):
+        raise ValueError(f"expected a {dim} (a number or a string with a unit), got {v!r}")
+    if dim == "dimensionless":
+        if isinstance(v, str):
+            raise ValueError(f"expected a plain number, got {v!r}")
+        return float(v)
+    x = to_si(v, dim)
+    if not math.isfinite(x):
+        raise ValueError(f"must be finite, got {v!r}")
+    return x

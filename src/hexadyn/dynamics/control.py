@@ -1,0 +1,483 @@
+"""Tracking control in simulation: leg-space PID with inverse-dynamics feed-forward.
+
+The loop (one control period ``dt`` between consecutive samples of the desired motion):
+
+1. measure the leg lengths ``L`` and rates ``dL/dt`` of the simulated platform, plus white
+   Gaussian noise (``length_noise`` [m], ``velocity_noise`` [m/s]);
+2. command, per leg, ``F_cmd = F_ff + kp (L_des - L) + kd (dL_des - dL) + ki int(L_des - L)``,
+   where the feed-forward ``F_ff`` is ``"full"``: the leg forces of
+   :func:`hexadyn.inverse_dynamics` for the desired motion ("computed force"), ``"gravity"``:
+   the static forces at the desired pose, or ``"none"``;
+3. saturate (:class:`ServoActuator`): ``|F| <= force_limit``, and a linear force-speed envelope for
+   ``speed_limit`` (an actuator cannot push further in the direction it already moves at its
+   no-load speed: ``F <= F_max (1 - dL/v_max)`` when extending, ``F >= -F_max (1 + dL/v_max)``
+   when retracting); the integrator stops while saturated (anti-windup);
+4. hold the command for the period; the actuator force follows it with a first-order lag of
+   bandwidth ``f_b`` (``tau dF/dt = F_cmd - F``, ``tau = 1 / (2 pi f_b)``, solved exactly);
+5. integrate the platform (:mod:`hexadyn.simulate` right-hand side, massless legs compiled,
+   leg inertia through :func:`hexadyn.task_space_dynamics`) with classical Runge-Kutta, 4th
+   order, ``substeps`` steps per period; external loads and timed disturbances act on it (the
+   controller knows only ``loads``, for the feed-forward, not ``disturbances``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from os import PathLike
+from typing import Literal
+
+import numpy as np
+from numba import njit
+from numpy.typing import ArrayLike
+
+from .inverse import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
+from .._arrays import per_leg
+from ..errors import ModelError
+from ..model.hexapod import Hexapod
+from ..kinematics.inverse import leg_kinematics
+from ..model.loads import ExternalLoad
+from ..kinematics.motion import AXES, POSE_COLUMNS, Motion
+from .forward import (
+    TimedLoad,
+    _initial_state,
+    _legs_state,
+    _massless_rhs,
+    _Model,
+    _package,
+    _timed,
+)
+
+__all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "plot_tracking", "tracking_study"]
+
+_JIT = dict(cache=True, error_model="numpy", nogil=True)
+
+
+def _per_leg(value, name, unit, allow_none=True, positive=False):
+    if value is None:
+        if allow_none:
+            return None
+        raise ModelError(f"{name}: required ({unit})")
+    owner, field = name.split(".", 1)
+    return per_leg(owner, field, value, unit, positive=positive, nonneg=True)
+
+
+@dataclass(frozen=True, eq=False)
+class PIDController:
+    """Leg-space PID on the leg lengths, with optional feed-forward.
+
+    Parameters
+    ----------
+    kp : float or (6,), [N/m]
+    kd : float or (6,), [N s/m]
+    ki : float or (6,), [N/(m s)]
+    feedforward : {"full", "gravity", "none"}
+        ``"full"``: inverse dynamics of the desired motion (computed force); ``"gravity"``:
+        static leg forces at the desired pose; ``"none"``: PID alone.
+    """
+
+    kp: ArrayLike = 2.0e4
+    kd: ArrayLike = 300.0
+    ki: ArrayLike = 0.0
+    feedforward: Literal["full", "gravity", "none"] = "full"
+
+    def __post_init__(self):
+        for name, unit in (("kp", "N/m"), ("kd", "N s/m"), ("ki", "N/(m s)")):
+            object.__setattr__(self, name, _per_leg(getattr(self, name), f"PIDController.{name}", unit, allow_none=False))
+        if self.feedforward not in ("full", "gravity", "none"):
+            raise ModelError(f"PIDController.feedforward: expected 'full', 'gravity' or 'none', got {self.feedforward!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class ServoActuator:
+    """Servo limits of the simulated actuators: peak force [N], no-load speed [m/s], force bandwidth [Hz] (None: ideal)."""
+
+    force_limit: ArrayLike | None = None
+    speed_limit: ArrayLike | None = None
+    bandwidth: float | None = None
+
+    def __post_init__(self):
+        object.__setattr__(self, "force_limit", _per_leg(self.force_limit, "ServoActuator.force_limit", "N", positive=True))
+        object.__setattr__(self, "speed_limit", _per_leg(self.speed_limit, "ServoActuator.speed_limit", "m/s", positive=True))
+        if self.speed_limit is not None and self.force_limit is None:
+            raise ModelError("ServoActuator.speed_limit: needs force_limit too (the force-speed envelope starts at it)")
+        if self.bandwidth is not None:
+            bw = float(self.bandwidth)
+            if not (np.isfinite(bw) and bw > 0):
+                raise ModelError(f"ServoActuator.bandwidth: must be > 0 Hz, got {self.bandwidth!r}")
+            object.__setattr__(self, "bandwidth", bw)
+
+    @property
+    def time_constant(self) -> float:
+        """``1 / (2 pi bandwidth)`` [s]; 0 for an ideal actuator."""
+        return 0.0 if self.bandwidth is None else 1.0 / (2.0 * np.pi * self.bandwidth)
+
+
+@dataclass(frozen=True, eq=False)
+class TrackingResult:
+    """A simulated tracking run, N samples (the control instants).
+
+    Attributes
+    ----------
+    time : (N,) [s]; desired_pose, pose : (N, 6) [m, rad]
+    desired_lengths, leg_lengths : (N, 6) [m]
+    leg_forces : (N, 6) [N]       actuator force at the sample instants
+    command : (N, 6) [N]          saturated command held over the following period
+    feedforward : (N, 6) [N]
+    saturated : (N, 6) bool       the command was clipped
+    simulation : ForwardDynamicsResult-like record of the plant (twist, quaternion, ...)
+    """
+
+    time: np.ndarray
+    desired_pose: np.ndarray
+    pose: np.ndarray
+    desired_lengths: np.ndarray
+    leg_lengths: np.ndarray
+    leg_forces: np.ndarray
+    command: np.ndarray
+    feedforward: np.ndarray
+    saturated: np.ndarray
+    simulation: object
+    controller: PIDController
+    actuator: ServoActuator
+
+    @cached_property
+    def pose_error(self) -> np.ndarray:
+        """Actual minus desired pose (N, 6) [m, rad], angles wrapped to (-pi, pi]."""
+        e = self.pose - self.desired_pose
+        e[:, 3:] = (e[:, 3:] + np.pi) % (2 * np.pi) - np.pi
+        return e
+
+    @cached_property
+    def length_error(self) -> np.ndarray:
+        """Actual minus desired leg lengths (N, 6) [m]."""
+        return self.leg_lengths - self.desired_lengths
+
+    def summary(self) -> dict:
+        """RMS and peak tracking error per axis and per leg, control effort, saturation time."""
+        dt = np.diff(self.time)
+        duration = float(self.time[-1] - self.time[0])
+        sat_time = (self.saturated[:-1] * dt[:, None]).sum(axis=0)
+        axes = {}
+        for j, a in enumerate(AXES):
+            unit = "m" if j < 3 else "rad"
+            axes[a] = {f"rms_error_{unit}": float(np.sqrt(np.mean(self.pose_error[:, j] ** 2))),
+                       f"max_error_{unit}": float(np.abs(self.pose_error[:, j]).max())}
+        legs = []
+        for i in range(6):
+            legs.append({
+                "leg": i + 1,
+                "rms_length_error_m": float(np.sqrt(np.mean(self.length_error[:, i] ** 2))),
+                "max_length_error_m": float(np.abs(self.length_error[:, i]).max()),
+                "rms_force_N": float(np.sqrt(np.mean(self.leg_forces[:, i] ** 2))),
+                "peak_force_N": float(np.abs(self.leg_forces[:, i]).max()),
+                "saturation_time_s": float(sat_time[i]),
+            })
+        return {
+            "duration_s": duration,
+            "feedforward": self.controller.feedforward,
+            "axes": axes,
+            "legs": legs,
+            "rms_length_error_m": float(np.sqrt(np.mean(self.length_error ** 2))),
+            "rms_force_N": float(np.sqrt(np.mean(self.leg_forces ** 2))),
+            "saturation_fraction": float(sat_time.max() / duration) if duration > 0 else 0.0,
+        }
+
+    def to_dataframe(self):
+        """``time_s``, the pose and its error (``error_x_m`` ...), per leg ``length_i_m``,
+        ``length_error_i_m``, ``force_i_N``, ``command_i_N``, ``feedforward_i_N``, ``saturated_i``."""
+        import pandas as pd
+
+        cols = {"time_s": self.time}
+        cols.update({name: self.pose[:, j] for j, name in enumerate(POSE_COLUMNS)})
+        cols.update({f"error_{name}": self.pose_error[:, j] for j, name in enumerate(POSE_COLUMNS)})
+        for stem, data in (("length_{}_m", self.leg_lengths), ("length_error_{}_m", self.length_error),
+                           ("force_{}_N", self.leg_forces), ("command_{}_N", self.command),
+                           ("feedforward_{}_N", self.feedforward), ("saturated_{}", self.saturated)):
+            cols.update({stem.format(i + 1): data[:, i] for i in range(6)})
+        return pd.DataFrame(cols)
+
+    def to_csv(self, path: str | PathLike, **kwargs) -> None:
+        from .._files import write_dataframe
+
+        write_dataframe(self.to_dataframe(), path, **kwargs)
+
+
+@njit(**_JIT)
+def _rk4_period(y, Fcmd, F0, tau, dt, substeps, a, b, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active):
+    """Integrate one control period of a massless-leg platform; returns (y_end, F_end)."""
+    R = np.empty((3, 3))
+    J = np.empty((6, 6))
+    L = np.empty(6)
+    Ld = np.empty(6)
+    F = np.empty(6)
+    k1 = np.empty(13)
+    k2 = np.empty(13)
+    k3 = np.empty(13)
+    k4 = np.empty(13)
+    tmp = np.empty(13)
+    h = dt / substeps
+    y = y.copy()
+    for s in range(substeps):
+        t0 = s * h
+        for stage in range(4):
+            tt = t0 if stage == 0 else (t0 + 0.5 * h if stage < 3 else t0 + h)
+            decay = math.exp(-tt / tau) if tau > 0 else 0.0
+            for i in range(6):
+                F[i] = Fcmd[i] + (F0[i] - Fcmd[i]) * decay
+            if stage == 0:
+                src = y
+            else:
+                c = 0.5 * h if stage < 3 else h
+                kk = k1 if stage == 1 else (k2 if stage == 2 else k3)
+                for j in range(13):
+                    tmp[j] = y[j] + c * kk[j]
+                src = tmp
+            _legs_state(src, a, b, R, L, Ld, J)
+            out = k1 if stage == 0 else (k2 if stage == 1 else (k3 if stage == 2 else k4))
+            _massless_rhs(src, F, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, R, J, out)
+        for j in range(13):
+            y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        nq = math.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2 + y[6] ** 2)
+        for j in range(3, 7):
+            y[j] /= nq
+    decay = math.exp(-dt / tau) if tau > 0 else 0.0
+    Fend = np.empty(6)
+    for i in range(6):
+        Fend[i] = Fcmd[i] + (F0[i] - Fcmd[i]) * decay
+    return y, Fend
+
+
+def _rk4_period_python(model, y, Fcmd, F0, tau, dt, substeps, active):
+    h = dt / substeps
+    y = y.copy()
+
+    def f(tt, yy):
+        decay = math.exp(-tt / tau) if tau > 0 else 0.0
+        F = Fcmd + (F0 - Fcmd) * decay
+        _legs_state(yy, model.a, model.b, model.R, model.L, model.Ld, model.J)
+        out = np.empty(13)
+        model.accel(yy, F, active, out)
+        return out
+
+    for s in range(substeps):
+        t0 = s * h
+        k1 = f(t0, y)
+        k2 = f(t0 + h / 2, y + h / 2 * k1)
+        k3 = f(t0 + h / 2, y + h / 2 * k2)
+        k4 = f(t0 + h, y + h * k3)
+        y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        y[3:7] /= np.linalg.norm(y[3:7])
+    decay = math.exp(-dt / tau) if tau > 0 else 0.0
+    return y, Fcmd + (F0 - Fcmd) * decay
+
+
+def simulate_tracking(
+    hexapod: Hexapod,
+    motion: Motion,
+    *,
+    controller: PIDController = PIDController(),
+    actuator: ServoActuator = ServoActuator(),
+    loads: Sequence[ExternalLoad] = (),
+    disturbances: Sequence[TimedLoad | ExternalLoad] = (),
+    gravity: float | ArrayLike = STANDARD_GRAVITY,
+    length_noise: float = 0.0,
+    velocity_noise: float = 0.0,
+    seed: int | None = 0,
+    substeps: int = 4,
+    initial_pose: ArrayLike | None = None,
+) -> TrackingResult:
+    """Simulate a leg-space PID (plus feed-forward) tracking ``motion`` (see the module notes).
+
+    Parameters
+    ----------
+    hexapod : Hexapod
+    motion : Motion
+        Desired motion; the controller runs at its sample instants (a uniform grid, e.g.
+        ``sample_rate=1000`` for a 1 kHz controller).
+    controller : PIDController
+    actuator : ServoActuator
+    loads : sequence of ExternalLoad
+        Known constant loads: they act on the platform and enter the feed-forward.
+    disturbances : sequence of TimedLoad or ExternalLoad
+        Unknown loads acting on the platform only (switched at control instants).
+    gravity : float or (3,), [m/s^2]
+    length_noise, velocity_noise : float, [m], [m/s]
+        Standard deviations of the measurement noise.
+    seed : int or None
+        Seed of the noise generator.
+    substeps : int
+        Runge-Kutta steps per control period.
+    initial_pose : (6,), optional
+        Initial pose of the platform (at rest then); default: the desired pose and velocity
+        at the first sample (no initial error).
+
+    Returns
+    -------
+    TrackingResult
+    """
+    if not isinstance(motion, Motion):
+        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
+    if motion.n_samples < 2:
+        raise ValueError("motion: needs at least 2 samples (the control instants)")
+    substeps = int(substeps)
+    if substeps < 1:
+        raise ValueError(f"substeps: must be >= 1, got {substeps}")
+    for name, v in (("length_noise", length_noise), ("velocity_noise", velocity_noise)):
+        if not (np.isfinite(v) and v >= 0):
+            raise ValueError(f"{name}: must be >= 0, got {v!r}")
+    g = gravity_vector(gravity)
+    loads = tuple(loads)
+    timed = tuple(TimedLoad(ld) for ld in loads) + _timed(disturbances)
+    model = _Model(hexapod, timed, g)
+    kin = leg_kinematics(hexapod, motion)
+    n = motion.n_samples
+    if controller.feedforward == "full":
+        ff = inverse_dynamics(hexapod, motion, loads=loads, gravity=g).leg_forces
+    elif controller.feedforward == "gravity":
+        ff = leg_forces(hexapod, motion.pose, loads=loads, gravity=g)
+    else:
+        ff = np.zeros((n, 6))
+    if initial_pose is None:
+        y = _initial_state(hexapod, motion.pose[0], motion.pose_rate[0], None)
+    else:
+        y = _initial_state(hexapod, initial_pose, None, None)
+    rng = np.random.default_rng(seed)
+    noise_L = rng.normal(0.0, 1.0, (n, 6)) * length_noise if length_noise else np.zeros((n, 6))
+    noise_V = rng.normal(0.0, 1.0, (n, 6)) * velocity_noise if velocity_noise else np.zeros((n, 6))
+    kp, kd, ki = controller.kp, controller.kd, controller.ki
+    fmax = actuator.force_limit
+    vmax = actuator.speed_limit
+    tau = actuator.time_constant
+    Y = np.empty((n, 13))
+    Fact = np.empty((n, 6))
+    Cmd = np.empty((n, 6))
+    Sat = np.zeros((n, 6), dtype=bool)
+    integral = np.zeros(6)
+    R, J, L, Ld = np.empty((3, 3)), np.empty((6, 6)), np.empty(6), np.empty(6)
+    F = ff[0].copy() if tau > 0 else np.zeros(6)  # the actuator starts at the first feed-forward
+    if fmax is not None:
+        F = np.clip(F, -fmax, fmax)
+    t = motion.time
+    for k in range(n):
+        Y[k] = y
+        _legs_state(y, model.a, model.b, R, L, Ld, J)
+        e = kin.lengths[k] - (L + noise_L[k])
+        ed = kin.velocities[k] - (Ld + noise_V[k])
+        cmd = ff[k] + kp * e + kd * ed + ki * integral
+        sat = np.zeros(6, dtype=bool)
+        if fmax is not None:
+            hi = fmax.copy()
+            lo = -fmax.copy()
+            if vmax is not None:
+                v = Ld + noise_V[k]
+                hi = fmax * np.clip(1.0 - v / vmax, 0.0, 1.0)
+                lo = -fmax * np.clip(1.0 + v / vmax, 0.0, 1.0)
+            sat = (cmd > hi) | (cmd < lo)
+            cmd = np.clip(cmd, lo, hi)
+        Cmd[k] = cmd
+        Sat[k] = sat
+        if tau == 0:
+            F = cmd.copy()
+        Fact[k] = F
+        if k == n - 1:
+            break
+        dt = t[k + 1] - t[k]
+        integral = integral + np.where(sat, 0.0, e) * dt
+        active = model.active(t[k])
+        if model.massless:
+            y, F = _rk4_period(y, cmd, F, tau, dt, substeps, model.a, model.b, model.mass, model.cb, model.Ib,
+                               model.Ibinv, model.g, model.lf, model.lm, model.lp, model.lplat, active)
+        else:
+            y, F = _rk4_period_python(model, y, cmd, F, tau, dt, substeps, active)
+    sim = _package(hexapod, t.copy(), Y, Fact, None, "", None, None, n * substeps * 4, "RK4", 0.0, 0.0)
+    return TrackingResult(t.copy(), motion.pose.copy(), sim.pose, kin.lengths.copy(), sim.leg_lengths, Fact, Cmd,
+                          np.asarray(ff).copy(), Sat, sim, controller, actuator)
+
+
+def plot_tracking(result: TrackingResult, *, axes=None, title: str | None = None):
+    """Three panels: pose error (mm, deg), leg length error (mm), actuator forces (N)."""
+    from ..viz.legs import LEG_STYLES, PlotHandle, new_figure
+
+    if axes is None:
+        _, ax = new_figure(3, 1, height=3.0)
+        axes = ax[:, 0]
+    lines = []
+    e = result.pose_error
+    for j, a in enumerate(AXES):
+        f, unit = (1e3, "mm") if j < 3 else (np.degrees(1.0), "deg")
+        (line,) = axes[0].plot(result.time, e[:, j] * f, label=f"{a} [{unit}]")
+        lines.append(line)
+    axes[0].set_ylabel("Pose error [mm, deg]")
+    axes[0].legend(fontsize="small", ncols=3)
+    for i in range(6):
+        color, style = LEG_STYLES[i]
+        (line,) = axes[1].plot(result.time, result.length_error[:, i] * 1e3, color=color, linestyle=style,
+                               label=f"Cylinder {i + 1}")
+        lines.append(line)
+        (line,) = axes[2].plot(result.time, result.leg_forces[:, i], color=color, linestyle=style)
+        lines.append(line)
+    axes[1].set_ylabel("Length error [mm]")
+    axes[1].legend(fontsize="small", ncols=3)
+    axes[2].set_ylabel("Cylinder force [N]")
+    axes[2].set_xlabel("Time t [s]")
+    if result.actuator.force_limit is not None:
+        for s in (1, -1):
+            axes[2].axhline(s * result.actuator.force_limit.max(), color="k", linewidth=0.8, linestyle=":")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    if title:
+        axes[0].set_title(title)
+    return PlotHandle(axes[0].figure, axes, lines, axes[1].get_legend())
+
+
+def tracking_study(
+    hexapod: Hexapod | None = None,
+    *,
+    controller: PIDController = PIDController(),
+    actuator: ServoActuator = ServoActuator(force_limit=200.0, speed_limit=1.0, bandwidth=50.0),
+    cases: Sequence[tuple[str, float, float]] = (("surge", 0.090, 0.5), ("surge", 0.090, 1.0),
+                                                  ("yaw", float(np.deg2rad(30.0)), 0.5),
+                                                  ("yaw", float(np.deg2rad(30.0)), 1.0)),
+    periods: float = 3.0,
+    sample_rate: float = 1000.0,
+    length_noise: float = 1e-5,
+    gravity: float | ArrayLike = STANDARD_GRAVITY,
+):
+    """The paper's surge (90 mm) and yaw (30 deg) at 0.5 and 1 Hz: PID alone, PID plus
+    gravity compensation, PID plus full feed-forward.
+
+    Returns a :class:`pandas.DataFrame`, one row per case and feed-forward, with the RMS and
+    peak error of the moving axis, the RMS leg-length error, the RMS force, the saturation
+    fraction and ``error_ratio`` = RMS length error / that of PID alone.
+    """
+    import pandas as pd
+
+    from ..kinematics.motion import Sinusoid, axis_index
+    from ..model.presets import tanaka2015
+
+    hexapod = tanaka2015() if hexapod is None else hexapod
+    rows = []
+    for axis, amplitude, freq in cases:
+        motion = Motion.sinusoidal(hexapod, {axis: Sinusoid(amplitude, freq)}, duration=periods / freq,
+                                   sample_rate=sample_rate)
+        j = axis_index(axis)
+        unit = "m" if j < 3 else "rad"
+        base = None
+        for ffmode in ("none", "gravity", "full"):
+            ctl = PIDController(controller.kp, controller.kd, controller.ki, ffmode)
+            res = simulate_tracking(hexapod, motion, controller=ctl, actuator=actuator, gravity=gravity,
+                                    length_noise=length_noise)
+            s = res.summary()
+            rms_len = s["rms_length_error_m"]
+            base = rms_len if base is None else base
+            rows.append({
+                "axis": axis, "frequency_Hz": freq, "amplitude": amplitude, "feedforward": ffmode,
+                f"rms_axis_error_{unit}": s["axes"][AXES[j]][f"rms_error_{unit}"],
+                f"max_axis_error_{unit}": s["axes"][AXES[j]][f"max_error_{unit}"],
+                "rms_length_error_m": rms_len, "rms_force_N": s["rms_force_N"],
+                "saturation_fraction": s["saturation_fraction"], "error_ratio": rms_len / base,
+            })
+    return pd.DataFrame(rows)

@@ -1,0 +1,9 @@
+"""Files in and out: config files, summaries for ``summary.json``, the MuJoCo (MJCF) export.
+
+``config`` reads a TOML config (units at the edges, every error naming file, line and key)
+into the library's objects, and writes one back; ``mjcf`` writes the hexapod as a MuJoCo
+model.
+
+May import: ``design``, ``dynamics``, ``kinematics``, ``model``, the boundary helpers and
+``errors``; never ``viz``, ``papers`` or ``cli``.
+"""

@@ -1,0 +1,571 @@
+"""Forward kinematics: the pose of the platform from its six leg lengths.
+
+Solves the six leg-length equations (paper Eq. 1)
+
+    f_i(p, Rot) = |p + Rot a_i - b_i| - L_i = 0,   i = 1..6
+
+by damped Newton-Raphson.  The unknowns are updated on the rotation group, not in Euler
+angles, so the iteration does not break at pitch = +-90 deg: with the twist Jacobian ``J``
+(rows ``[u_i, r_i x u_i]``, :func:`hexadyn.jacobian`) the Newton step ``(dp, dtheta)``
+solves ``J (dp, dtheta) = -f`` and is applied as ``p += dp``, ``Rot = exp([dtheta]x) Rot``
+(a rotation by ``dtheta`` about base axes, Rodrigues' formula).  Each step is limited in size
+and shortened by halving until the residual norm decreases (Armijo backtracking).
+
+Which solution (branch)
+-----------------------
+A 6-6 platform has up to 40 poses with the same leg lengths (assembly modes).  Newton's
+method converges to the one near its starting guess, so the guess chooses the branch:
+
+* ``guess=None``: every sample starts from the hexapod's neutral pose;
+* ``guess`` of shape (6,) or (N, 6): those starting poses;
+* ``sequential=True`` (a trajectory): sample n starts from the solution of sample n - 1 (the
+  last converged one), sample 0 from the guess.
+
+Never a silent wrong branch: the sign of ``det J`` separates the assembly modes of a
+connected, singularity-free region; a solution whose ``det J`` has the other sign than at its
+starting pose is flagged :attr:`FKStatus.BRANCH_CHANGED` (it satisfies the lengths, but lies
+across a singularity from the guess, so it is probably not the pose you mean).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import IntEnum
+from functools import cached_property
+
+import numpy as np
+from numba import njit
+from numpy.typing import ArrayLike
+
+from .._arrays import as_array, as_batch
+from .._kernels import cond1 as _cond1
+from .._kernels import leg_row, rotation
+from ..errors import HexadynError, ShapeError
+from ..model.hexapod import MAX_CONDITION, Hexapod
+from .motion import POSE_COLUMNS
+
+__all__ = ["FKStatus", "ForwardKinematicsResult", "ForwardKinematicsError", "forward_kinematics"]
+
+_JIT = dict(cache=True, error_model="numpy", nogil=True)
+
+
+class FKStatus(IntEnum):
+    """Outcome of the forward kinematics of one sample."""
+
+    #: The residual reached ``tol``; the pose is non-singular and on the guess's branch.
+    CONVERGED = 0
+    #: ``max_iter`` iterations without reaching ``tol``, still making progress (pose NaN).
+    MAX_ITERATIONS = 1
+    #: The lengths are met (to ``tol``, or to 1e-6 of the hexapod size where Newton stalls on
+    #: a singular Jacobian) at a pose whose condition number exceeds ``max_condition``; the
+    #: pose is returned, but its neighbourhood is not unique.
+    SINGULAR = 2
+    #: The residual cannot be reduced and is not small (the line search fails, the residual
+    #: stalls for 5 iterations, or the iteration ends where ``J.T f ~ 0``, a stationary point of
+    #: the residual): no pose has these lengths near the guess.  Pose NaN.
+    NO_SOLUTION = 3
+    #: Converged, but ``det J`` changed sign from the starting pose: another assembly mode.
+    BRANCH_CHANGED = 4
+    #: A length is outside the hexapod's ``leg_limits``; not solved (pose NaN).
+    OUTSIDE_LIMITS = 5
+
+
+class ForwardKinematicsError(HexadynError, ArithmeticError):
+    """Raised by :meth:`ForwardKinematicsResult.check` when a sample did not converge.
+
+    Attributes
+    ----------
+    samples : tuple of int
+        Indices of every sample whose status is not CONVERGED.
+    status : tuple of FKStatus
+        Their statuses.
+    """
+
+    def __init__(self, message: str, samples=(), status=()):
+        super().__init__(message)
+        self.samples = tuple(int(s) for s in samples)
+        self.status = tuple(FKStatus(int(s)) for s in status)
+
+
+@dataclass(frozen=True, eq=False)
+class ForwardKinematicsResult:
+    """Poses solved from leg lengths, N samples (or one, if a single length set was given).
+
+    Attributes
+    ----------
+    pose : ndarray, shape (N, 6) or (6,), [m, m, m, rad, rad, rad]
+        (x, y, z, roll, pitch, yaw); NaN where no pose was found (MAX_ITERATIONS,
+        NO_SOLUTION, OUTSIDE_LIMITS).  With ``sequential=True`` the angles are unwrapped along
+        the samples; otherwise roll, yaw in (-pi, pi], pitch in [-pi/2, pi/2].
+    rotation : ndarray, shape (N, 3, 3) or (3, 3)
+        Platform-to-base rotation matrices (exact also at pitch = +-90 deg).
+    status : ndarray of int8, shape (N,), or FKStatus
+        :class:`FKStatus` value per sample.
+    iterations : ndarray of int, shape (N,), or int
+        Newton iterations used.
+    residual : ndarray, shape (N,), or float, [m]
+        Largest leg-length error ``max_i |L_i(pose) - L_i|`` at the returned pose (at the last
+        iterate where the pose is NaN).
+    leg_lengths : ndarray, shape (N, 6) or (6,), [m]
+        The lengths solved for.
+    condition_estimate : ndarray, shape (N,), or float
+        1-norm condition number of the twist Jacobian at the last iterate (within a factor 6
+        of the 2-norm one; see :attr:`condition_number`).
+    """
+
+    pose: np.ndarray
+    rotation: np.ndarray
+    status: np.ndarray
+    iterations: np.ndarray
+    residual: np.ndarray
+    leg_lengths: np.ndarray
+    condition_estimate: np.ndarray
+    hexapod: Hexapod
+
+    @property
+    def converged(self) -> np.ndarray | bool:
+        """True where the status is CONVERGED."""
+        return self.status == FKStatus.CONVERGED
+
+    @property
+    def ok(self) -> bool:
+        """True if every sample converged."""
+        return bool(np.all(self.converged))
+
+    @cached_property
+    def condition_number(self) -> np.ndarray | float:
+        """Exact 2-norm condition number of the twist Jacobian at the returned poses (NaN where none)."""
+        from .inverse import condition_number
+
+        pose = np.atleast_2d(self.pose)
+        out = np.full(pose.shape[0], np.nan)
+        good = np.all(np.isfinite(pose), axis=1)
+        if good.any():
+            out[good] = condition_number(self.hexapod, pose[good])
+        return float(out[0]) if np.ndim(self.pose) == 1 else out
+
+    def __len__(self) -> int:
+        return 1 if np.ndim(self.pose) == 1 else self.pose.shape[0]
+
+    def counts(self) -> dict[str, int]:
+        """Number of samples per status name (only statuses that occur)."""
+        values, counts = np.unique(np.atleast_1d(self.status), return_counts=True)
+        return {FKStatus(int(v)).name.lower(): int(c) for v, c in zip(values, counts)}
+
+    def check(self) -> "ForwardKinematicsResult":
+        """Return self if every sample converged, else raise :class:`ForwardKinematicsError`."""
+        status = np.atleast_1d(self.status)
+        bad = np.flatnonzero(status != FKStatus.CONVERGED)
+        if bad.size:
+            n = int(bad[0])
+            raise ForwardKinematicsError(
+                f"forward kinematics: sample {n}: {FKStatus(int(status[n])).name.lower()} "
+                f"(residual {np.atleast_1d(self.residual)[n]:.3g} m after {np.atleast_1d(self.iterations)[n]} "
+                f"iterations); {bad.size} of {status.size} samples did not converge ({self.counts()})",
+                samples=bad,
+                status=status[bad],
+            )
+        return self
+
+    def to_dataframe(self):
+        """A :class:`pandas.DataFrame`: the pose (``x_m`` ... ``yaw_rad``), ``status`` (name),
+        ``iterations``, ``residual_m``, and the lengths ``length_i_m``."""
+        import pandas as pd
+
+        pose = np.atleast_2d(self.pose)
+        cols = {name: pose[:, j] for j, name in enumerate(POSE_COLUMNS)}
+        cols["status"] = [FKStatus(int(s)).name.lower() for s in np.atleast_1d(self.status)]
+        cols["iterations"] = np.atleast_1d(self.iterations)
+        cols["residual_m"] = np.atleast_1d(self.residual)
+        lengths = np.atleast_2d(self.leg_lengths)
+        cols.update({f"length_{i + 1}_m": lengths[:, i] for i in range(6)})
+        return pd.DataFrame(cols)
+
+
+def forward_kinematics(
+    hexapod: Hexapod,
+    leg_lengths: ArrayLike,
+    *,
+    guess: ArrayLike | None = None,
+    sequential: bool = False,
+    tol: float = 1e-12,
+    max_iter: int = 50,
+    max_condition: float = MAX_CONDITION,
+) -> ForwardKinematicsResult:
+    """Platform pose(s) with the given leg lengths (damped Newton-Raphson, batched).
+
+    Parameters
+    ----------
+    hexapod : Hexapod
+    leg_lengths : array_like, shape (6,) or (N, 6), [m]
+        Target lengths ``|A_i B_i|``, positive.
+    guess : array_like, shape (6,) or (N, 6), [m, rad], optional
+        Starting pose(s); default the hexapod's neutral pose.  The guess chooses the branch
+        (see the module notes).
+    sequential : bool
+        True for a trajectory: each sample starts from the previous sample's solution (the
+        last converged one; the first from ``guess``), and the angles are unwrapped.
+    tol : float, [m]
+        Convergence when every leg-length error is at most ``tol``.
+    max_iter : int
+        Newton iterations per sample.
+    max_condition : float
+        Converged poses whose twist-Jacobian 2-norm condition number exceeds this are SINGULAR.
+
+    Returns
+    -------
+    ForwardKinematicsResult
+        Poses, per-sample :class:`FKStatus`, iterations, residuals.  Nothing is raised for
+        samples that fail; call ``.check()`` to raise on any.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from hexadyn import presets, leg_lengths
+    >>> hexapod = presets.tanaka2015()
+    >>> pose = hexapod.neutral_pose + [0.02, -0.01, 0.01, 0.05, -0.1, 0.2]
+    >>> fk = forward_kinematics(hexapod, leg_lengths(hexapod, pose))
+    >>> fk.status.name, bool(np.allclose(fk.pose, pose, atol=1e-12))
+    ('CONVERGED', True)
+    """
+    lengths, single = as_batch(leg_lengths, (6,), "leg_lengths")
+    n = lengths.shape[0]
+    if np.any(lengths <= 0):
+        k, i = np.argwhere(lengths <= 0)[0]
+        raise ShapeError(f"leg_lengths: sample {k}, leg {i + 1}: must be > 0 m, got {lengths[k, i]!r}")
+    if guess is None:
+        g = hexapod.neutral_pose[None].copy()
+    else:
+        g, _ = as_batch(guess, (6,), "guess")
+        if g.shape[0] not in (1, n):
+            raise ShapeError(f"guess: expected shape (6,) or ({n}, 6) (one per sample), got {np.shape(guess)}")
+    tol = float(tol)
+    max_iter = int(max_iter)
+    if not (np.isfinite(tol) and tol > 0):
+        raise ValueError(f"tol: must be a positive number of m, got {tol!r}")
+    if max_iter < 1:
+        raise ValueError(f"max_iter: must be >= 1, got {max_iter!r}")
+    size = hexapod.size
+    pos = np.empty((n, 3))
+    R = np.empty((n, 3, 3))
+    status = np.empty(n, dtype=np.int8)
+    iters = np.empty(n, dtype=np.int64)
+    resid = np.empty(n)
+    cond1 = np.empty(n)
+    if hexapod.leg_limits is not None:
+        lo, hi = hexapod.leg_limits[:, 0], hexapod.leg_limits[:, 1]
+        outside = np.any((lengths < lo) | (lengths > hi), axis=1)
+    else:
+        outside = np.zeros(n, dtype=np.bool_)
+    _fk_batch(lengths, g, bool(sequential), outside, hexapod.platform_joints, hexapod.base_joints,
+              tol, max_iter, 0.25 * size, 0.5, 1e-6 * size, pos, R, status, iters, resid, cond1)
+    # exact 2-norm condition number where the cheap 1-norm bound cannot rule out singularity
+    cand = np.flatnonzero(((status == FKStatus.CONVERGED) | (status == FKStatus.BRANCH_CHANGED))
+                          & ~(cond1 < max_condition / 6.0))
+    if cand.size:
+        from .inverse import _cond2
+
+        c2 = _cond2(_jacobians(hexapod, pos[cand], R[cand]))
+        status[cand[~(c2 <= max_condition)]] = FKStatus.SINGULAR
+    pose = np.empty((n, 6))
+    pose[:, :3] = pos
+    _rpy_batch(R, pose[:, 3:])
+    failed = (status == FKStatus.MAX_ITERATIONS) | (status == FKStatus.NO_SOLUTION) | (status == FKStatus.OUTSIDE_LIMITS)
+    pose[failed] = np.nan
+    R[failed] = np.nan
+    if sequential and n > 1:
+        good = ~failed
+        if good.sum() > 1:
+            ang = pose[good, 3:]
+            pose[good, 3:] = np.unwrap(ang, axis=0)
+    if single:
+        return ForwardKinematicsResult(pose[0], R[0], FKStatus(int(status[0])), int(iters[0]), float(resid[0]),
+                                       lengths[0], float(cond1[0]), hexapod)
+    return ForwardKinematicsResult(pose, R, status, iters, resid, lengths, cond1, hexapod)
+
+
+def _jacobians(hexapod: Hexapod, pos: np.ndarray, R: np.ndarray) -> np.ndarray:
+    r = np.einsum("nij,kj->nki", R, hexapod.platform_joints)
+    l = pos[:, None, :] + r - hexapod.base_joints
+    u = l / np.linalg.norm(l, axis=2, keepdims=True)
+    return np.concatenate([u, np.cross(r, u)], axis=2)
+
+
+# -- kernels -----------------------------------------------------------------------------
+
+
+@njit(**_JIT)
+def _rpy_batch(R, out):
+    """Roll, pitch, yaw of rotation matrices (N, 3, 3) -> out (N, 3); pitch by atan2 (accurate
+    near +-90 deg); at exact gimbal lock roll = 0 and the rotation goes to yaw."""
+    for n in range(R.shape[0]):
+        c = math.sqrt(R[n, 0, 0] ** 2 + R[n, 1, 0] ** 2)
+        theta = math.atan2(-R[n, 2, 0], c)
+        if c > 1e-12:
+            phi = math.atan2(R[n, 2, 1], R[n, 2, 2])
+            psi = math.atan2(R[n, 1, 0], R[n, 0, 0])
+        else:
+            phi = 0.0
+            psi = math.atan2(-R[n, 0, 1], R[n, 1, 1])
+        out[n, 0] = phi
+        out[n, 1] = theta
+        out[n, 2] = psi
+
+
+@njit(**_JIT)
+def _residual(p, R, a, b, target, f, J):
+    """Fill f (6,) = lengths - target and the twist Jacobian J (6, 6); return sum f^2."""
+    s = 0.0
+    J3 = J.reshape((1, 6, 6))
+    for i in range(6):
+        L = leg_row(p, R, a, b, i, J3, 0)[0]
+        f[i] = L - target[i]
+        s += f[i] * f[i]
+    return s
+
+
+@njit(**_JIT)
+def _solve6(J, rhs, x, A):
+    """Solve J x = rhs by Gaussian elimination with partial pivoting (A (6, 7) scratch).
+
+    Returns the sign of det J (+1 / -1), or 0 if a pivot is below 1e-13 of the largest entry.
+    """
+    big = 0.0
+    for i in range(6):
+        for j in range(6):
+            A[i, j] = J[i, j]
+            if abs(J[i, j]) > big:
+                big = abs(J[i, j])
+        A[i, 6] = rhs[i]
+    sign = 1
+    for k in range(6):
+        p = k
+        m = abs(A[k, k])
+        for i in range(k + 1, 6):
+            if abs(A[i, k]) > m:
+                m = abs(A[i, k])
+                p = i
+        if m <= 1e-13 * big or not math.isfinite(m):
+            return 0
+        if p != k:
+            sign = -sign
+            for j in range(7):
+                t = A[k, j]
+                A[k, j] = A[p, j]
+                A[p, j] = t
+        if A[k, k] < 0:
+            sign = -sign
+        inv = 1.0 / A[k, k]
+        for i in range(k + 1, 6):
+            fct = A[i, k] * inv
+            if fct != 0.0:
+                for j in range(k, 7):
+                    A[i, j] -= fct * A[k, j]
+    for i in range(5, -1, -1):
+        acc = A[i, 6]
+        for j in range(i + 1, 6):
+            acc -= A[i, j] * x[j]
+        x[i] = acc / A[i, i]
+    return sign
+
+
+@njit(**_JIT)
+def _rotate(dx, dy, dz, alpha, R, out):
+    """out = exp(alpha [d]x) @ R (Rodrigues)."""
+    wx, wy, wz = alpha * dx, alpha * dy, alpha * dz
+    th = math.sqrt(wx * wx + wy * wy + wz * wz)
+    if th < 1e-8:
+        s = 1.0 - th * th / 6.0
+        c = 0.5 - th * th / 24.0
+    else:
+        s = math.sin(th) / th
+        c = (1.0 - math.cos(th)) / (th * th)
+    E00 = 1.0 - c * (wy * wy + wz * wz)
+    E11 = 1.0 - c * (wx * wx + wz * wz)
+    E22 = 1.0 - c * (wx * wx + wy * wy)
+    E01 = -s * wz + c * wx * wy
+    E10 = s * wz + c * wx * wy
+    E02 = s * wy + c * wx * wz
+    E20 = -s * wy + c * wx * wz
+    E12 = -s * wx + c * wy * wz
+    E21 = s * wx + c * wy * wz
+    for j in range(3):
+        r0, r1, r2 = R[0, j], R[1, j], R[2, j]
+        out[0, j] = E00 * r0 + E01 * r1 + E02 * r2
+        out[1, j] = E10 * r0 + E11 * r1 + E12 * r2
+        out[2, j] = E20 * r0 + E21 * r1 + E22 * r2
+
+
+@njit(**_JIT)
+def _orthonormalise(R):
+    """Gram-Schmidt on the columns of R, in place (removes round-off drift)."""
+    n0 = math.sqrt(R[0, 0] ** 2 + R[1, 0] ** 2 + R[2, 0] ** 2)
+    for i in range(3):
+        R[i, 0] /= n0
+    d = R[0, 0] * R[0, 1] + R[1, 0] * R[1, 1] + R[2, 0] * R[2, 1]
+    for i in range(3):
+        R[i, 1] -= d * R[i, 0]
+    n1 = math.sqrt(R[0, 1] ** 2 + R[1, 1] ** 2 + R[2, 1] ** 2)
+    for i in range(3):
+        R[i, 1] /= n1
+    R[0, 2] = R[1, 0] * R[2, 1] - R[2, 0] * R[1, 1]
+    R[1, 2] = R[2, 0] * R[0, 1] - R[0, 0] * R[2, 1]
+    R[2, 2] = R[0, 0] * R[1, 1] - R[1, 0] * R[0, 1]
+
+
+@njit(**_JIT)
+def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, max_dr, near,
+              pos, Rout, status, iters, resid, cond1):
+    """Damped Newton per sample; see :func:`forward_kinematics`.  Status codes = FKStatus."""
+    p = np.empty(3)
+    R = np.empty((3, 3))
+    pt = np.empty(3)
+    Rt = np.empty((3, 3))
+    f = np.empty(6)
+    ft = np.empty(6)
+    J = np.empty((6, 6))
+    Jt = np.empty((6, 6))
+    rhs = np.empty(6)
+    dx = np.empty(6)
+    A = np.empty((6, 7))
+    M = np.empty((6, 12))
+    have_prev = False
+    prevp = np.empty(3)
+    prevR = np.empty((3, 3))
+    n_guess = guess.shape[0]
+    tol2 = tol * tol
+    for n in range(target.shape[0]):
+        if outside[n]:
+            status[n] = 5
+            iters[n] = 0
+            resid[n] = np.nan
+            cond1[n] = np.nan
+            for i in range(3):
+                pos[n, i] = np.nan
+                for j in range(3):
+                    Rout[n, i, j] = np.nan
+            continue
+        if sequential and have_prev:
+            for i in range(3):
+                p[i] = prevp[i]
+                for j in range(3):
+                    R[i, j] = prevR[i, j]
+            _orthonormalise(R)
+        else:
+            gi = n if n_guess > 1 else 0
+            for i in range(3):
+                p[i] = guess[gi, i]
+            rotation(guess[gi, 3], guess[gi, 4], guess[gi, 5], R)
+        tgt = target[n]
+        s = _residual(p, R, a, b, tgt, f, J)
+        for i in range(6):
+            rhs[i] = -f[i]
+        sign0 = _solve6(J, rhs, dx, A)
+        code = 1
+        k = 0
+        stall = 0
+        while True:
+            fmax = 0.0
+            for i in range(6):
+                if abs(f[i]) > fmax:
+                    fmax = abs(f[i])
+            if fmax <= tol:
+                code = 0
+                break
+            if k >= max_iter:
+                code = 1
+                break
+            for i in range(6):
+                rhs[i] = -f[i]
+            sg = _solve6(J, rhs, dx, A)
+            if sg == 0:
+                code = 2 if fmax <= near else 3
+                break
+            # limit the step
+            dp = math.sqrt(dx[0] ** 2 + dx[1] ** 2 + dx[2] ** 2)
+            dr = math.sqrt(dx[3] ** 2 + dx[4] ** 2 + dx[5] ** 2)
+            alpha = 1.0
+            if dp > max_dp:
+                alpha = max_dp / dp
+            if dr * alpha > max_dr:
+                alpha = max_dr / dr
+            accepted = False
+            for ls in range(30):
+                for i in range(3):
+                    pt[i] = p[i] + alpha * dx[i]
+                _rotate(dx[3], dx[4], dx[5], alpha, R, Rt)
+                st = _residual(pt, Rt, a, b, tgt, ft, Jt)
+                if st <= (1.0 - 1e-4 * alpha) * s or st <= tol2:
+                    accepted = True
+                    break
+                alpha *= 0.5
+            k += 1
+            if not accepted:
+                code = 2 if fmax <= near else 3
+                break
+            # stagnation far from a solution: the residual barely moves any more
+            if st > (1.0 - 1e-6) * s and fmax > near:
+                stall += 1
+                if stall >= 5:
+                    code = 3
+                    s = st
+                    for i in range(6):
+                        f[i] = ft[i]
+                        for j in range(6):
+                            J[i, j] = Jt[i, j]
+                    break
+            else:
+                stall = 0
+            s = st
+            for i in range(3):
+                p[i] = pt[i]
+                for j in range(3):
+                    R[i, j] = Rt[i, j]
+            for i in range(6):
+                f[i] = ft[i]
+                for j in range(6):
+                    J[i, j] = Jt[i, j]
+        fmax = 0.0
+        for i in range(6):
+            if abs(f[i]) > fmax:
+                fmax = abs(f[i])
+        c1 = _cond1(J, M)
+        if code == 1 and fmax > near:
+            # out of iterations far from a solution: at a stationary point of |f| (J^T f ~ 0,
+            # which needs a singular J) there is no pose with these lengths nearby
+            gn = 0.0
+            jn = 0.0
+            fn = 0.0
+            for j in range(6):
+                g = 0.0
+                for i in range(6):
+                    g += J[i, j] * f[i]
+                    jn += J[i, j] * J[i, j]
+                gn += g * g
+                fn += f[j] * f[j]
+            if math.sqrt(gn) <= 1e-6 * math.sqrt(jn * fn):
+                code = 3
+        if code == 0:
+            if not (c1 < 1e300):
+                code = 2
+            elif sign0 != 0:
+                for i in range(6):
+                    rhs[i] = 0.0
+                sg = _solve6(J, rhs, dx, A)
+                if sg != 0 and sg != sign0:
+                    code = 4
+        status[n] = code
+        iters[n] = k
+        resid[n] = fmax
+        cond1[n] = c1
+        for i in range(3):
+            pos[n, i] = p[i]
+            for j in range(3):
+                Rout[n, i, j] = R[i, j]
+        if code == 0 or code == 4:
+            have_prev = True
+            for i in range(3):
+                prevp[i] = p[i]
+                for j in range(3):
+                    prevR[i, j] = R[i, j]

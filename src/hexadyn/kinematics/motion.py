@@ -1,0 +1,375 @@
+"""Prescribed platform motions: poses and their first two time derivatives.
+
+A :class:`Motion` holds absolute poses (not offsets from the neutral pose) and the time
+derivatives of the pose *vector*: for the angles these are Euler-angle rates, not angular
+velocities (:mod:`hexadyn.rotation` converts).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from os import PathLike
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .._arrays import as_array, as_batch
+from ..errors import HexadynError, MotionError
+
+__all__ = ["Motion", "Sinusoid", "AXES", "AXIS_ALIASES", "POSE_COLUMNS", "POSE_UNITS"]
+
+#: Pose vector components, in order.
+AXES = ("x", "y", "z", "roll", "pitch", "yaw")
+#: SI unit of each pose component.
+POSE_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+#: Column names of the pose in tables and CSV files.
+POSE_COLUMNS = tuple(f"{a}_{u}" for a, u in zip(AXES, POSE_UNITS))
+#: Motion-simulator names for the axes.
+AXIS_ALIASES = {"surge": "x", "sway": "y", "heave": "z", "phi": "roll", "theta": "pitch", "psi": "yaw"}
+
+
+def axis_index(name: str) -> int:
+    """Index 0-5 of a pose axis given by name or alias (``"surge"`` -> 0)."""
+    key = AXIS_ALIASES.get(str(name).lower(), str(name).lower())
+    if key not in AXES:
+        valid = ", ".join(AXES + tuple(AXIS_ALIASES))
+        raise MotionError(f"unknown axis {name!r}; valid axes: {valid}")
+    return AXES.index(key)
+
+
+@dataclass(frozen=True)
+class Sinusoid:
+    """One term ``offset + amplitude * sin(2 pi frequency t + phase)`` of an axis motion.
+
+    Parameters
+    ----------
+    amplitude : float, [m] or [rad]
+    frequency : float, [Hz]
+        Non-negative.
+    phase : float, [rad]
+    offset : float, [m] or [rad]
+        Constant added to the axis (not faded in).
+    """
+
+    amplitude: float
+    frequency: float
+    phase: float = 0.0
+    offset: float = 0.0
+
+    def __post_init__(self):
+        for name in ("amplitude", "frequency", "phase", "offset"):
+            value = getattr(self, name)
+            try:
+                value = float(value)
+            except (TypeError, ValueError):
+                raise MotionError(f"Sinusoid.{name}: expected a number, got {value!r}") from None
+            if not np.isfinite(value):
+                raise MotionError(f"Sinusoid.{name}: must be finite, got {value!r}")
+            object.__setattr__(self, name, value)
+        if self.frequency < 0:
+            raise MotionError(f"Sinusoid.frequency: must be >= 0 Hz, got {self.frequency!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class Motion:
+    """A sampled platform motion.
+
+    Parameters
+    ----------
+    time : array_like, shape (N,), [s]
+        Strictly increasing.
+    pose : array_like, shape (N, 6), [m, m, m, rad, rad, rad]
+        Absolute poses (x, y, z, roll, pitch, yaw) of the platform frame O' in the base frame.
+    pose_rate : array_like, shape (N, 6), [m/s, rad/s]
+        Time derivative of ``pose`` (Euler-angle rates for the angles).
+    pose_accel : array_like, shape (N, 6), [m/s^2, rad/s^2]
+        Second time derivative of ``pose``.
+
+    Examples
+    --------
+    The paper's surge case (Fig. 5), 90 mm at 0.5 Hz about the neutral pose:
+
+    >>> from hexadyn import presets
+    >>> hexapod = presets.tanaka2015()
+    >>> m = Motion.sinusoidal(hexapod, {"surge": Sinusoid(0.09, 0.5)}, duration=2.0, sample_rate=100)
+    >>> m.pose.shape
+    (201, 6)
+    """
+
+    time: np.ndarray
+    pose: np.ndarray
+    pose_rate: np.ndarray
+    pose_accel: np.ndarray
+
+    def __post_init__(self):
+        try:
+            time = np.array(self.time, dtype=np.float64)
+            if time.ndim != 1 or time.size == 0:
+                raise MotionError(f"time: expected shape (N,) with N >= 1, got {time.shape}")
+            n = time.size
+            time = as_array(time, (n,), "time")
+            pose = as_array(self.pose, (n, 6), "pose")
+            rate = as_array(self.pose_rate, (n, 6), "pose_rate")
+            accel = as_array(self.pose_accel, (n, 6), "pose_accel")
+        except MotionError:
+            raise
+        except HexadynError as exc:
+            raise MotionError(str(exc)) from None
+        if n > 1:
+            dt = np.diff(time)
+            if np.any(dt <= 0):
+                i = int(np.argmax(dt <= 0)) + 1
+                raise MotionError(
+                    f"time: must be strictly increasing; sample {i} (t = {time[i]!r} s) "
+                    f"does not come after sample {i - 1} (t = {time[i - 1]!r} s)"
+                )
+        for arr in (time, pose, rate, accel):
+            arr.flags.writeable = False
+        object.__setattr__(self, "time", time)
+        object.__setattr__(self, "pose", pose)
+        object.__setattr__(self, "pose_rate", rate)
+        object.__setattr__(self, "pose_accel", accel)
+
+    def __len__(self) -> int:
+        return self.time.shape[0]
+
+    @property
+    def n_samples(self) -> int:
+        """Number of time samples N."""
+        return self.time.shape[0]
+
+    def __getitem__(self, index) -> "Motion":
+        """The samples selected by a slice, an index array or a boolean mask, as a Motion."""
+        if isinstance(index, (int, np.integer)):
+            index = slice(index, index + 1 if index != -1 else None)
+        return Motion(self.time[index], self.pose[index], self.pose_rate[index], self.pose_accel[index])
+
+    # -- constructors ----------------------------------------------------------------------
+    @classmethod
+    def at_rest(cls, pose: ArrayLike, time: ArrayLike | None = None) -> "Motion":
+        """Poses held still (zero rates and accelerations): the static case.
+
+        ``pose`` is (6,) or (N, 6); ``time`` defaults to 0, 1, 2, ... s.
+        """
+        try:
+            batch, _ = as_batch(pose, (6,), "pose")
+        except HexadynError as exc:
+            raise MotionError(str(exc)) from None
+        t = np.arange(batch.shape[0], dtype=float) if time is None else time
+        zeros = np.zeros_like(batch)
+        return cls(t, batch, zeros, zeros)
+
+    @classmethod
+    def sinusoidal(
+        cls,
+        neutral,
+        components: Mapping[str, Sinusoid | Sequence[Sinusoid]],
+        *,
+        duration: float | None = None,
+        sample_rate: float | None = None,
+        time: ArrayLike | None = None,
+        fade_in: float = 0.0,
+    ) -> "Motion":
+        """Sums of sinusoids per axis about the neutral pose, with exact derivatives.
+
+        Parameters
+        ----------
+        neutral : Hexapod or array_like, shape (6,)
+            The pose the motion is about (a hexapod's ``neutral_pose``).
+        components : mapping
+            Axis name (``x``... ``yaw`` or ``surge``, ``sway``, ``heave``) -> one
+            :class:`Sinusoid` or a sequence of them, summed.
+        duration, sample_rate : float, [s], [Hz]
+            Sample ``t = 0, 1/sample_rate, ..., duration`` (both ends included).
+        time : array_like, shape (N,), [s], optional
+            Explicit sample times instead of ``duration`` and ``sample_rate``.
+        fade_in : float, [s]
+            If positive, the oscillating part is multiplied by the quintic smoothstep
+            ``w(s) = 10 s^3 - 15 s^4 + 6 s^5``, ``s = t / fade_in`` (clipped to [0, 1]), so the
+            motion starts at rest (zero velocity and acceleration) and the derivatives stay
+            continuous; the offsets are not faded.
+        """
+        base = np.asarray(getattr(neutral, "neutral_pose", neutral), dtype=float)
+        try:
+            base = as_array(base, (6,), "neutral pose")
+        except HexadynError as exc:
+            raise MotionError(str(exc)) from None
+        t = _time_grid(duration, sample_rate, time)
+        fade_in = float(fade_in)
+        if not np.isfinite(fade_in) or fade_in < 0:
+            raise MotionError(f"fade_in: must be >= 0 s, got {fade_in!r}")
+        n = t.size
+        y = np.zeros((n, 6))
+        yd = np.zeros((n, 6))
+        ydd = np.zeros((n, 6))
+        offset = np.zeros(6)
+        for axis, terms in components.items():
+            j = axis_index(axis)
+            if isinstance(terms, Sinusoid):
+                terms = (terms,)
+            for term in terms:
+                if not isinstance(term, Sinusoid):
+                    raise MotionError(f"components[{axis!r}]: expected Sinusoid terms, got {term!r}")
+                w = 2.0 * np.pi * term.frequency
+                arg = w * t + term.phase
+                y[:, j] += term.amplitude * np.sin(arg)
+                yd[:, j] += term.amplitude * w * np.cos(arg)
+                ydd[:, j] -= term.amplitude * w * w * np.sin(arg)
+                offset[j] += term.offset
+        if fade_in > 0:
+            s = np.clip(t / fade_in, 0.0, 1.0)[:, None]
+            inside = (t < fade_in)[:, None]
+            g = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
+            gd = np.where(inside, 30.0 * s**2 * (1.0 - s) ** 2 / fade_in, 0.0)
+            gdd = np.where(inside, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / fade_in**2, 0.0)
+            y, yd, ydd = g * y, gd * y + g * yd, gdd * y + 2.0 * gd * yd + g * ydd
+        return cls(t, base + offset + y, yd, ydd)
+
+    @classmethod
+    def from_samples(
+        cls,
+        time: ArrayLike,
+        pose: ArrayLike,
+        *,
+        method: str = "quintic",
+        smoothing: float | None = None,
+    ) -> "Motion":
+        """A motion from sampled poses, differentiated with a spline from scipy.
+
+        Parameters
+        ----------
+        time : array_like, shape (N,), [s]
+            Strictly increasing sample times.
+        pose : array_like, shape (N, 6), [m, rad]
+            Absolute poses. Angle columns are unwrapped (``numpy.unwrap``) first, so a yaw
+            that crosses +-pi stays continuous.
+        method : {"quintic", "cubic", "smoothing"}
+            ``"quintic"`` (default): the interpolating B-spline of degree 5 through every sample
+            (:func:`scipy.interpolate.make_interp_spline`, not-a-knot ends; needs N >= 6); its
+            derivatives are continuous to the fourth and exact for polynomial motions up to
+            degree 5.  ``"cubic"``: the interpolating cubic (N >= 4).  ``"smoothing"``: a cubic
+            smoothing spline (:func:`scipy.interpolate.make_smoothing_spline`) for noisy
+            measurements, which no longer passes through the samples; ``smoothing`` is its
+            ``lam`` (None: chosen by generalised cross-validation).
+        smoothing : float, optional
+            Only with ``method="smoothing"``.
+
+        Notes
+        -----
+        The returned motion keeps the given sample times; its poses are the spline's values
+        there (equal to the samples unless ``method="smoothing"``).
+        """
+        from scipy.interpolate import make_interp_spline, make_smoothing_spline
+
+        t = np.asarray(time, dtype=float)
+        if t.ndim != 1:
+            raise MotionError(f"time: expected shape (N,), got {t.shape}")
+        try:
+            t = as_array(t, t.shape, "time")
+            q = as_array(pose, (t.size, 6), "pose")
+        except HexadynError as exc:
+            raise MotionError(str(exc)) from None
+        if t.size > 1 and np.any(np.diff(t) <= 0):
+            i = int(np.argmax(np.diff(t) <= 0)) + 1
+            raise MotionError(f"time: must be strictly increasing; sample {i} (t = {t[i]!r} s) does not come after sample {i - 1}")
+        q[:, 3:] = np.unwrap(q[:, 3:], axis=0)
+        if method in ("quintic", "cubic"):
+            k = 5 if method == "quintic" else 3
+            if t.size < k + 1:
+                raise MotionError(f"method={method!r} needs at least {k + 1} samples, got {t.size}")
+            if smoothing is not None:
+                raise MotionError(f"smoothing is only used with method='smoothing', not {method!r}")
+            spline = make_interp_spline(t, q, k=k, axis=0)
+            return cls(t, spline(t), spline.derivative(1)(t), spline.derivative(2)(t))
+        if method == "smoothing":
+            if t.size < 5:
+                raise MotionError(f"method='smoothing' needs at least 5 samples, got {t.size}")
+            out = np.empty((3, t.size, 6))
+            for j in range(6):
+                spline = make_smoothing_spline(t, q[:, j], lam=smoothing)
+                out[0, :, j] = spline(t)
+                out[1, :, j] = spline.derivative(1)(t)
+                out[2, :, j] = spline.derivative(2)(t)
+            return cls(t, out[0], out[1], out[2])
+        raise MotionError(f"method: expected 'quintic', 'cubic' or 'smoothing', got {method!r}")
+
+    @classmethod
+    def from_csv(
+        cls,
+        path: str | PathLike,
+        *,
+        method: str = "quintic",
+        smoothing: float | None = None,
+    ) -> "Motion":
+        """Read sampled poses from a CSV file and differentiate them (see :meth:`from_samples`).
+
+        The header must name a time column and the six pose columns, each with its unit after
+        an underscore or in brackets: ``time_s, x_m, y_m, z_m, roll_rad, pitch_rad, yaw_rad``
+        (SI), or for example ``t [ms], x_mm, y_mm, z_mm, roll_deg, pitch_deg, yaw_deg``.
+        Aliases ``surge``/``sway``/``heave`` are accepted; units are converted with pint.
+        """
+        import pandas as pd
+
+        from ..units import split_column, unit_factor
+
+        try:
+            frame = pd.read_csv(path)
+        except FileNotFoundError:
+            raise MotionError(f"{path}: no such file") from None
+        except Exception as exc:  # pandas raises many kinds; say which file
+            raise MotionError(f"{path}: cannot read as CSV ({exc})") from None
+        columns: dict[str, tuple[str, str]] = {}
+        for col in frame.columns:
+            name, unit = split_column(str(col))
+            key = "time" if name.lower() in ("t", "time") else AXIS_ALIASES.get(name.lower(), name.lower())
+            if key in columns:
+                raise MotionError(f"{path}: columns {columns[key][0]!r} and {col!r} both give {key}")
+            columns[key] = (str(col), unit)
+        missing = [k for k in ("time", *AXES) if k not in columns]
+        if missing:
+            raise MotionError(
+                f"{path}: missing column(s) {', '.join(missing)}; expected time_s, x_m, y_m, z_m, "
+                f"roll_rad, pitch_rad, yaw_rad (any units, e.g. x_mm, yaw_deg); found {list(frame.columns)}"
+            )
+        dims = {"time": "time", "x": "length", "y": "length", "z": "length", "roll": "angle", "pitch": "angle", "yaw": "angle"}
+        values = {}
+        for key, (col, unit) in columns.items():
+            if key not in dims:
+                continue
+            if not unit:
+                raise MotionError(f"{path}: column {col!r} has no unit; write e.g. {key}_{'s' if key == 'time' else 'm' if dims[key] == 'length' else 'rad'}")
+            try:
+                factor = unit_factor(unit, dims[key])
+            except ValueError as exc:
+                raise MotionError(f"{path}: column {col!r}: {exc}") from None
+            data = pd.to_numeric(frame[col], errors="coerce").to_numpy(dtype=float)
+            bad = np.flatnonzero(~np.isfinite(data))
+            if bad.size:
+                raise MotionError(f"{path}: column {col!r}, data row {int(bad[0]) + 1}: not a finite number ({frame[col].iloc[bad[0]]!r})")
+            values[key] = data * factor
+        pose = np.column_stack([values[a] for a in AXES])
+        try:
+            return cls.from_samples(values["time"], pose, method=method, smoothing=smoothing)
+        except MotionError as exc:
+            raise MotionError(f"{path}: {exc}") from None
+
+
+def _time_grid(duration, sample_rate, time) -> np.ndarray:
+    if time is not None:
+        if duration is not None or sample_rate is not None:
+            raise MotionError("give either time, or duration and sample_rate, not both")
+        t = np.asarray(time, dtype=float)
+        if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
+            raise MotionError(f"time: expected a finite 1-D array of sample times in s, got shape {t.shape}")
+        return np.ascontiguousarray(t)
+    if duration is None or sample_rate is None:
+        raise MotionError("give duration [s] and sample_rate [Hz] (or explicit time samples)")
+    duration = float(duration)
+    sample_rate = float(sample_rate)
+    if not (np.isfinite(duration) and duration > 0):
+        raise MotionError(f"duration: must be > 0 s, got {duration!r}")
+    if not (np.isfinite(sample_rate) and sample_rate > 0):
+        raise MotionError(f"sample_rate: must be > 0 Hz, got {sample_rate!r}")
+    n = int(round(duration * sample_rate)) + 1
+    return np.arange(n) / sample_rate
