@@ -46,11 +46,7 @@ PENDING_IMPORTS = {
     "hexadyn.design.sweep -> hexadyn.io.config",
     "hexadyn.dynamics.control -> hexadyn.viz.legs",
     "hexadyn.dynamics.forward -> hexadyn.viz.legs",
-    "hexadyn.model.hexapod -> hexadyn.kinematics.inverse",
-    "hexadyn.papers.tanaka2015 -> hexadyn",
-    "hexadyn.viz.report -> hexadyn",
     "hexadyn.viz.report -> hexadyn.papers.tanaka2015",
-    "hexadyn.model.actuators -> hexadyn.model.hexapod",
 }
 PENDING_LONG = {"hexadyn.design.analysis", "hexadyn.design.sweep", "hexadyn.dynamics.forward",
                 "hexadyn.io.config", "hexadyn.viz.report"}

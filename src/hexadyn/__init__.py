@@ -4,6 +4,22 @@ Conventions (docs/conventions.md): SI units; pose = (x, y, z, roll, pitch, yaw) 
 ``Rot = Rz(yaw) Ry(pitch) Rx(roll)`` mapping platform to base components; leg i joins the
 platform joint A_i and the base joint B_i of the paper's Table 1; a positive leg force pushes
 the platform away from the base; arrays are batch-first.
+
+Layout, one subpackage per concern, each importing only the layers below it (top first)::
+
+    cli         thin commands over the library
+    (hexadyn)   this module: the public API, re-exported
+    papers      reproductions of published results (tanaka2015)
+    viz         every figure and the HTML report (the only place, with cli, for matplotlib/plotly)
+    io          config files, MJCF export; crosscheck: the same hexapod in Pinocchio
+    design      feasibility, workspace, envelope, capacity and sizing, sweeps
+    dynamics    inverse and forward dynamics, tracking control, result summaries
+    kinematics  rotation, motions, inverse and forward kinematics
+    model       Hexapod, RigidBody, LegModel, actuators, loads, presets
+    _kernels, _arrays, units, _files, _version   compiled kernels and boundary helpers
+    errors      the error family
+
+``tests/test_architecture.py`` reads every import and holds the package to this order.
 """
 
 from .model import presets
@@ -28,7 +44,7 @@ from .model.loads import ExternalLoad
 from .kinematics.motion import Motion, Sinusoid
 from .dynamics.forward import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
 
-__version__ = "0.1.0"
+from ._version import __version__
 
 __all__ = [
     "__version__",

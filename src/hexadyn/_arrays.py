@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 
 from .errors import ModelError, ShapeError
 
-__all__ = ["as_array", "as_batch", "per_leg"]
+__all__ = ["as_array", "as_batch", "as_limits", "per_leg"]
 
 
 def _describe(shape) -> str:
@@ -85,4 +85,22 @@ def per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=F
         if at_most is not None and x > at_most:
             raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r}; must be <= {at_most}")
     arr.flags.writeable = False
+    return arr
+
+
+def as_limits(limits: ArrayLike) -> np.ndarray:
+    """Leg length limits as a (6, 2) array of (min, max) [m]: one row for all legs, or one per leg."""
+    try:
+        arr = np.asarray(limits, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ModelError(f"leg_limits: expected (min, max) in m, or one such row per leg, got {limits!r}") from None
+    if arr.shape == (2,):
+        arr = np.tile(arr, (6, 1))
+    if arr.shape != (6, 2):
+        raise ModelError(f"leg_limits: expected shape (2,) or (6, 2), got {np.shape(limits)}")
+    arr = np.ascontiguousarray(arr)
+    for i in range(6):
+        lo, hi = arr[i]
+        if not (np.isfinite(lo) and np.isfinite(hi) and 0.0 < lo < hi):
+            raise ModelError(f"leg_limits: leg {i + 1} needs 0 < min < max (finite, m), got ({float(lo)!r}, {float(hi)!r})")
     return arr

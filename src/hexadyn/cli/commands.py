@@ -45,7 +45,7 @@ CHUNK = 100_000
 
 def _version(value: bool):
     if value:
-        from .. import __version__
+        from .._version import __version__
 
         typer.echo(f"hexadyn {__version__}")
         raise typer.Exit()
@@ -345,7 +345,7 @@ def run_cmd(
 
     import numpy as np
 
-    from .. import __version__
+    from .._version import __version__
     from .._files import atomic_path, write_text
     from ..dynamics.summary import LegSummary
 

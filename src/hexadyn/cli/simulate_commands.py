@@ -24,7 +24,7 @@ def simulate_cmd(
     simulation.csv, summary.json, config.toml and PNG plots to OUT.  See docs/cli.md."""
     import time as _time
 
-    from .. import __version__
+    from .._version import __version__
     from .._files import write_dataframe, write_text
 
     _check_out(out, force)

@@ -29,6 +29,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .._arrays import as_limits
 from .._arrays import per_leg as _per_leg
 from ..errors import ModelError
 
@@ -194,10 +195,8 @@ class ActuatorLimits:
 
     def __post_init__(self):
         if self.stroke is not None:
-            from .hexapod import _as_limits
-
             try:
-                rows = _as_limits(self.stroke)
+                rows = as_limits(self.stroke)
             except ModelError as exc:
                 raise ModelError(f"ActuatorLimits.stroke: {str(exc).removeprefix('leg_limits: ')}") from None
             object.__setattr__(self, "stroke", tuple(tuple(float(x) for x in row) for row in rows))

@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _kernels
-from .._arrays import as_array
+from .._arrays import as_array, as_limits
 from ..errors import HexadynError, ModelError
 from .rigid_body import RigidBody
 from .legs import LegModel
@@ -89,7 +89,7 @@ class Hexapod:
                 raise ModelError(f"payloads[{k}]: expected a RigidBody, got {type(body).__name__}")
         _check_distinct(b, "base_joints")
         _check_distinct(a, "platform_joints")
-        limits = None if self.leg_limits is None else _as_limits(self.leg_limits)
+        limits = None if self.leg_limits is None else as_limits(self.leg_limits)
         legs = self.legs
         if legs is not None and not isinstance(legs, LegModel):
             if isinstance(legs, (list, tuple)):
@@ -157,9 +157,10 @@ class Hexapod:
     @cached_property
     def neutral_jacobian(self) -> np.ndarray:
         """Leg Jacobian at the neutral pose, shape (6, 6) (see :func:`hexadyn.jacobian`)."""
-        from ..kinematics.inverse import kinematics_arrays
-
-        J = kinematics_arrays(self, self.neutral_pose[None])[3]
+        q = self.neutral_pose[None]
+        zero = np.zeros_like(q)
+        L, J = np.empty((1, 6)), np.empty((1, 6, 6))
+        _kernels.kinematics_batch(q, zero, zero, True, self.platform_joints, self.base_joints, L, L.copy(), L.copy(), J)
         J.flags.writeable = False
         return J[0]
 
@@ -282,20 +283,3 @@ def _check_distinct(joints: np.ndarray, name: str) -> None:
     i, j = np.unravel_index(np.argmin(d), d.shape)
     if d[i, j] <= 1e-9 * scale:
         raise ModelError(f"{name}: joints of legs {min(i, j) + 1} and {max(i, j) + 1} coincide at {joints[i].tolist()} m")
-
-
-def _as_limits(limits: ArrayLike) -> np.ndarray:
-    try:
-        arr = np.asarray(limits, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ModelError(f"leg_limits: expected (min, max) in m, or one such row per leg, got {limits!r}") from None
-    if arr.shape == (2,):
-        arr = np.tile(arr, (6, 1))
-    if arr.shape != (6, 2):
-        raise ModelError(f"leg_limits: expected shape (2,) or (6, 2), got {np.shape(limits)}")
-    arr = np.ascontiguousarray(arr)
-    for i in range(6):
-        lo, hi = arr[i]
-        if not (np.isfinite(lo) and np.isfinite(hi) and 0.0 < lo < hi):
-            raise ModelError(f"leg_limits: leg {i + 1} needs 0 < min < max (finite, m), got ({float(lo)!r}, {float(hi)!r})")
-    return arr

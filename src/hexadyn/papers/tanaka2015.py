@@ -143,7 +143,7 @@ def draw_figure(name: str, results: dict[str, InverseDynamicsResult]):
 def summary_markdown(results: dict[str, InverseDynamicsResult], hexapod, *, gravity: float,
                      samples_per_period: int, files: dict[str, list[str]] | None = None) -> str:
     """A short report: what was assumed, and each case's peak forces and stroke used."""
-    from .. import __version__
+    from .._version import __version__
 
     lines = [
         "# Tanaka et al. (2015), Section 5, reproduced by hexadyn",

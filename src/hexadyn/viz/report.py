@@ -732,7 +732,7 @@ def build_report(
     generated : str, optional
         Date line in the header (default: today, UTC).
     """
-    from .. import __version__
+    from .._version import __version__
 
     if plotlyjs not in ("gzip", "plain"):
         raise ValueError(f"plotlyjs: expected 'gzip' or 'plain', got {plotlyjs!r}")

@@ -1,0 +1,3 @@
+"""The package version, written in this one place (pyproject.toml reads it through hatch)."""
+
+__version__ = "0.2.0"
