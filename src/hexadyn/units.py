@@ -1,14 +1,19 @@
 """Units at the edges: parse "90 mm", "30 deg", "0.5 Hz" into SI floats (with pint).
 
 The library itself works in SI (m, kg, s, rad, N) and never sees a unit string; config files,
-CSV headers and the command line pass their quantities through here.
+CSV headers and the command line pass their quantities through here.  :func:`read_columns`
+reads a CSV table whose headers carry units (``x_mm``, ``t [ms]``) into SI columns, for
+``Motion.from_csv`` and the config files' motion, load and leg-force files alike.
 """
 
 from __future__ import annotations
 
 from functools import lru_cache
 
-__all__ = ["DIMENSIONS", "to_si", "unit_factor", "split_column"]
+from os import PathLike
+from pathlib import Path
+
+__all__ = ["DIMENSIONS", "to_si", "unit_factor", "split_column", "read_columns", "ColumnError"]
 
 #: hexadyn's physical dimensions and the SI unit each is converted to.
 DIMENSIONS: dict[str, str] = {
@@ -127,3 +132,121 @@ def split_column(header: str) -> tuple[str, str]:
         name, unit = h.split("_", 1)
         return name.strip(), unit.strip().replace("_per_", "/").replace("_", "*")
     return h, ""
+
+
+#: How a column header spells each dimension's SI unit (for hints such as 'x_m', 'mx_N_m').
+HEADER_SI = {"time": "s", "length": "m", "angle": "rad", "force": "N", "moment": "N_m"}
+
+
+class ColumnError(ValueError):
+    """A CSV table cannot be read into SI columns; the message names the file and the column.
+
+    ``about`` says what is at fault: ``"file"`` (the file or a column of it) or ``"units"``
+    (the units declared for its columns), so a caller can point at the right key.
+    """
+
+    def __init__(self, message: str, about: str = "file"):
+        super().__init__(message)
+        self.about = about
+
+
+def read_columns(
+    path: str | PathLike,
+    dims: dict[str, str],
+    *,
+    name: str | None = None,
+    aliases: dict[str, str] | None = None,
+    declared: dict[str, str] | None = None,
+    declared_at: str | None = None,
+    required: tuple[str, ...] = (),
+    expected: str = "",
+) -> dict:
+    """The columns of a CSV file named in ``dims``, converted to SI by their dimension.
+
+    Each header is split by :func:`split_column` (``"x_mm"``, ``"t [ms]"``); its name,
+    lower-cased and mapped through ``aliases``, picks the column (other columns are ignored)
+    and its unit is converted to the SI unit of ``dims[name]``.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The CSV file.
+    dims : dict
+        Column name -> dimension (one of :data:`DIMENSIONS`), e.g. ``{"time": "time", "x": "length"}``.
+    name : str, optional
+        How messages call the file (default ``str(path)``); if it differs from ``path``, a
+        missing file's message says where it was looked for.
+    aliases : dict, optional
+        Other names of columns (lower case), e.g. ``{"t": "time", "surge": "x"}``.
+    declared : dict, optional
+        Units of columns whose headers carry none (column name or alias -> unit).
+    declared_at : str, optional
+        Where ``declared`` is written (e.g. ``"motion.units"``), for the no-unit hint.
+    required : tuple of str
+        Columns that must be present; ``expected`` says what a complete header looks like.
+
+    Returns
+    -------
+    dict
+        Column name -> ndarray, shape (N,), in SI.
+
+    Raises
+    ------
+    ColumnError
+        The file is missing or not CSV, a column is given twice, has no unit or a unit of the
+        wrong dimension, holds a value that is not a finite number, or a required column is
+        missing; the message starts with the file's ``name`` and names the column.
+    """
+    import numpy as np
+    import pandas as pd
+
+    path = Path(path)
+    name = str(path) if name is None else name
+    aliases = aliases or {}
+
+    def canonical(column: str) -> str:
+        return aliases.get(column.lower(), column.lower())
+
+    try:
+        frame = pd.read_csv(path)
+    except FileNotFoundError:
+        where = f" (looked in {path.parent})" if name != str(path) else ""
+        raise ColumnError(f"{name}: no such file{where}") from None
+    except Exception as exc:  # pandas raises many kinds; name the file
+        raise ColumnError(f"{name}: cannot read as CSV ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})") from None
+    for column in declared or {}:
+        if canonical(column) not in dims:
+            raise ColumnError(f"unknown column {column!r}; valid: {', '.join(dims)}", "units")
+    declared = {canonical(k): v for k, v in (declared or {}).items()}
+    headers: dict[str, str] = {}
+    out: dict[str, np.ndarray] = {}
+    for col in map(str, frame.columns):
+        key, unit = split_column(col)
+        key = canonical(key)
+        if key not in dims:  # a header that is a name only, underscores and all
+            key, unit = canonical(col.strip()), ""
+            if key not in dims:
+                continue
+        if key in headers:
+            raise ColumnError(f"{name}: columns {headers[key]!r} and {col!r} both give {key}")
+        headers[key] = col
+        if key in declared:
+            if unit and unit != declared[key]:
+                raise ColumnError(f"{name}: column {col!r} says {unit!r} but units.{key} = {declared[key]!r}", "units")
+            unit = declared[key]
+        if not unit:
+            hint = f" or declare {declared_at}.{key}" if declared_at else ""
+            raise ColumnError(f"{name}: column {col!r} has no unit; write e.g. '{key}_{HEADER_SI.get(dims[key], 'SI')}'{hint}")
+        try:
+            factor = unit_factor(unit, dims[key])
+        except ValueError as exc:
+            raise ColumnError(f"{name}: column {col!r}: {exc}") from None
+        data = pd.to_numeric(frame[col], errors="coerce").to_numpy(dtype=float)
+        bad = np.flatnonzero(~np.isfinite(data))
+        if bad.size:
+            raise ColumnError(f"{name}: column {col!r}, data row {int(bad[0]) + 1}: not a finite number ({frame[col].iloc[bad[0]]!r})")
+        out[key] = data * factor
+    missing = [k for k in required if k not in out]
+    if missing:
+        raise ColumnError(f"{name}: missing column(s) {', '.join(missing)}; expected {expected}; found {list(map(str, frame.columns))}")
+    return out

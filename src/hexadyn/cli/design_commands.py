@@ -131,13 +131,14 @@ def sweep_cmd(
     import time as _time
 
     from ..design import sweep as sw
+    from ..io.config.sweep_file import load_sweep
 
     if backend is not None and backend not in sw.BACKENDS:
         raise CliError(f"--backend: expected one of {', '.join(sw.BACKENDS)}, got {backend!r}")
     if workers is not None and workers < 1:
         raise CliError(f"--workers: must be >= 1, got {workers}")
     _check_out(out, force)
-    spec = sw.load_sweep(sweep_file)
+    spec = load_sweep(sweep_file)
     backend = backend or spec.backend
     if scheduler is not None and backend != "dask":
         raise CliError("--scheduler: only used with --backend dask")

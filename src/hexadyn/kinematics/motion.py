@@ -309,45 +309,14 @@ class Motion:
         (SI), or for example ``t [ms], x_mm, y_mm, z_mm, roll_deg, pitch_deg, yaw_deg``.
         Aliases ``surge``/``sway``/``heave`` are accepted; units are converted with pint.
         """
-        import pandas as pd
+        from ..units import ColumnError, read_columns
 
-        from ..units import split_column, unit_factor
-
+        dims = {"time": "time", **{a: ("length" if a in ("x", "y", "z") else "angle") for a in AXES}}
         try:
-            frame = pd.read_csv(path)
-        except FileNotFoundError:
-            raise MotionError(f"{path}: no such file") from None
-        except Exception as exc:  # pandas raises many kinds; say which file
-            raise MotionError(f"{path}: cannot read as CSV ({exc})") from None
-        columns: dict[str, tuple[str, str]] = {}
-        for col in frame.columns:
-            name, unit = split_column(str(col))
-            key = "time" if name.lower() in ("t", "time") else AXIS_ALIASES.get(name.lower(), name.lower())
-            if key in columns:
-                raise MotionError(f"{path}: columns {columns[key][0]!r} and {col!r} both give {key}")
-            columns[key] = (str(col), unit)
-        missing = [k for k in ("time", *AXES) if k not in columns]
-        if missing:
-            raise MotionError(
-                f"{path}: missing column(s) {', '.join(missing)}; expected time_s, x_m, y_m, z_m, "
-                f"roll_rad, pitch_rad, yaw_rad (any units, e.g. x_mm, yaw_deg); found {list(frame.columns)}"
-            )
-        dims = {"time": "time", "x": "length", "y": "length", "z": "length", "roll": "angle", "pitch": "angle", "yaw": "angle"}
-        values = {}
-        for key, (col, unit) in columns.items():
-            if key not in dims:
-                continue
-            if not unit:
-                raise MotionError(f"{path}: column {col!r} has no unit; write e.g. {key}_{'s' if key == 'time' else 'm' if dims[key] == 'length' else 'rad'}")
-            try:
-                factor = unit_factor(unit, dims[key])
-            except ValueError as exc:
-                raise MotionError(f"{path}: column {col!r}: {exc}") from None
-            data = pd.to_numeric(frame[col], errors="coerce").to_numpy(dtype=float)
-            bad = np.flatnonzero(~np.isfinite(data))
-            if bad.size:
-                raise MotionError(f"{path}: column {col!r}, data row {int(bad[0]) + 1}: not a finite number ({frame[col].iloc[bad[0]]!r})")
-            values[key] = data * factor
+            values = read_columns(path, dims, aliases={"t": "time", **AXIS_ALIASES}, required=tuple(dims),
+                                  expected="time_s, x_m, y_m, z_m, roll_rad, pitch_rad, yaw_rad (any units, e.g. x_mm, yaw_deg)")
+        except ColumnError as exc:
+            raise MotionError(str(exc)) from None
         pose = np.column_stack([values[a] for a in AXES])
         try:
             return cls.from_samples(values["time"], pose, method=method, smoothing=smoothing)

@@ -1,0 +1,373 @@
+"""The config file's schema: one frozen pydantic model per table, unknown keys refused.
+
+Fields are declared with the unit-bearing types of :mod:`.quantities`, so a validated
+:class:`ConfigSpec` holds SI floats; cross-field rules (a preset or a full geometry, one
+motion kind, one drive) are model validators whose messages name the keys involved.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, model_validator
+
+from ...units import unit_factor
+from .quantities import (
+    Angle, AngularSpeed, Flow, Force, Frequency, Gravity, Inertia, Joints, Length, Limits, Mass, Number, Pose6,
+    Pressure, Speed, Time, Torque, Vec3Force, Vec3Length, Vec3Moment, _as_list, _leg, _sim_forces, _vec,
+)
+
+__all__ = ["SCHEMA_VERSION", "ConfigSpec"]
+
+#: The config format version this hexadyn reads and writes.
+SCHEMA_VERSION = 1
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class UnitsSpec(_Section):
+    """Default units of bare numbers, per dimension."""
+
+    length: str | None = None
+    angle: str | None = None
+    time: str | None = None
+    frequency: str | None = None
+    mass: str | None = None
+    inertia: str | None = None
+    force: str | None = None
+    moment: str | None = None
+    acceleration: str | None = None
+    speed: str | None = None
+    pressure: str | None = None
+    flow: str | None = None
+    damping: str | None = None
+    angular_speed: str | None = None
+    stiffness: str | None = None
+    integral_gain: str | None = None
+
+    @model_validator(mode="after")
+    def _known(self):
+        for dim, unit in self:
+            if unit is not None:
+                unit_factor(unit, dim)
+        return self
+
+
+class BodySpec(_Section):
+    name: str | None = None
+    mass: Mass | None = None
+    com: Vec3Length | None = None
+    inertia: Inertia | None = None
+
+
+class PayloadSpec(_Section):
+    name: str = ""
+    mass: Mass
+    com: Vec3Length = (0.0, 0.0, 0.0)
+    inertia: Inertia | None = None
+
+
+class HexapodSpec(_Section):
+    preset: str | None = None
+    name: str | None = None
+    neutral_height: Length | None = None
+    neutral_pose: Pose6 | None = None
+    base_joints: Joints | None = None
+    platform_joints: Joints | None = None
+    platform: BodySpec | None = None
+    leg_limits: Limits | None = None
+
+    @model_validator(mode="after")
+    def _complete(self):
+        from ...model import presets
+
+        if self.preset is not None and self.preset not in presets.PRESETS:
+            raise ValueError(f"unknown preset {self.preset!r}; valid presets: {', '.join(sorted(presets.PRESETS))}")
+        if self.neutral_height is not None and self.neutral_pose is not None:
+            raise ValueError("give neutral_height or neutral_pose, not both")
+        if self.preset is None:
+            missing = [k for k in ("base_joints", "platform_joints", "platform") if getattr(self, k) is None]
+            if self.neutral_height is None and self.neutral_pose is None:
+                missing.append("neutral_height (or neutral_pose)")
+            if self.platform is not None:
+                missing += [f"platform.{k}" for k in ("mass", "inertia") if getattr(self.platform, k) is None]
+            if missing:
+                raise ValueError(f"without a preset, give {', '.join(missing)}")
+        return self
+
+
+class LegsSpec(_Section):
+    """Leg mass properties (LegModel); each a value for all legs or a list of six."""
+
+    name: str = ""
+    cylinder_mass: _leg("mass") = 0.0
+    cylinder_com: _leg("length") = 0.0
+    cylinder_inertia: _leg("inertia") = 0.0
+    piston_mass: _leg("mass") = 0.0
+    piston_com: _leg("length") = 0.0
+    piston_inertia: _leg("inertia") = 0.0
+
+
+class FrictionSpec(_Section):
+    viscous: _leg("damping") = 0.0
+    coulomb: _leg("force") = 0.0
+    smoothing_speed: _leg("speed") = 1e-3
+
+
+class HydraulicSpec(_Section):
+    bore: _leg("length")
+    rod: _leg("length")
+    back_pressure: _leg("pressure") = 0.0
+
+
+class ElectricSpec(_Section):
+    lead: _leg("length")
+    gear_ratio: _leg("dimensionless") = 1.0
+    efficiency: _leg("dimensionless") = 0.9
+    motor_inertia: _leg("inertia") = 0.0
+    screw_inertia: _leg("inertia") = 0.0
+    motor_efficiency: _leg("dimensionless") = 1.0
+
+
+class RatingsSpec(_Section):
+    stroke: Limits | None = None
+    force: Force | None = None
+    speed: Speed | None = None
+    pressure: Pressure | None = None
+    flow: Flow | None = None
+    torque: Torque | None = None
+    motor_speed: AngularSpeed | None = None
+
+
+class ActuatorSpec(_Section):
+    name: str = ""
+    friction: FrictionSpec | None = None
+    hydraulic: HydraulicSpec | None = None
+    electric: ElectricSpec | None = None
+    limits: RatingsSpec | None = None
+
+    @model_validator(mode="after")
+    def _one_drive(self):
+        if self.hydraulic is not None and self.electric is not None:
+            raise ValueError("give [actuator.hydraulic] or [actuator.electric], not both")
+        return self
+
+
+class LinearTerm(_Section):
+    amplitude: Length
+    frequency: Frequency
+    phase: Angle = 0.0
+    offset: Length = 0.0
+
+
+class AngularTerm(_Section):
+    amplitude: Angle
+    frequency: Frequency
+    phase: Angle = 0.0
+    offset: Angle = 0.0
+
+
+LinearTerms = Annotated[list[LinearTerm], BeforeValidator(_as_list)]
+AngularTerms = Annotated[list[AngularTerm], BeforeValidator(_as_list)]
+
+_AXIS_KEYS = {"x": "x", "surge": "x", "y": "y", "sway": "y", "z": "z", "heave": "z",
+              "roll": "roll", "pitch": "pitch", "yaw": "yaw"}
+
+
+class MotionSpec(_Section):
+    # sinusoids
+    duration: Time | None = None
+    sample_rate: Frequency | None = None
+    fade_in: Time = 0.0
+    x: LinearTerms | None = None
+    y: LinearTerms | None = None
+    z: LinearTerms | None = None
+    surge: LinearTerms | None = None
+    sway: LinearTerms | None = None
+    heave: LinearTerms | None = None
+    roll: AngularTerms | None = None
+    pitch: AngularTerms | None = None
+    yaw: AngularTerms | None = None
+    # sampled poses
+    file: str | None = None
+    units: dict[str, str] | None = None
+    method: Literal["quintic", "cubic", "smoothing"] = "quintic"
+    smoothing: Number | None = None
+    relative: bool = False
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        axes = [k for k in _AXIS_KEYS if getattr(self, k) is not None]
+        seen: dict[str, str] = {}
+        for k in axes:
+            if _AXIS_KEYS[k] in seen:
+                raise ValueError(f"{seen[_AXIS_KEYS[k]]} and {k} both set the {_AXIS_KEYS[k]} axis; keep one")
+            seen[_AXIS_KEYS[k]] = k
+        if self.file is not None:
+            if axes:
+                raise ValueError(f"give sinusoids ({', '.join(axes)}) or a file, not both")
+            if self.duration is not None or self.sample_rate is not None:
+                raise ValueError("duration and sample_rate come from the file's time column; remove them")
+        else:
+            if not axes:
+                raise ValueError("give at least one axis (surge, sway, heave, roll, pitch, yaw) or a file of poses")
+            missing = [k for k in ("duration", "sample_rate") if getattr(self, k) is None]
+            if missing:
+                raise ValueError(f"sinusoidal motion needs {' and '.join(missing)}")
+            for k in ("units", "smoothing"):
+                if getattr(self, k) is not None:
+                    raise ValueError(f"{k} is only used with a file of poses")
+        return self
+
+
+class LoadSpec(_Section):
+    name: str = ""
+    force: Vec3Force | None = None
+    moment: Vec3Moment | None = None
+    point: Vec3Length = (0.0, 0.0, 0.0)
+    frame: Literal["base", "platform"] = "base"
+    file: str | None = None
+    units: dict[str, str] | None = None
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        if self.file is not None and (self.force is not None or self.moment is not None):
+            raise ValueError("give a constant force/moment or a file, not both")
+        if self.file is None and self.force is None and self.moment is None:
+            raise ValueError("give force and/or moment, or a file of force/moment columns")
+        if self.file is None and self.units is not None:
+            raise ValueError("units is only used with a file")
+        return self
+
+
+class AnalysisSpec(_Section):
+    max_condition: Number = 1e6
+
+
+_DESIGN_AXES = ("x", "y", "z", "roll", "pitch", "yaw", "surge", "sway", "heave")
+
+
+class DesignSpec(_Section):
+    """Limits and settings of the design analyses (``hexadyn workspace``, ``hexadyn envelope``).
+
+    stroke, speed and force default to ``[actuator.limits]``; stroke then to the hexapod's
+    leg_limits.  The joint angles default to 90 deg (no joint points below its mounting
+    plane, which also excludes the mirror-image workspace below the base).
+    """
+
+    stroke: Limits | None = None
+    speed: Speed | None = None
+    force: Force | None = None
+    base_max_angle: Angle | None = math.pi / 2
+    platform_max_angle: Angle | None = math.pi / 2
+    clearance: Length = 0.0
+    max_condition: Number | None = None
+    frequencies: list[Frequency] = [0.1, 0.2, 0.5, 1.0, 2.0, 5.0]
+    axes: list[str] = ["x", "y", "z", "roll", "pitch", "yaw"]
+    workspace_samples: int = 2**18
+    orientation: Annotated[tuple[float, float, float], _vec(("angle",) * 3, "roll, pitch, yaw")] = (0.0, 0.0, 0.0)
+
+    @model_validator(mode="after")
+    def _valid(self):
+        bad = [a for a in self.axes if a not in _DESIGN_AXES]
+        if bad:
+            raise ValueError(f"axes: unknown axis {bad[0]!r}; valid: x, y, z, roll, pitch, yaw (or surge, sway, heave)")
+        if not self.frequencies or any(not f > 0 for f in self.frequencies):
+            raise ValueError(f"frequencies: expected a non-empty list of positive frequencies, got {list(self.frequencies)}")
+        if self.workspace_samples < 16:
+            raise ValueError(f"workspace_samples: expected at least 16, got {self.workspace_samples}")
+        if self.clearance < 0:
+            raise ValueError(f"clearance: must be >= 0 m, got {self.clearance}")
+        if self.max_condition is not None and not self.max_condition > 1:
+            raise ValueError(f"max_condition: must be > 1, got {self.max_condition}")
+        return self
+
+
+class DisturbanceSpec(_Section):
+    """A sudden load on the platform, unknown to the controller: acts from start until stop."""
+
+    name: str = ""
+    force: Vec3Force | None = None
+    moment: Vec3Moment | None = None
+    point: Vec3Length = (0.0, 0.0, 0.0)
+    frame: Literal["base", "platform"] = "base"
+    start: Time = 0.0
+    stop: Time | None = None
+
+
+class ControllerSpec(_Section):
+    """Leg-space PID (PIDController); gains one value for all legs or a list of six."""
+
+    kp: _leg("stiffness") = 2.0e4
+    kd: _leg("damping") = 300.0
+    ki: _leg("integral_gain") = 0.0
+    feedforward: Literal["full", "gravity", "none"] = "full"
+
+
+class ServoSpec(_Section):
+    """Servo limits of the simulated actuators (ServoActuator); omitted: ideal."""
+
+    force_limit: _leg("force") | None = None
+    speed_limit: _leg("speed") | None = None
+    bandwidth: Frequency | None = None
+
+
+_SIM_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+_TRACKING_KEYS = ("controller", "servo", "disturbance", "length_noise", "velocity_noise", "seed", "substeps")
+_FORWARD_KEYS = ("t_span", "duration", "sample_rate", "initial_velocity", "leg_forces", "leg_forces_file", "units",
+                 "interpolation", "method", "rtol", "atol", "max_step")
+
+
+class SimulationSpec(_Section):
+    """The ``[simulation]`` table of ``hexadyn simulate`` (see docs/config.md)."""
+
+    kind: Literal["tracking", "forward"]
+    initial_offset: Pose6 | None = None
+    # tracking
+    controller: ControllerSpec | None = None
+    servo: ServoSpec | None = None
+    disturbance: Annotated[list[DisturbanceSpec], BeforeValidator(_as_list)] = []
+    length_noise: Length = 0.0
+    velocity_noise: Speed = 0.0
+    seed: int | None = 0
+    substeps: int = 4
+    # forward
+    t_span: Annotated[tuple[float, float], _vec(("time",) * 2, "t0, t1")] | None = None
+    duration: Time | None = None
+    sample_rate: Frequency | None = None
+    initial_velocity: Annotated[tuple[float, float, float, float, float, float],
+                                _vec(("speed",) * 3 + ("angular_speed",) * 3,
+                                     "vx, vy, vz, roll rate, pitch rate, yaw rate")] | None = None
+    leg_forces: Annotated[Any, BeforeValidator(_sim_forces)] = None
+    leg_forces_file: str | None = None
+    units: dict[str, str] | None = None
+    interpolation: Literal["cubic", "linear", "previous"] = "cubic"
+    method: str = "DOP853"
+    rtol: Number = 1e-8
+    atol: Number = 1e-10
+    max_step: Time | None = None
+
+
+class ConfigSpec(_Section):
+    schema_version: int
+    units: UnitsSpec | None = None
+    hexapod: HexapodSpec
+    payload: Annotated[list[PayloadSpec], BeforeValidator(_as_list)] = []
+    legs: LegsSpec | None = None
+    actuator: ActuatorSpec | None = None
+    gravity: Gravity | None = None
+    motion: MotionSpec | None = None
+    load: Annotated[list[LoadSpec], BeforeValidator(_as_list)] = []
+    analysis: AnalysisSpec = AnalysisSpec()
+    design: DesignSpec = DesignSpec()
+    simulation: SimulationSpec | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _version(cls, data):
+        if isinstance(data, dict) and "schema_version" in data and data["schema_version"] != SCHEMA_VERSION:
+            raise ValueError(f"schema_version {data['schema_version']!r} is not supported; this hexadyn reads schema_version = {SCHEMA_VERSION}")
+        return data
