@@ -207,13 +207,7 @@ def read_columns(
     def canonical(column: str) -> str:
         return aliases.get(column.lower(), column.lower())
 
-    try:
-        frame = pd.read_csv(path)
-    except FileNotFoundError:
-        where = f" (looked in {path.parent})" if name != str(path) else ""
-        raise ColumnError(f"{name}: no such file{where}") from None
-    except Exception as exc:  # pandas raises many kinds; name the file
-        raise ColumnError(f"{name}: cannot read as CSV ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})") from None
+    frame = _read_frame(path, name)
     for column in declared or {}:
         if canonical(column) not in dims:
             raise ColumnError(f"unknown column {column!r}; valid: {', '.join(dims)}", "units")
@@ -250,3 +244,17 @@ def read_columns(
     if missing:
         raise ColumnError(f"{name}: missing column(s) {', '.join(missing)}; expected {expected}; found {list(map(str, frame.columns))}")
     return out
+
+
+def _read_frame(path: Path, name: str):
+    """The CSV file as a DataFrame; ColumnError naming the file if it is missing or not CSV."""
+    import pandas as pd
+
+    try:
+        return pd.read_csv(path)
+    except FileNotFoundError:
+        where = f" (looked in {path.parent})" if name != str(path) else ""
+        raise ColumnError(f"{name}: no such file{where}") from None
+    except Exception as exc:  # pandas raises many kinds; name the file
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ColumnError(f"{name}: cannot read as CSV ({first})") from None

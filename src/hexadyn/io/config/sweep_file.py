@@ -60,7 +60,36 @@ def load_sweep(path: str | PathLike) -> SweepSpec:
     Raises :class:`~hexadyn.io.config.ConfigError` naming the file, the key and its line.
     """
     p = Path(path)
+    data, lines = _read_toml(p)
     where = str(p)
+
+    def fail(key: str, msg: str):
+        raise ConfigError(_located(where, key, lines, msg))
+
+    s = _sweep_table(data, fail)
+    name = s.get("evaluate", "symmetric")
+    if name not in EVALUATORS:
+        fail("sweep.evaluate", f"unknown evaluator {name!r}; valid: {', '.join(EVALUATORS)}")
+    evaluate, known = EVALUATORS[name]
+    backend = s.get("backend", "process")
+    if backend not in BACKENDS:
+        fail("sweep.backend", f"expected one of {', '.join(BACKENDS)}, got {backend!r}")
+    workers = s.get("workers")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        fail("sweep.workers", f"expected a positive integer, got {workers!r}")
+    fixed, parameters = _parameter_sets(s, known, fail)
+    if name == "symmetric":
+        varied = {k for ps in parameters for k in ps}
+        missing = [k for k in _GEOMETRY if known[k][1] is None and k not in varied and k not in fixed]
+        if missing:
+            fail("sweep", f"missing parameter(s) {', '.join(missing)} (in [sweep.fixed] or [sweep.grid])")
+    objectives = _objectives(s.get("pareto", {}), fail)
+    return SweepSpec(evaluate=evaluate, parameters=parameters, fixed=fixed, backend=backend, workers=workers,
+                     minimize=objectives["minimize"], maximize=objectives["maximize"], path=p)
+
+
+def _read_toml(p: Path) -> tuple[dict, list[str]]:
+    """The parsed TOML of ``p`` and its lines (for locating keys)."""
     try:
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
@@ -70,12 +99,12 @@ def load_sweep(path: str | PathLike) -> SweepSpec:
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{where}: TOML syntax error: {exc}") from None
-    lines = text.splitlines()
+        raise ConfigError(f"{p}: TOML syntax error: {exc}") from None
+    return data, text.splitlines()
 
-    def fail(key: str, msg: str):
-        raise ConfigError(_located(where, key, lines, msg))
 
+def _sweep_table(data: dict, fail) -> dict:
+    """The ``[sweep]`` table, after checking the version and the keys."""
     if data.get("schema_version") != SCHEMA_VERSION:
         fail("schema_version", f"expected schema_version = {SCHEMA_VERSION}, got {data.get('schema_version')!r}")
     extra = sorted(set(data) - {"schema_version", "sweep"})
@@ -87,16 +116,14 @@ def load_sweep(path: str | PathLike) -> SweepSpec:
     for k in s:
         if k not in _SWEEP_KEYS:
             fail(f"sweep.{k}", f"unknown key; valid keys here: {', '.join(_SWEEP_KEYS)}")
-    name = s.get("evaluate", "symmetric")
-    if name not in EVALUATORS:
-        fail("sweep.evaluate", f"unknown evaluator {name!r}; valid: {', '.join(EVALUATORS)}")
-    evaluate, known = EVALUATORS[name]
-    backend = s.get("backend", "process")
-    if backend not in BACKENDS:
-        fail("sweep.backend", f"expected one of {', '.join(BACKENDS)}, got {backend!r}")
-    workers = s.get("workers")
-    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
-        fail("sweep.workers", f"expected a positive integer, got {workers!r}")
+    return s
+
+
+def _parameter_sets(s: dict, known: dict, fail) -> tuple[dict, list[dict]]:
+    """(fixed, parameter sets) of ``[sweep.fixed]`` and ``[sweep.grid]`` or ``[[sweep.case]]``, in SI.
+
+    ``known`` is the evaluator's parameter table (name -> (dimension, default, description)).
+    """
 
     def value(key: str, name: str, v):
         if name not in known:
@@ -127,15 +154,14 @@ def load_sweep(path: str | PathLike) -> SweepSpec:
         if not isinstance(cases, list) or not all(isinstance(c, dict) for c in cases):
             fail("sweep.case", "expected [[sweep.case]] tables")
         parameters = [{k: value(f"sweep.case[{i}].{k}", k, v) for k, v in c.items()} for i, c in enumerate(cases)]
-    varied = {k for ps in parameters for k in ps}
-    both = sorted(varied & set(fixed))
+    both = sorted({k for ps in parameters for k in ps} & set(fixed))
     if both:
         fail(f"sweep.fixed.{both[0]}", "is also varied; keep it in one place")
-    if name == "symmetric":
-        missing = [k for k in _GEOMETRY if known[k][1] is None and k not in varied and k not in fixed]
-        if missing:
-            fail("sweep", f"missing parameter(s) {', '.join(missing)} (in [sweep.fixed] or [sweep.grid])")
-    pareto = s.get("pareto", {})
+    return fixed, parameters
+
+
+def _objectives(pareto, fail) -> dict:
+    """``[sweep.pareto]``: {"minimize": [...], "maximize": [...]} column names."""
     objectives = {}
     for k in ("minimize", "maximize"):
         v = pareto.get(k, []) if isinstance(pareto, dict) else None
@@ -146,8 +172,7 @@ def load_sweep(path: str | PathLike) -> SweepSpec:
         for k in pareto:
             if k not in ("minimize", "maximize"):
                 fail(f"sweep.pareto.{k}", "unknown key; valid keys here: minimize, maximize")
-    return SweepSpec(evaluate=evaluate, parameters=parameters, fixed=fixed, backend=backend, workers=workers,
-                     minimize=objectives["minimize"], maximize=objectives["maximize"], path=p)
+    return objectives
 
 
 def _convert(v, dim: str):
