@@ -238,7 +238,7 @@ def _run_processes(evaluate, sets, fixed, workers, size, progress) -> list[dict]
     # forkserver: workers fork from a clean server process (never from this one, which may
     # hold threads: dask, numba, a GUI), and the server imports hexadyn only once
     ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(["hexadyn.sweep"])
+    ctx.set_forkserver_preload(["hexadyn.design.sweep"])
     out: list[list[dict] | None] = [None] * len(chunks)
     with ProcessPoolExecutor(max_workers=min(workers, len(chunks)), mp_context=ctx) as pool, \
             _Progress(len(sets), progress, f"sweep ({workers} processes)") as bar:
@@ -326,7 +326,7 @@ def _axis_unit(axis: str) -> str:
 def symmetric_hexapod(params: Mapping[str, Any]):
     """The :meth:`Hexapod.symmetric` geometry and :class:`ActuatorLimits` of ``params`` (SI)."""
     from ..model.actuators import ActuatorLimits
-    from .analysis import JointLimits
+    from .feasibility import JointLimits
     from ..errors import ModelError
     from ..model.hexapod import Hexapod
     from ..model.rigid_body import RigidBody

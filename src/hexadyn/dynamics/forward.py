@@ -603,7 +603,7 @@ def _initial_state(hexapod, initial_pose, initial_velocity, initial_twist):
 
 
 def _check_start(hexapod, y0, max_condition):
-    from ..kinematics.inverse import _cond2
+    from ..kinematics.inverse import cond2
 
     R, J, L, Ld = np.empty((3, 3)), np.empty((6, 6)), np.empty(6), np.empty(6)
     _legs_state(y0, hexapod.platform_joints, hexapod.base_joints, R, L, Ld, J)
@@ -616,7 +616,7 @@ def _check_start(hexapod, y0, max_condition):
                 f"initial_pose: leg {i + 1} needs length {L[i]:.6g} m, outside its limits [{lo[i]:.6g}, {hi[i]:.6g}] m",
                 sample=0, leg=i + 1, length=L[i], limits=(lo[i], hi[i]))
     if max_condition is not None and np.isfinite(max_condition):
-        c = float(_cond2(J[None])[0])
+        c = float(cond2(J[None])[0])
         if not c <= max_condition:
             raise SingularPoseError(f"initial_pose: the leg Jacobian is singular there (condition number {c:.3g} > "
                                     f"{max_condition:.3g})", samples=[0], condition=[c])

@@ -922,7 +922,7 @@ class DesignSettings:
 
 def _build_design(d: DesignSpec, hexapod, where, lines) -> DesignSettings:
     from ..model.actuators import ActuatorLimits
-    from ..design.analysis import JointLimits
+    from ..design import JointLimits
 
     rated = hexapod.actuator.limits if hexapod.actuator is not None and hexapod.actuator.limits is not None else None
     values = {k: getattr(d, k) if getattr(d, k) is not None else (getattr(rated, k) if rated is not None else None)

@@ -264,9 +264,9 @@ def forward_kinematics(
     cand = np.flatnonzero(((status == FKStatus.CONVERGED) | (status == FKStatus.BRANCH_CHANGED))
                           & ~(cond1 < max_condition / 6.0))
     if cand.size:
-        from .inverse import _cond2
+        from .inverse import cond2
 
-        c2 = _cond2(_jacobians(hexapod, pos[cand], R[cand]))
+        c2 = cond2(_jacobians(hexapod, pos[cand], R[cand]))
         status[cand[~(c2 <= max_condition)]] = FKStatus.SINGULAR
     pose = np.empty((n, 6))
     pose[:, :3] = pos

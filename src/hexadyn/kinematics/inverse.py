@@ -90,11 +90,16 @@ def condition_number(hexapod: Hexapod, pose: ArrayLike) -> np.ndarray | float:
     ``inf`` where the pose is exactly singular.
     """
     q, single = _poses(pose)
-    c = _cond2(jacobian(hexapod, q))
+    c = cond2(jacobian(hexapod, q))
     return float(c[0]) if single else c
 
 
-def _cond2(J: np.ndarray) -> np.ndarray:
+def cond2(J: np.ndarray) -> np.ndarray:
+    """2-norm condition numbers of matrices J (N, m, m): largest over smallest singular value.
+
+    ``inf`` where J is singular (or the ratio is not finite).  Shared within the package
+    (forward kinematics and dynamics, design); not part of the public API.
+    """
     s = np.linalg.svd(J, compute_uv=False)
     with np.errstate(divide="ignore", invalid="ignore"):
         c = s[:, 0] / s[:, -1]
@@ -150,7 +155,7 @@ class LegKinematics:
     @cached_property
     def condition_number(self) -> np.ndarray:
         """2-norm condition number of the twist Jacobian per pose, shape (N,)."""
-        return _cond2(self.jacobian)
+        return cond2(self.jacobian)
 
 
 def leg_kinematics(
@@ -224,7 +229,7 @@ def singular_samples(J: np.ndarray, cond1: np.ndarray, max_condition: float) -> 
     candidates = np.flatnonzero(~(cond1 < max_condition / 6.0))
     if candidates.size == 0:
         return candidates, np.empty(0)
-    c2 = _cond2(J[candidates])
+    c2 = cond2(J[candidates])
     over = ~(c2 <= max_condition)
     return candidates[over], c2[over]
 

@@ -81,7 +81,7 @@ def plot_condition_map(hexapod, workspace, *, axis: str = "z", value: float | No
     workspace slice, log colour scale; infeasible points are left blank."""
     from matplotlib.colors import LogNorm
 
-    from ..design.analysis import scaled_condition_number
+    from ..design import scaled_condition_number
 
     k, iu, iv = _plane(axis)
     u, v, mask = workspace.slice(axis, value, resolution)

@@ -1,0 +1,158 @@
+"""Motion envelope: the largest sinusoidal amplitude per axis and frequency that the limits allow.
+
+The motion-platform chart: for each axis and frequency, a sinusoid about the neutral pose
+is checked against the geometric limits of :func:`~hexadyn.design.feasible` and, through
+the inverse dynamics, against the speed and force ratings; bisection finds the largest
+amplitude and names the limit that binds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
+from ..kinematics.motion import AXES, Motion, Sinusoid, axis_index
+from ..model.actuators import ActuatorLimits
+from ..model.hexapod import Hexapod
+from .bisection import bisect_limit
+from .feasibility import JointLimits, feasible
+from .workspace import travel_ranges
+
+__all__ = ["EnvelopeResult", "motion_envelope"]
+
+
+@dataclass(frozen=True, eq=False)
+class EnvelopeResult:
+    """Largest sinusoidal amplitude per axis and frequency, and the limit that binds.
+
+    ``table`` is a pandas DataFrame with columns ``axis``, ``frequency_Hz``, ``amplitude``
+    (m or rad), ``amplitude_unit``, ``peak_velocity`` (m/s or rad/s), ``peak_acceleration``
+    (m/s^2 or rad/s^2) and ``binding`` (stroke, joint, clearance, singular, speed, force).
+    """
+
+    table: object
+
+    def amplitude(self, axis: str, frequency: float) -> float:
+        t = self.table
+        row = t[(t.axis == AXES[axis_index(axis)]) & np.isclose(t.frequency_Hz, frequency)]
+        return float(row.amplitude.iloc[0])
+
+
+def _sinusoid_motion(hexapod, axis, amplitude, frequency, samples):
+    t = np.arange(samples) / (samples * frequency)
+    return Motion.sinusoidal(hexapod, {axis: Sinusoid(amplitude, frequency)}, time=t)
+
+
+def _envelope_violation(hexapod, limits, motion, geometric: dict, loads, gravity) -> str | None:
+    """The limit ``motion`` breaks (stroke, joint, clearance, singular, speed, force), or None.
+
+    ``geometric`` holds the keywords of :func:`feasible` (joints, clearance, max_condition).
+    """
+    feas = feasible(hexapod, motion.pose, limits, **geometric)
+    if not feas.ok.all():
+        code = int(feas.code[np.argmax(~feas.ok)])
+        return {1: "stroke", 2: "stroke", 3: "joint", 4: "joint", 5: "clearance", 6: "singular"}[code]
+    if limits is None or (limits.speed is None and limits.force is None):
+        return None
+    res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
+    if res.singular.any():
+        return "singular"
+    if limits.speed is not None and np.abs(res.leg_velocities).max() > limits.speed:
+        return "speed"
+    F = res.actuation.force if res.actuation is not None else res.leg_forces
+    if limits.force is not None and np.abs(F).max() > limits.force:
+        return "force"
+    return None
+
+
+def _bisect_amplitude(violation, top: float, rtol: float, start: float = 0.0) -> tuple[float, str]:
+    """Largest amplitude in [start, top] with no violation, and the limit broken just above.
+
+    ``violation(A)`` names the limit amplitude ``A`` breaks, or is None.  ``start`` is a
+    guess known to pass (checked; 0 if it fails); bisection to ``rtol`` relative.
+    """
+    binding = violation(top) if top > 0 else "stroke"
+    if binding is None:
+        # the single-axis travel range binds: name the limit just beyond it
+        return top, violation(top * (1.0 + 10 * rtol) + 1e-9) or "stroke"
+    lo = start
+    if lo > 0 and violation(lo) is not None:
+        lo = 0.0
+    amplitude, reason = bisect_limit(violation, lo, top, rtol=rtol)
+    return amplitude, reason or binding
+
+
+def motion_envelope(
+    hexapod: Hexapod,
+    limits: ActuatorLimits | None = None,
+    frequencies: ArrayLike = (0.1, 0.2, 0.5, 1.0, 2.0, 5.0),
+    *,
+    axes: Sequence[str] = AXES,
+    joints: JointLimits | None = None,
+    clearance: float = 0.0,
+    max_condition: float | None = None,
+    loads=(),
+    gravity=STANDARD_GRAVITY,
+    samples_per_period: int = 256,
+    rtol: float = 1e-4,
+) -> EnvelopeResult:
+    """The motion-platform chart: largest amplitude per axis and frequency that the limits allow.
+
+    For each axis and frequency, the sinusoid ``amplitude sin(2 pi f t)`` about the neutral
+    pose (one period, ``samples_per_period`` samples) is checked against stroke, joint,
+    clearance and singularity limits and, through the inverse dynamics (payloads, leg
+    inertia, friction and loads included), against the speed and force ratings.  Bisection
+    on the amplitude to ``rtol`` (relative), then again on a 16 times finer time grid near
+    the result; the reported amplitude keeps a margin of ``2 (pi / n)^2`` (relative, n the
+    fine grid's samples per period) for peaks between samples.  ``binding`` names the limit
+    broken just above it.
+
+    Notes
+    -----
+    Bisection assumes that a larger amplitude never becomes feasible again, true for stroke,
+    speed and (in practice) force limits.  The upper end of the search is the single-axis
+    travel range.
+    """
+    import pandas as pd
+
+    rows = []
+    geometric = dict(joints=joints, clearance=clearance, max_condition=max_condition)
+    ranges = travel_ranges(hexapod, limits, axes=axes, **geometric)
+    for axis in axes:
+        name = AXES[axis_index(axis)]
+        neg, pos = ranges[name]
+        top = min(-neg, pos)
+        for f in np.atleast_1d(np.asarray(frequencies, dtype=float)):
+            amp, binding = _largest_amplitude(hexapod, limits, name, f, top, geometric, loads, gravity, samples_per_period, rtol)
+            w = 2 * np.pi * f
+            rows.append({"axis": name, "frequency_Hz": float(f), "amplitude": amp,
+                         "amplitude_unit": "rad" if name in ("roll", "pitch", "yaw") else "m",
+                         "peak_velocity": amp * w, "peak_acceleration": amp * w * w, "binding": binding})
+    return EnvelopeResult(pd.DataFrame(rows))
+
+
+def _largest_amplitude(hexapod, limits, axis, f, top, geometric, loads, gravity, samples_per_period, rtol):
+    """Amplitude and binding limit of one point of the chart: axis ``axis`` at ``f`` [Hz].
+
+    ``top`` is the axis's single-axis travel, ``geometric`` the keywords of :func:`feasible`.
+    """
+    def violation_on(samples):
+        def violation(A):
+            return _envelope_violation(hexapod, limits, _sinusoid_motion(hexapod, axis, A, f, samples),
+                                       geometric, loads, gravity)
+        return violation
+
+    amp, binding = _bisect_amplitude(violation_on(samples_per_period), top, rtol)
+    if amp > 0:
+        # the peak of a sampled sinusoid falls short of the true peak by up to about
+        # (pi / n)^2 / 2 relative: refine on a grid 16 times finer, then keep that margin
+        fine = 16 * samples_per_period
+        amp, binding_fine = _bisect_amplitude(violation_on(fine), min(top, amp * (1 + 100 * rtol)), rtol,
+                                              start=amp * (1 - 100 * rtol))
+        binding = binding_fine or binding
+        amp /= 1.0 + 2.0 * (np.pi / fine) ** 2
+    return amp, binding

@@ -1,0 +1,319 @@
+"""Feasibility: which poses respect the limits, and how close they come to a singularity.
+
+The limits a pose must respect:
+
+* leg stroke: :class:`~hexadyn.ActuatorLimits` ``stroke``, falling back on the hexapod's
+  ``leg_limits`` (:func:`stroke_bounds`);
+* joint angles: :class:`JointLimits`, the largest angle between each leg and its joint's
+  mounting axis, at the base and at the platform;
+* leg-to-leg clearance: legs as capsules (segments B_i-A_i) of a diameter, which must not
+  overlap;
+* singularity: the condition number of the dimensionally scaled Jacobian (see
+  :func:`scaled_condition_number`) must stay below ``max_condition``.
+
+:func:`feasible` checks them batched over poses (numba kernels), so that millions of poses
+cost seconds; :func:`check_motion` adds the speed and force ratings over a motion and names
+the first sample that breaks a limit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .. import _kernels
+from .._arrays import as_batch
+from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
+from ..errors import ModelError
+from ..kinematics.inverse import cond2, jacobian, leg_lengths, leg_vectors
+from ..kinematics.motion import Motion
+from ..kinematics.rotation import rpy_matrix
+from ..model.actuators import ActuatorLimits
+from ..model.hexapod import Hexapod
+from ..model.loads import ExternalLoad
+
+__all__ = [
+    "JointLimits",
+    "Feasibility",
+    "feasible",
+    "check_motion",
+    "MotionCheck",
+    "scaled_condition_number",
+    "nearest_singularity",
+]
+
+#: What each feasibility code means (index = code).
+VIOLATIONS = ("ok", "leg too short", "leg too long", "base joint angle", "platform joint angle", "leg clearance", "singular")
+
+
+@dataclass(frozen=True, eq=False)
+class JointLimits:
+    """Largest angle between each leg and its joint's mounting axis.
+
+    Parameters
+    ----------
+    base_max_angle, platform_max_angle : float or (6,), [rad], optional
+        None leaves that joint unchecked.
+    base_axes : (3,) or (6, 3)
+        Mounting axis of each base joint, base frame (default +z: the joint points up).
+    platform_axes : (3,) or (6, 3)
+        Mounting axis of each platform joint, platform frame (default -z: points down,
+        towards the base).  The angle is measured between this axis and the leg as seen from
+        the platform joint (pointing to the base).
+    """
+
+    base_max_angle: ArrayLike | None = None
+    platform_max_angle: ArrayLike | None = None
+    base_axes: ArrayLike = (0.0, 0.0, 1.0)
+    platform_axes: ArrayLike = (0.0, 0.0, -1.0)
+
+    def __post_init__(self):
+        for name in ("base_axes", "platform_axes"):
+            axes = np.array(getattr(self, name), dtype=float)
+            if axes.shape == (3,):
+                axes = np.tile(axes, (6, 1))
+            if axes.shape != (6, 3) or not np.all(np.isfinite(axes)):
+                raise ModelError(f"JointLimits.{name}: expected (3,) or (6, 3) finite, got shape {axes.shape}")
+            norm = np.linalg.norm(axes, axis=1)
+            if np.any(norm == 0):
+                raise ModelError(f"JointLimits.{name}: leg {int(np.argmin(norm)) + 1} has a zero axis")
+            object.__setattr__(self, name, axes / norm[:, None])
+        for name in ("base_max_angle", "platform_max_angle"):
+            value = getattr(self, name)
+            if value is None:
+                continue
+            arr = np.broadcast_to(np.array(value, dtype=float), (6,)).copy()
+            if not np.all((arr > 0) & (arr <= np.pi)):
+                raise ModelError(f"JointLimits.{name}: every angle must be in (0, pi] rad, got {arr.tolist()}")
+            object.__setattr__(self, name, arr)
+
+    def cosines(self) -> tuple[np.ndarray, np.ndarray]:
+        """cos of the largest angles (-2 where unchecked), base and platform, (6,) each."""
+        base = np.full(6, -2.0) if self.base_max_angle is None else np.cos(self.base_max_angle)
+        plat = np.full(6, -2.0) if self.platform_max_angle is None else np.cos(self.platform_max_angle)
+        return base, plat
+
+    def angles(self, hexapod: Hexapod, pose: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """Base and platform joint angles [rad] of poses (N, 6) -> two (N, 6) arrays."""
+        q, _ = as_batch(pose, (6,), "pose")
+        l = leg_vectors(hexapod, q)
+        u = l / np.linalg.norm(l, axis=2, keepdims=True)
+        base = np.arccos(np.clip(np.einsum("nij,ij->ni", u, self.base_axes), -1, 1))
+        n_plat = np.einsum("nab,ib->nia", rpy_matrix(q[:, 3:]), self.platform_axes)
+        plat = np.arccos(np.clip(-np.einsum("nij,nij->ni", u, n_plat), -1, 1))
+        return base, plat
+
+
+def stroke_bounds(hexapod: Hexapod, limits: ActuatorLimits | None) -> tuple[np.ndarray, np.ndarray]:
+    """Shortest and longest leg lengths, (6,) each [m].
+
+    From ``limits.stroke``, else the hexapod's ``leg_limits``, else 0 and inf (unchecked).
+    """
+    if limits is not None and limits.stroke is not None:
+        arr = np.array(limits.stroke, dtype=float)
+    elif hexapod.leg_limits is not None:
+        arr = hexapod.leg_limits
+    else:
+        return np.zeros(6), np.full(6, np.inf)
+    return np.ascontiguousarray(arr[:, 0]), np.ascontiguousarray(arr[:, 1])
+
+
+@dataclass(frozen=True, eq=False)
+class Feasibility:
+    """Which poses respect every limit; for the others, the first limit broken.
+
+    Attributes
+    ----------
+    ok : ndarray of bool, shape (N,)
+    code : ndarray of int, shape (N,)
+        Index into :data:`VIOLATIONS` (0 = feasible).
+    leg : ndarray of int, shape (N,)
+        The offending leg, 1-based (0 if feasible); for a clearance violation the first leg
+        of the pair, with the second in ``other_leg``.
+    other_leg : ndarray of int, shape (N,)
+    """
+
+    ok: np.ndarray
+    code: np.ndarray
+    leg: np.ndarray
+    other_leg: np.ndarray
+
+    def describe(self, sample: int) -> str:
+        """What sample ``sample`` violates, in words."""
+        c = int(self.code[sample])
+        if c == 0:
+            return "feasible"
+        if c == 5:
+            return f"legs {self.leg[sample]} and {self.other_leg[sample]} closer than the clearance diameter"
+        if c == 6:
+            return "singular (condition number above max_condition)"
+        return f"leg {self.leg[sample]}: {VIOLATIONS[c]}"
+
+
+def feasible(
+    hexapod: Hexapod,
+    pose: ArrayLike,
+    limits: ActuatorLimits | None = None,
+    *,
+    joints: JointLimits | None = None,
+    clearance: float = 0.0,
+    max_condition: float | None = None,
+    length_scale: float | None = None,
+) -> Feasibility:
+    """Check poses (6,) or (N, 6) against stroke, joint-angle, clearance and singularity limits.
+
+    ``clearance`` is the legs' capsule diameter [m] (0: unchecked); ``max_condition`` bounds
+    :func:`scaled_condition_number` (None: unchecked; it is the costly part).
+    """
+    q, _ = as_batch(pose, (6,), "pose")
+    lmin, lmax = stroke_bounds(hexapod, limits)
+    joints = joints or JointLimits()
+    bc, pc = joints.cosines()
+    n = q.shape[0]
+    code = np.empty(n, np.int8)
+    leg = np.empty(n, np.int8)
+    _kernels.feasibility_batch(q, hexapod.platform_joints, hexapod.base_joints, lmin, lmax, joints.base_axes, bc,
+                               joints.platform_axes, pc, float(clearance), code, leg)
+    code = code.astype(np.int64)
+    leg = leg.astype(np.int64)
+    other = np.where(code == 5, leg % 8 + 1, 0)
+    leg = np.where(code == 5, leg // 8 + 1, np.where(code > 0, leg + 1, 0))
+    if max_condition is not None:
+        check = np.flatnonzero(code == 0)
+        if check.size:
+            # cheap exact 1-norm screen; the 2-norm decides where cond_1 >= max / 6
+            c1 = np.empty(check.size)
+            _kernels.scaled_cond1_batch(np.ascontiguousarray(q[check]), hexapod.platform_joints, hexapod.base_joints,
+                                        _length_scale(hexapod, length_scale), c1)
+            close = check[~(c1 < max_condition / 6.0)]
+            if close.size:
+                cond = scaled_condition_number(hexapod, q[close], length_scale=length_scale)
+                code[close[~(cond <= max_condition)]] = 6
+    return Feasibility(ok=code == 0, code=code, leg=leg, other_leg=other)
+
+
+def scaled_condition_number(hexapod: Hexapod, pose: ArrayLike, *, length_scale: float | None = None) -> np.ndarray:
+    """2-norm condition number of the dimensionally consistent Jacobian, (N,) or scalar.
+
+    The twist Jacobian mixes m/m (translation) and m/rad (rotation) columns; multiplying the
+    rotation columns by ``1 / length_scale`` makes every entry dimensionless, so the
+    condition number no longer depends on the unit of length.  ``length_scale`` defaults to
+    the platform's characteristic length: the mean distance of the platform joints from O'.
+    """
+    q, single = as_batch(pose, (6,), "pose")
+    Lc = _length_scale(hexapod, length_scale)
+    J = jacobian(hexapod, q)
+    J[:, :, 3:] /= Lc
+    c = cond2(J)
+    return float(c[0]) if single else c
+
+
+def _length_scale(hexapod: Hexapod, length_scale: float | None) -> float:
+    Lc = float(np.linalg.norm(hexapod.platform_joints, axis=1).mean()) if length_scale is None else float(length_scale)
+    if not Lc > 0:
+        raise ValueError(f"length_scale: must be > 0 m, got {length_scale!r}")
+    return Lc
+
+
+def nearest_singularity(hexapod: Hexapod, motion: Motion, *, length_scale: float | None = None) -> dict:
+    """The sample of a motion closest to a singularity (largest scaled condition number)."""
+    c = scaled_condition_number(hexapod, motion.pose, length_scale=length_scale)
+    i = int(np.argmax(c))
+    return {"sample": i, "time_s": float(motion.time[i]), "condition_number": float(c[i]), "pose": motion.pose[i].copy()}
+
+
+@dataclass(frozen=True)
+class MotionCheck:
+    """Result of :func:`check_motion`: None fields when the motion is feasible."""
+
+    feasible: bool
+    sample: int | None = None
+    time: float | None = None
+    leg: int | None = None
+    limit: str | None = None
+    value: float | None = None
+    bound: float | None = None
+    message: str = "every sample respects every limit"
+
+
+def check_motion(
+    hexapod: Hexapod,
+    motion: Motion,
+    limits: ActuatorLimits | None = None,
+    *,
+    joints: JointLimits | None = None,
+    clearance: float = 0.0,
+    max_condition: float | None = None,
+    loads=(),
+    gravity=STANDARD_GRAVITY,
+) -> MotionCheck:
+    """Does a motion respect stroke, joint, clearance, singularity, speed and force limits?
+
+    Returns the first violating sample (earliest in time; at equal times the geometric
+    limits first), its leg, the limit, the value and the bound.
+    """
+    feas = feasible(hexapod, motion.pose, limits, joints=joints, clearance=clearance, max_condition=max_condition)
+    # the ratings are checked only before the first geometric violation: a rating broken
+    # there is earlier, so it wins; otherwise the geometric violation is the first
+    upto = len(motion) if feas.ok.all() else int(np.argmax(~feas.ok))
+    rating = _first_rating_violation(hexapod, motion, limits, upto, loads, gravity)
+    if rating is not None:
+        n, i, name, value, bound, unit = rating
+        t = float(motion.time[n])
+        msg = f"sample {n} (t = {t:.6g} s): leg {i + 1} {name} {value:.6g} {unit} exceeds the rating {bound:.6g} {unit}"
+        return MotionCheck(False, n, t, i + 1, name, value, bound, msg)
+    if upto < len(motion):
+        return _geometric_violation(hexapod, motion, limits, feas, upto)
+    return MotionCheck(True)
+
+
+def _first_rating_violation(hexapod, motion, limits, upto, loads, gravity):
+    """The earliest sample before ``upto`` over the speed or force rating, or None.
+
+    Returns (sample, leg index 0-5, "speed" or "force", value, rating, unit); at the same
+    sample the speed is reported first, and the lowest leg.
+    """
+    if limits is None or (limits.speed is None and limits.force is None) or upto == 0:
+        return None
+    res = inverse_dynamics(hexapod, motion[:upto], loads=_slice_loads(loads, upto), gravity=gravity, on_singular="nan")
+    F = res.actuation.force if res.actuation is not None else res.leg_forces
+    checks = []
+    if limits.speed is not None:
+        checks.append(("speed", np.abs(res.leg_velocities), limits.speed, "m/s"))
+    if limits.force is not None:
+        checks.append(("force", np.where(np.isnan(F), np.inf, np.abs(F)), limits.force, "N"))
+    first = None
+    for name, value, bound, unit in checks:
+        bad = value > bound
+        if bad.any():
+            n, i = np.argwhere(bad)[0]
+            if first is None or n < first[0]:
+                first = (int(n), int(i), name, float(value[n, i]), float(bound), unit)
+    return first
+
+
+def _geometric_violation(hexapod, motion, limits, feas: Feasibility, n: int) -> MotionCheck:
+    """The :class:`MotionCheck` of sample ``n``, which breaks a geometric limit."""
+    t = float(motion.time[n])
+    leg = int(feas.leg[n])
+    name = VIOLATIONS[int(feas.code[n])]
+    value = bound = None
+    if feas.code[n] in (1, 2):
+        lmin, lmax = stroke_bounds(hexapod, limits)
+        value = float(leg_lengths(hexapod, motion.pose[n])[leg - 1])
+        bound = float(lmin[leg - 1] if feas.code[n] == 1 else lmax[leg - 1])
+    msg = f"sample {n} (t = {t:.6g} s): {feas.describe(n)}" + (f" ({value:.6g} m, limit {bound:.6g} m)" if value is not None else "")
+    return MotionCheck(False, n, t, leg, name, value, bound, msg)
+
+
+def _slice_loads(loads, n):
+    out = []
+    for ld in loads:
+        if ld.samples == 1:
+            out.append(ld)
+        else:
+            m = ld.moment if ld.moment.shape[0] == 1 else ld.moment[:n]
+            out.append(ExternalLoad(ld.force[:n] if ld.force.shape[0] > 1 else ld.force, m, ld.point, ld.frame, ld.name))
+    return out
