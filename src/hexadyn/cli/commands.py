@@ -17,6 +17,7 @@ from typing import Annotated, Optional
 
 import typer
 
+from .._files import progress_bar
 from ..errors import HexadynError
 
 __all__ = ["app", "CliError", "output_folder"]
@@ -64,31 +65,6 @@ def _root(
 
 
 # -- helpers -----------------------------------------------------------------------------
-
-
-def _console():
-    from rich.console import Console
-
-    return Console(stderr=True)
-
-
-@contextmanager
-def _progress(total: float, description: str):
-    """A transient progress bar on a terminal; silent otherwise.  Yields ``advance(n)``."""
-    console = _console()
-    if not console.is_terminal:
-        yield lambda n=1.0, description=None: None
-        return
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
-                  TimeElapsedColumn(), console=console, transient=True) as bar:
-        task = bar.add_task(description, total=total)
-
-        def advance(n=1.0, description=None):
-            bar.update(task, advance=n, **({"description": description} if description else {}))
-
-        yield advance
 
 
 def _check_out(out: Path, force: bool) -> Path:
@@ -359,7 +335,7 @@ def run_cmd(
     keep: dict[str, list] = {"time": [], "leg_lengths": [], "leg_velocities": [], "leg_forces": [], "leg_stretch": []}
     summary = LegSummary()
     started = _time.perf_counter()
-    with output_folder(out, force) as tmp, _progress(n + (len(formats) * 3 if plots else 0) * max(n // 30, 1), "analysing") as advance:
+    with output_folder(out, force) as tmp, progress_bar(n + (len(formats) * 3 if plots else 0) * max(n // 30, 1), "analysing") as advance:
         with atomic_path(tmp / "legs.csv") as csv_tmp, open(csv_tmp, "w", newline="", encoding="utf-8") as fh:
             offset = 0
             for res in _analyse_chunks(cfg, config, CHUNK):
@@ -442,7 +418,7 @@ def reproduce_cmd(
     started = _time.perf_counter()
     hexapod = presets.tanaka2015(neutral_height=h)
     files: dict[str, list[str]] = {}
-    with output_folder(out, force) as tmp, _progress(len(rep.CASES) + 2 * len(rep.FIGURES) + 1, "computing") as advance:
+    with output_folder(out, force) as tmp, progress_bar(len(rep.CASES) + 2 * len(rep.FIGURES) + 1, "computing") as advance:
         results = rep.run(hexapod, gravity=g, samples_per_period=samples_per_period)
         for key, res in results.items():
             write_dataframe(res.to_dataframe(), tmp / f"{key}.csv")

@@ -8,8 +8,9 @@ from typing import Annotated
 
 import typer
 
+from .._files import progress_bar
 from ..errors import HexadynError
-from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, _progress, app, output_folder
+from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, app, output_folder
 
 
 @app.command("simulate")
@@ -33,7 +34,7 @@ def simulate_cmd(
     if s is None:
         raise CliError(f"{config}: simulation: missing; 'hexadyn simulate' needs a [simulation] table (see docs/config.md)")
     started = _time.perf_counter()
-    with _progress(3 if plots else 2, f"simulating ({s.kind})") as advance:
+    with progress_bar(3 if plots else 2, f"simulating ({s.kind})") as advance:
         run = _sim_tracking if s.kind == "tracking" else _sim_forward
         result, frame, info, line = run(cfg, config, s)
         advance()

@@ -33,6 +33,8 @@ from typing import Any
 
 import numpy as np
 
+from .._files import progress_bar
+
 __all__ = [
     "sweep",
     "expand",
@@ -114,42 +116,6 @@ def _table(sets: list[dict], results: list[dict]):
     return frame
 
 
-# -- progress ----------------------------------------------------------------------------
-
-
-class _Progress:
-    """A rich progress bar on stderr when it is a terminal (or when forced); else silent."""
-
-    def __init__(self, total: int, show: bool | None, description: str):
-        self.bar = None
-        if show is False or total == 0:
-            return
-        from rich.console import Console
-
-        console = Console(stderr=True)
-        if show is None and not console.is_terminal:
-            return
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
-        self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                            TimeElapsedColumn(), TimeRemainingColumn(), console=console, transient=True)
-        self.task = self.bar.add_task(description, total=total)
-
-    def __enter__(self):
-        if self.bar is not None:
-            self.bar.__enter__()
-        return self
-
-    def advance(self, n: int) -> None:
-        if self.bar is not None:
-            self.bar.update(self.task, advance=n)
-
-    def __exit__(self, *exc):
-        if self.bar is not None:
-            self.bar.__exit__(*exc)
-        return False
-
-
 # -- the sweep ---------------------------------------------------------------------------
 
 
@@ -205,10 +171,10 @@ def sweep(
     n = len(sets)
     if backend == "serial":
         results = []
-        with _Progress(n, progress, "sweep (serial)") as bar:
+        with progress_bar(n, "sweep (serial)", show=progress, counts=True) as advance:
             for p in sets:
                 results.append(_evaluate_one(evaluate, p, fixed))
-                bar.advance(1)
+                advance(1)
         return _table(sets, results)
     if backend == "process":
         workers = workers or os.cpu_count() or 1
@@ -241,12 +207,12 @@ def _run_processes(evaluate, sets, fixed, workers, size, progress) -> list[dict]
     ctx.set_forkserver_preload(["hexadyn.design.sweep"])
     out: list[list[dict] | None] = [None] * len(chunks)
     with ProcessPoolExecutor(max_workers=min(workers, len(chunks)), mp_context=ctx) as pool, \
-            _Progress(len(sets), progress, f"sweep ({workers} processes)") as bar:
+            progress_bar(len(sets), f"sweep ({workers} processes)", show=progress, counts=True) as advance:
         futures = {pool.submit(_evaluate_chunk, evaluate, c, fixed): k for k, c in enumerate(chunks)}
         for fut in as_completed(futures):
             k = futures[fut]
             out[k] = fut.result()
-            bar.advance(len(chunks[k]))
+            advance(len(chunks[k]))
     return [r for chunk in out for r in chunk]
 
 
@@ -272,11 +238,11 @@ def _run_dask(evaluate, sets, fixed, workers, client, chunksize, progress) -> li
         futures = client.map(_evaluate_chunk, [evaluate] * len(chunks), chunks, [fixed] * len(chunks), pure=False)
         index = {f.key: k for k, f in enumerate(futures)}
         out: list[list[dict] | None] = [None] * len(chunks)
-        with _Progress(len(sets), progress, f"sweep (dask, {nthreads} threads)") as bar:
+        with progress_bar(len(sets), f"sweep (dask, {nthreads} threads)", show=progress, counts=True) as advance:
             for fut in as_completed(futures):
                 k = index[fut.key]
                 out[k] = fut.result()
-                bar.advance(len(chunks[k]))
+                advance(len(chunks[k]))
         return [r for chunk in out for r in chunk]
     finally:
         if own is not None:
