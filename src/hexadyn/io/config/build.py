@@ -132,7 +132,7 @@ def _build_actuator(a: ActuatorSpec, where, lines):
 
 def _build_design(d: DesignSpec, hexapod, where, lines) -> DesignSettings:
     """The ``[design]`` table; stroke, speed and force default to the actuator's ratings."""
-    from ...design.analysis import JointLimits
+    from ...design import JointLimits
     from ...model.actuators import ActuatorLimits
 
     rated = hexapod.actuator.limits if hexapod.actuator is not None and hexapod.actuator.limits is not None else None
