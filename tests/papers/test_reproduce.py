@@ -103,3 +103,23 @@ def test_existing_output_folder_is_refused(out):
     assert res.returncode == 2
     assert res.stderr.strip() == f"hexadyn: error: --out {out}: folder exists and is not empty; pass --force to overwrite its files"
     assert sorted((p.name, p.stat().st_mtime_ns) for p in out.iterdir()) == before
+
+
+def test_html_report_has_a_section_and_paper_plot_per_case():
+    """``reproduce --report``: one section per case, each with the plots against its axis."""
+    import re
+
+    hexapod = presets.tanaka2015(neutral_height=0.3)
+    results = rep.run(hexapod, gravity=9.81, samples_per_period=200)
+    text = rep.report_for_reproduce(results, hexapod, gravity=9.81, samples_per_period=200,
+                                    assumptions=["Extra note."], max_frames=10, plotlyjs="plain")
+    assert "<title>Tanaka et al. (2015), Section 5, reproduced by hexadyn</title>" in text
+    targets = re.findall(r'class="figure-data" data-target="([^"]+)"', text)
+    expected = [f"{kind}-{k}" for k in range(len(rep.CASES)) for kind in ("scene", "timeseries")]
+    expected += [f"paper-{k}-{c.axis}" for k, c in enumerate(rep.CASES)]
+    assert sorted(targets) == sorted(expected)
+    for k, case in enumerate(rep.CASES):
+        assert f'<h2 id="section-{k}">{case.label}: {case.title.lstrip("(ab) ")}</h2>' in text
+    for piece in ("Neutral height of O' above O: 300 mm", "|g| = 9.81", "200 intervals", "201 samples plotted",
+                  "Extra note."):
+        assert piece.replace("'", "&#x27;") in text

@@ -459,10 +459,8 @@ def reproduce_cmd(
         write_text(tmp / "summary.md", rep.summary_markdown(results, hexapod, gravity=g,
                                                              samples_per_period=samples_per_period, files=files))
         if report:
-            from ..viz.report import report_for_reproduce
-
-            write_text(tmp / "report.html", report_for_reproduce(results, hexapod, gravity=g,
-                                                                 samples_per_period=samples_per_period))
+            write_text(tmp / "report.html", rep.report_for_reproduce(results, hexapod, gravity=g,
+                                                                     samples_per_period=samples_per_period))
         advance()
     typer.echo(f"wrote Figs. 5-7 of Tanaka et al. (2015) to {out} in {_time.perf_counter() - started:.2f} s")
     for case in rep.CASES:

@@ -4,7 +4,8 @@ Each :class:`Case` is one sinusoidal motion about the neutral pose of the ``tana
 preset: surge ``x = 90 mm sin(2 pi f t)`` or yaw ``psi = 30 deg sin(2 pi f t)``, at 0.5 Hz
 (Figs. 5, 6) or 1 Hz (Fig. 7), sampled over one period.  :func:`run` returns the library's
 :class:`~hexadyn.InverseDynamicsResult` for each; :func:`draw_figure` (matplotlib, imported
-on call) and :func:`summary_markdown` turn them into the paper's figures and a report.
+on call) and :func:`summary_markdown` turn them into the paper's figures and a report;
+:func:`report_for_reproduce` into the HTML report (:mod:`hexadyn.viz.report`, plotly on call).
 
 What the paper does not state is assumed here and written into the summary: neutral height
 0.25 m, standard gravity, massless legs, no leg stroke limits, 400 samples per period.
@@ -20,7 +21,7 @@ from ..dynamics.inverse import STANDARD_GRAVITY, InverseDynamicsResult, inverse_
 from ..kinematics.motion import AXES, Motion, Sinusoid
 
 __all__ = ["Case", "CASES", "FIGURES", "SAMPLES_PER_PERIOD", "case_motion", "run", "draw_figure",
-           "summary_markdown", "peak_forces", "stroke_used"]
+           "summary_markdown", "peak_forces", "stroke_used", "report_for_reproduce"]
 
 #: Default sampling: one period at this many intervals (``N = SAMPLES_PER_PERIOD + 1`` samples).
 SAMPLES_PER_PERIOD = 400
@@ -183,3 +184,41 @@ def summary_markdown(results: dict[str, InverseDynamicsResult], hexapod, *, grav
             lines.append(f"- {stem}: " + ", ".join(f"`{n}`" for n in names))
         lines += ["", "CSV columns are SI, units in the names (time_s, x_m, ..., force_1_N, ...).", ""]
     return "\n".join(lines)
+
+
+def report_for_reproduce(results: dict[str, InverseDynamicsResult], hexapod, *, gravity: float,
+                samples_per_period: int, **kwargs) -> str:
+    """The HTML report of ``hexadyn reproduce tanaka2015 --report``: one section per case.
+
+    Parameters
+    ----------
+    results : dict of str to InverseDynamicsResult
+        As returned by :func:`run`, keyed by :attr:`Case.key`.
+    hexapod : Hexapod
+        The preset the cases ran on (its neutral height is stated as an assumption).
+    gravity : float
+        Gravity magnitude [m/s^2] along -z, as run.
+    samples_per_period : int
+        Sample intervals per period, as run.
+    **kwargs
+        Passed on to :func:`hexadyn.viz.report.build_report` (``assumptions`` are appended
+        to the paper's).
+
+    Returns
+    -------
+    str
+        The self-contained HTML document.
+    """
+    from ..viz.report import ReportSection, build_report
+
+    sections = [ReportSection(title=f"{c.label}: {c.title.lstrip('(ab) ')}", result=results[c.key], axes=(c.axis,),
+                              description=f"{c.label} of Tanaka et al. (2015): one period, "
+                                          f"{samples_per_period} intervals.")
+                for c in CASES]
+    assumptions = [
+        f"Neutral height of O' above O: {hexapod.neutral_height * 1e3:.6g} mm (assumed; the paper does not state it).",
+        "Motions start at full speed (no fade-in), as a pure sinusoid does.",
+        "Surge: x = 90 mm sin(2 pi f t); yaw: psi = 30 deg sin(2 pi f t), about the neutral pose.",
+    ]
+    return build_report(hexapod, sections, title="Tanaka et al. (2015), Section 5, reproduced by hexadyn",
+                        gravity=gravity, assumptions=assumptions + list(kwargs.pop("assumptions", ())), **kwargs)

@@ -1,0 +1,130 @@
+"""What a report shows: its sections, the extra per-leg series, the pose axes and the frames.
+
+:class:`ReportSection` is one analysed motion; :class:`LegSeries` one extra per-leg time
+series (pressures, flows, motor torques, ...), found on the result's actuator model
+(:data:`OPTIONAL_SERIES`, :func:`actuator_series`) or given by the caller.  The pose axes'
+display (label, SI-to-display factor, unit), :func:`moved_axes` and :func:`frame_indices`
+(the samples the 3D animation shows) are shared by the figures, the tables and the page.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["LegSeries", "OPTIONAL_SERIES", "actuator_series", "ReportSection", "frame_indices", "moved_axes"]
+
+#: Display of the pose axes: (label, SI-to-display factor, unit).
+_AXIS_DISPLAY = {
+    "x": ("Surge x", 1e3, "mm"),
+    "y": ("Sway y", 1e3, "mm"),
+    "z": ("Heave z", 1e3, "mm"),
+    "roll": ("Roll \u03c6", float(np.degrees(1.0)), "deg"),
+    "pitch": ("Pitch \u03b8", float(np.degrees(1.0)), "deg"),
+    "yaw": ("Yaw \u03c8", float(np.degrees(1.0)), "deg"),
+}
+_AXES = tuple(_AXIS_DISPLAY)
+
+
+@dataclass(frozen=True, eq=False)
+class LegSeries:
+    """One extra per-leg time series to plot (pressures, flows, motor torques, ...).
+
+    Parameters
+    ----------
+    key : str
+        Identifier (``"pressure"``).
+    label : str
+        Axis label without unit (``"Pressure"``).
+    unit : str
+        Display unit (``"bar"``).
+    values : array_like, shape (N, 6)
+        In SI, one column per leg, at the result's time samples.
+    scale : float
+        SI-to-display factor (1e-5 for Pa -> bar).
+    limit : float or array_like, shape (6,), optional
+        Largest allowed absolute value, SI; the summary table shows the margin.
+    """
+
+    key: str
+    label: str
+    unit: str
+    values: np.ndarray
+    scale: float = 1.0
+    limit: float | np.ndarray | None = None
+
+    def __post_init__(self):
+        arr = np.asarray(self.values, dtype=np.float64)
+        if arr.ndim != 2 or arr.shape[1] != 6:
+            raise ValueError(f"LegSeries {self.key!r}: values must have shape (N, 6), got {arr.shape}")
+        object.__setattr__(self, "values", arr)
+
+
+#: Series of an actuator model drawn automatically when present (``result.actuation``, see
+#: :mod:`hexadyn.model.actuators`): (attribute, key, label, display unit, SI-to-display factor,
+#: name of the matching ``ActuatorLimits`` field or None).
+OPTIONAL_SERIES = (
+    ("force", "actuator_force", "Actuator force (with friction)", "N", 1.0, "force"),
+    ("pressure", "pressure", "Pressure", "bar", 1e-5, "pressure"),
+    ("flow", "flow", "Flow", "L/min", 6e4, None),
+    ("motor_torque", "motor_torque", "Motor torque", "N m", 1.0, "torque"),
+    ("motor_speed", "motor_speed", "Motor speed", "rpm", 60.0 / (2 * np.pi), "motor_speed"),
+)
+
+
+def actuator_series(result) -> list[LegSeries]:
+    """The actuator model's per-leg series of ``result`` (none without a model)."""
+    act = getattr(result, "actuation", None)
+    if act is None:
+        return []
+    limits = getattr(act, "limits", None)
+    out = []
+    for attr, key, label, unit, scale, limit in OPTIONAL_SERIES:
+        values = getattr(act, attr, None)
+        if values is not None:
+            lim = None if limits is None or limit is None else getattr(limits, limit, None)
+            out.append(LegSeries(key, label, unit, values, scale, lim))
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class ReportSection:
+    """One analysed motion in a report.
+
+    Parameters
+    ----------
+    title : str
+    result : InverseDynamicsResult
+    axes : tuple of str
+        Pose axes moved by sinusoids ("x", ..., "yaw"): each gets the paper-style plots of
+        stretch and force against it.
+    description : str
+        What the motion is (one line).
+    extra_series : tuple of LegSeries
+        Further per-leg series (added to those found on the result, see
+        :data:`OPTIONAL_SERIES`).
+    """
+
+    title: str
+    result: object
+    axes: tuple[str, ...] = ()
+    description: str = ""
+    extra_series: tuple[LegSeries, ...] = field(default_factory=tuple)
+
+    def series(self) -> list[LegSeries]:
+        """Every extra series: those found on the result, then ``extra_series``."""
+        return actuator_series(self.result) + list(self.extra_series)
+
+
+def frame_indices(n: int, max_frames: int) -> np.ndarray:
+    """Samples shown by the animation: at most ``max_frames``, evenly spread, both ends."""
+    if n <= max_frames:
+        return np.arange(n)
+    return np.unique(np.linspace(0, n - 1, max_frames).round().astype(int))
+
+
+def moved_axes(pose: np.ndarray) -> tuple[str, ...]:
+    """Pose axes that change over the motion (by more than 1e-9 m or rad)."""
+    pose = np.asarray(pose)
+    return tuple(a for j, a in enumerate(_AXES) if np.ptp(pose[:, j]) > 1e-9)
