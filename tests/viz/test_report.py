@@ -159,3 +159,27 @@ def test_cli_report_and_mjcf(tmp_path):
     proc = run_cli("export", "mjcf", "examples/payload_and_loads.toml", "--out", str(xml))
     assert proc.returncode == 0, proc.stderr
     assert xml.read_text().count("<connect ") == 6 and xml.read_text().count("<motor ") == 6
+
+
+def test_long_motion_with_actuator_is_decimated_and_summarised_in_full():
+    """Plots of a long motion show every k-th sample, actuator series included; the summary
+    table (with the actuator's rows) uses every sample."""
+    from hexadyn.io.config import load_config
+    from hexadyn.viz.report import report_from_config, summary_table
+
+    cfg = load_config("examples/hydraulic_tanaka2015.toml")
+    full = hexadyn.inverse_dynamics(cfg.hexapod, cfg.motion, loads=cfg.loads, gravity=cfg.gravity,
+                                    max_condition=cfg.max_condition)
+    n = len(full.time)
+    stride = -(-n // 97)
+    assert stride > 1
+    text = report_from_config(cfg, max_samples=97, max_frames=10, plotlyjs="plain")
+    assert f"plots show every {stride}th sample" in text
+    table = summary_table(cfg.hexapod, full, speed_limit=cfg.hexapod.actuator.limits.speed,
+                          extra=ReportSection("", full).series())
+    assert table in text and "Peak pressure [bar]" in table and f"{n} samples" in table
+    ts = figures(text)["timeseries-0"]["data"]
+    rows = {tr["meta"] for tr in ts}
+    assert {"pressure", "flow", "actuator_force"} <= rows
+    n_plotted = len(range(0, n, stride))
+    assert all(len(base64.b64decode(tr["y"]["bdata"])) == 4 * n_plotted for tr in ts)

@@ -7,10 +7,12 @@ dynamics of the config's motion); long motions are plotted at every k-th sample
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
-from .page import build_report
-from .series import OPTIONAL_SERIES, ReportSection, moved_axes
+from .page import _speed_limit, build_report
+from .series import ReportSection, actuator_series, moved_axes
 from .tables import summary_table
 
 __all__ = ["report_from_config"]
@@ -44,16 +46,22 @@ def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
     html_text = build_report(cfg.hexapod, [section], gravity=cfg.gravity, loads=cfg.loads,
                              max_condition=cfg.max_condition, assumptions=notes, **kwargs)
     if plotted is not result:  # the summary must use every sample: rebuild its table
-        full = summary_table(cfg.hexapod, result, force_limit=kwargs.get("force_limit"),
-                             speed_limit=kwargs.get("speed_limit"), extra=section.series())
-        part = summary_table(cfg.hexapod, plotted, force_limit=kwargs.get("force_limit"),
-                             speed_limit=kwargs.get("speed_limit"), extra=section.series())
+        limits = dict(force_limit=kwargs.get("force_limit"),
+                      speed_limit=_speed_limit(cfg.hexapod, kwargs.get("speed_limit")))
+        full = summary_table(cfg.hexapod, result, extra=actuator_series(result), **limits)
+        part = summary_table(cfg.hexapod, plotted, extra=section.series(), **limits)
+        if part not in html_text:  # never leave the summary of the plotted samples only
+            raise RuntimeError("report_from_config: the summary table of the plotted samples was not found")
         html_text = html_text.replace(part, full, 1)
     return html_text
 
 
 class _Decimated:
-    """Every ``stride``-th sample of a result (the attributes the report reads)."""
+    """Every ``stride``-th sample of a result (the attributes the report reads).
+
+    The actuator result, if any, is decimated whole (every per-sample array), so that the
+    summary of the plotted samples sees the same quantities as that of the full result.
+    """
 
     def __init__(self, result, stride: int):
         sel = slice(None, None, stride)
@@ -61,10 +69,6 @@ class _Decimated:
                      "condition_number"):
             setattr(self, name, np.asarray(getattr(result, name))[sel])
         act = getattr(result, "actuation", None)
-        self.actuation = None
-        if act is not None:
-            from types import SimpleNamespace
-
-            self.actuation = SimpleNamespace(limits=act.limits, **{
-                a: (None if getattr(act, a, None) is None else np.asarray(getattr(act, a))[sel])
-                for a, *_ in OPTIONAL_SERIES})
+        self.actuation = None if act is None else dataclasses.replace(act, **{
+            f.name: value[sel] for f in dataclasses.fields(act)
+            if isinstance(value := getattr(act, f.name), np.ndarray)})

@@ -115,13 +115,19 @@ def _check_options(hexapod, sections, plotlyjs, max_frames, speed_limit):
         raise ValueError(f"plotlyjs: expected 'gzip' or 'plain', got {plotlyjs!r}")
     if int(max_frames) < 2:
         raise ValueError(f"max_frames: must be >= 2, got {max_frames!r}")
-    limits = getattr(getattr(hexapod, "actuator", None), "limits", None)
-    if speed_limit is None and limits is not None:
-        speed_limit = limits.speed  # the actuator's force rating is checked on the actuator force row
+    speed_limit = _speed_limit(hexapod, speed_limit)
     sections = list(sections)
     if not sections:
         raise ValueError("sections: at least one analysed motion is needed")
     return sections, speed_limit
+
+
+def _speed_limit(hexapod, speed_limit):
+    """The leg speed limit of the summary: ``speed_limit``, else the actuator's rating, if any."""
+    limits = getattr(getattr(hexapod, "actuator", None), "limits", None)
+    if speed_limit is None and limits is not None:
+        speed_limit = limits.speed  # the actuator's force rating is checked on the actuator force row
+    return speed_limit
 
 
 def _header(title: str, version: str, generated: str) -> list[str]:
