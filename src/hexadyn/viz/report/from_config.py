@@ -1,0 +1,74 @@
+"""The report of a config: analyse its motion with the library, then build the page.
+
+:func:`report_from_config` is the one place in the report that computes (the inverse
+dynamics of the config's motion); long motions are plotted at every k-th sample
+(:class:`_Decimated`) while the summary table keeps every sample.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .page import _speed_limit, build_report
+from .series import ReportSection, actuator_series, moved_axes
+from .tables import summary_table
+
+__all__ = ["report_from_config"]
+
+
+def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
+    """Analyse a :class:`~hexadyn.config.Config` (with a motion) and build its report.
+
+    Motions longer than ``max_samples`` are plotted at every k-th sample (the summary table
+    uses every sample).  Other keywords go to :func:`build_report`.
+    """
+    from ...dynamics.inverse import inverse_dynamics
+
+    if cfg.motion is None:
+        raise ValueError("the config has no [motion]; a report needs one")
+    result = inverse_dynamics(cfg.hexapod, cfg.motion, loads=cfg.loads, gravity=cfg.gravity,
+                              max_condition=cfg.max_condition)
+    notes = list(kwargs.pop("assumptions", ()))
+    n = len(result.time)
+    sinusoidal = cfg.spec.motion is not None and cfg.spec.motion.file is None
+    axes = moved_axes(result.pose) if sinusoidal else ()
+    plotted = result
+    if n > max_samples:
+        stride = -(-n // max_samples)
+        plotted = _Decimated(result, stride)
+        notes.append(f"The motion has {n} samples: plots show every {stride}th sample; the summary table uses all.")
+    if not sinusoidal and cfg.spec.motion is not None:
+        notes.append(f"Sampled motion: velocities and accelerations from a {cfg.spec.motion.method} spline through the poses.")
+    section = ReportSection(title=f"{cfg.hexapod.name}: {cfg.path.name if cfg.path else 'config'}", result=plotted,
+                            axes=axes, description=f"Motion: {cfg.describe_motion()}.")
+    html_text = build_report(cfg.hexapod, [section], gravity=cfg.gravity, loads=cfg.loads,
+                             max_condition=cfg.max_condition, assumptions=notes, **kwargs)
+    if plotted is not result:  # the summary must use every sample: rebuild its table
+        limits = dict(force_limit=kwargs.get("force_limit"),
+                      speed_limit=_speed_limit(cfg.hexapod, kwargs.get("speed_limit")))
+        full = summary_table(cfg.hexapod, result, extra=actuator_series(result), **limits)
+        part = summary_table(cfg.hexapod, plotted, extra=section.series(), **limits)
+        if part not in html_text:  # never leave the summary of the plotted samples only
+            raise RuntimeError("report_from_config: the summary table of the plotted samples was not found")
+        html_text = html_text.replace(part, full, 1)
+    return html_text
+
+
+class _Decimated:
+    """Every ``stride``-th sample of a result (the attributes the report reads).
+
+    The actuator result, if any, is decimated whole (every per-sample array), so that the
+    summary of the plotted samples sees the same quantities as that of the full result.
+    """
+
+    def __init__(self, result, stride: int):
+        sel = slice(None, None, stride)
+        for name in ("time", "pose", "leg_lengths", "leg_stretch", "leg_velocities", "leg_forces",
+                     "condition_number"):
+            setattr(self, name, np.asarray(getattr(result, name))[sel])
+        act = getattr(result, "actuation", None)
+        self.actuation = None if act is None else dataclasses.replace(act, **{
+            f.name: value[sel] for f in dataclasses.fields(act)
+            if isinstance(value := getattr(act, f.name), np.ndarray)})
