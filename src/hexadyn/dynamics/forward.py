@@ -47,8 +47,9 @@ from .._arrays import as_array, as_batch
 from .inverse import STANDARD_GRAVITY, gravity_vector
 from ..errors import HexadynError, ModelError, SingularPoseError, UnreachablePoseError
 from .._kernels import cond1 as _cond1
+from .._kernels import determinant as _determinant
 from .._kernels import leg_row
-from ..kinematics.forward import _rpy_batch
+from .._kernels import rpy_batch as _rpy_batch
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import POSE_COLUMNS
@@ -385,32 +386,13 @@ def _cond_margin(y, a, b, logmax):
 
 @njit(**_JIT)
 def _det_state(y, a, b):
-    """det J at state y, by Gaussian elimination with partial pivoting."""
+    """det J at state y (the one 6 x 6 elimination, :func:`hexadyn._kernels.determinant`)."""
     R = np.empty((3, 3))
     J = np.empty((6, 6))
     L = np.empty(6)
     Ld = np.empty(6)
     _legs_state(y, a, b, R, L, Ld, J)
-    det = 1.0
-    for k in range(6):
-        p = k
-        for i in range(k + 1, 6):
-            if abs(J[i, k]) > abs(J[p, k]):
-                p = i
-        if J[p, k] == 0.0:
-            return 0.0
-        if p != k:
-            det = -det
-            for j in range(6):
-                t = J[k, j]
-                J[k, j] = J[p, j]
-                J[p, j] = t
-        det *= J[k, k]
-        for i in range(k + 1, 6):
-            f = J[i, k] / J[k, k]
-            for j in range(k, 6):
-                J[i, j] -= f * J[k, j]
-    return det
+    return _determinant(J, np.empty((6, 6)), 0.0)
 
 
 @njit(**_JIT)

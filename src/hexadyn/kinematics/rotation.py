@@ -17,11 +17,8 @@ Every function takes one sample (shape (3,)) or a batch (N, 3) and answers in ki
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.spatial.transform import Rotation
 
 from .. import _kernels
 from .._arrays import as_batch
@@ -63,14 +60,34 @@ def rpy_matrix(angles: ArrayLike) -> np.ndarray:
 def matrix_to_rpy(matrix: ArrayLike) -> np.ndarray:
     """Roll, pitch, yaw [rad] of rotation matrices (inverse of :func:`rpy_matrix`).
 
-    Pitch is returned in [-pi/2, pi/2], roll and yaw in (-pi, pi]. At pitch = +-pi/2 the
-    split between roll and yaw is not unique (gimbal lock); scipy's choice is returned.
+    Parameters
+    ----------
+    matrix : array_like, shape (3, 3) or (N, 3, 3)
+        Platform-to-base rotation matrices (orthonormal to 1e-6, determinant +1).
+
+    Returns
+    -------
+    ndarray, shape (3,) or (N, 3), [rad]
+        Pitch in [-pi/2, pi/2] (by atan2, accurate also near +-90 deg), roll and yaw in
+        [-pi, pi].  At pitch = +-pi/2 (gimbal lock) only roll -+ yaw is defined; roll = 0 is
+        returned and the whole turn about the vertical goes to yaw.  The same kernel
+        (``_kernels.matrix_rpy``) gives the angles of the forward kinematics and dynamics.
+
+    Raises
+    ------
+    ValueError
+        If a matrix is not a rotation (``R^T R`` off the identity by more than 1e-6, or
+        ``det R < 0``), naming the sample.
     """
     batch, single = as_batch(matrix, (3, 3), "matrix")
-    # scipy's extrinsic "xyz" = Rz @ Ry @ Rx, returned in the order (roll, pitch, yaw)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)  # scipy's gimbal-lock notice
-        out = Rotation.from_matrix(batch).as_euler("xyz")
+    err = np.abs(np.einsum("nki,nkj->nij", batch, batch) - np.eye(3)).max(axis=(1, 2), initial=0.0)
+    bad = ~(err <= 1e-6) | (np.linalg.det(batch) < 0) if batch.shape[0] else np.zeros(0, dtype=bool)
+    if np.any(bad):
+        k = int(np.argmax(bad))
+        raise ValueError(f"matrix: sample {k} is not a rotation matrix (|R^T R - I| = {err[k]:.3g}, "
+                         f"det = {np.linalg.det(batch[k]):.6g})")
+    out = np.empty((batch.shape[0], 3))
+    _kernels.rpy_batch(batch, out)
     return out[0] if single else out
 
 

@@ -1,0 +1,246 @@
+"""Dynamics kernels: the inverse dynamics of a batch (Newton-Euler of the platform, the
+legs' inertia, the actuator forces from ``J^T F = w``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ._jit import JIT
+from .geometry import _legs, _load_sample
+from .linalg import _solve_wrenches
+
+
+@njit(**JIT)
+def _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz, q, leg_inertial, leg_gravity):
+    """Inertia of the six legs at sample n (Newton-Euler per leg, axial inertia neglected).
+
+    Each leg is a cylinder turning about its base joint B_i (mass m_c, COM e_c from B_i along
+    the axis, transverse inertia I_c about its COM) and a piston sliding in it (m_p, COM e_p
+    from the platform joint A_i, I_p).  With u the leg axis, L its length and
+    u' = (v_A - L' u) / L, u'' = (a_A - L'' u - 2 L' u') / L:
+
+        a_cyl = e_c u'',  a_pis = L'' u + 2 L' u' + (L - e_p) u''
+        S = e_c m_c u x (a_cyl - g) + (L - e_p) m_p u x (a_pis - g) + (I_c + I_p) u x u''
+
+    S is the moment about B_i the platform joint force must supply (apart from the axial part,
+    which the universal joint takes), so the joint force on the leg has the perpendicular part
+    f_perp = (S / L) x u, and the piston's axial balance adds m_p (a_pis - g).u along u.  The
+    platform sees the actuator force F u minus q = f_perp + m_p ((a_pis - g).u) u.
+
+    Fills ``q[0, n]`` (inertial) and ``q[1, n]`` (gravity) parts of q (each (6, 3)), and, for
+    the joint forces, ``q[2, n]`` = sum over the leg's bodies of m_k (a_k - g).  Sets
+    leg_inertial / leg_gravity (6,) to the sums of each part's wrench ``(q, r_i x q)``.
+    """
+    for k in range(6):
+        leg_inertial[k] = 0.0
+        leg_gravity[k] = 0.0
+    for i in range(6):
+        mc, ec, ic, mp, ep, ip = legs[i, 0], legs[i, 1], legs[i, 2], legs[i, 3], legs[i, 4], legs[i, 5]
+        L = lengths[n, i]
+        Ld = speeds[n, i]
+        Ldd = accels[n, i]
+        ux, uy, uz = J[n, i, 0], J[n, i, 1], J[n, i, 2]
+        inv = 1.0 / L
+        udx = (vA[i, 0] - Ld * ux) * inv
+        udy = (vA[i, 1] - Ld * uy) * inv
+        udz = (vA[i, 2] - Ld * uz) * inv
+        uddx = (aA[i, 0] - Ldd * ux - 2.0 * Ld * udx) * inv
+        uddy = (aA[i, 1] - Ldd * uy - 2.0 * Ld * udy) * inv
+        uddz = (aA[i, 2] - Ldd * uz - 2.0 * Ld * udz) * inv
+        # COM accelerations of cylinder and piston
+        acx, acy, acz = ec * uddx, ec * uddy, ec * uddz
+        sp = L - ep
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        # inertial part: X = e_c m_c a_cyl + (L - e_p) m_p a_pis + (I_c + I_p) u''; S = u x X
+        it = ic + ip
+        Xx = ec * mc * acx + sp * mp * apx + it * uddx
+        Xy = ec * mc * acy + sp * mp * apy + it * uddy
+        Xz = ec * mc * acz + sp * mp * apz + it * uddz
+        # gravity part: X_g = -(e_c m_c + (L - e_p) m_p) g
+        mg = ec * mc + sp * mp
+        # r_i = R a_i, the moment arm of the platform joint about O'
+        rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
+        ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
+        rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
+        for part in range(2):
+            if part == 0:
+                x0, x1, x2 = Xx, Xy, Xz
+                axial = mp * (apx * ux + apy * uy + apz * uz)
+                out = leg_inertial
+            else:
+                x0, x1, x2 = -mg * gx, -mg * gy, -mg * gz
+                axial = -mp * (gx * ux + gy * uy + gz * uz)
+                out = leg_gravity
+            # f_perp = ((u x X) / L) x u = (X - (X.u) u) / L
+            xu = x0 * ux + x1 * uy + x2 * uz
+            qx = (x0 - xu * ux) * inv + axial * ux
+            qy = (x1 - xu * uy) * inv + axial * uy
+            qz = (x2 - xu * uz) * inv + axial * uz
+            q[part, n, i, 0], q[part, n, i, 1], q[part, n, i, 2] = qx, qy, qz
+            out[0] += qx
+            out[1] += qy
+            out[2] += qz
+            out[3] += ry * qz - rz * qy
+            out[4] += rz * qx - rx * qz
+            out[5] += rx * qy - ry * qx
+        # sum of m_k (a_k - g) over the leg's two bodies (for the base joint force)
+        q[2, n, i, 0] = mc * (acx - gx) + mp * (apx - gx)
+        q[2, n, i, 1] = mc * (acy - gy) + mp * (apy - gy)
+        q[2, n, i, 2] = mc * (acz - gz) + mp * (apz - gz)
+
+
+@njit(**JIT)
+def _platform_wrenches(R, tw, twa, mass, com, inertia, gx, gy, gz, wp, n):
+    """Newton-Euler of the rigid platform at sample n: fills wp[0, n] (inertial) and wp[1, n]
+    (gravity), the wrenches (force; moment about O', base components) the legs must apply.
+
+    R (3, 3), tw, twa (6,) base-frame twist and twist acceleration of O'; mass, com (3,)
+    platform frame, inertia (3, 3) about the COM in platform axes; g = (gx, gy, gz).
+    """
+    cx, cy, cz = com[0], com[1], com[2]
+    I = inertia
+    R00, R01, R02 = R[0, 0], R[0, 1], R[0, 2]
+    R10, R11, R12 = R[1, 0], R[1, 1], R[1, 2]
+    R20, R21, R22 = R[2, 0], R[2, 1], R[2, 2]
+    wx, wy, wz = tw[3], tw[4], tw[5]
+    bx, by, bz = twa[3], twa[4], twa[5]
+    # body-frame angular velocity and acceleration: R^T omega, R^T alpha
+    w0 = R00 * wx + R10 * wy + R20 * wz
+    w1 = R01 * wx + R11 * wy + R21 * wz
+    w2 = R02 * wx + R12 * wy + R22 * wz
+    a0 = R00 * bx + R10 * by + R20 * bz
+    a1 = R01 * bx + R11 * by + R21 * bz
+    a2 = R02 * bx + R12 * by + R22 * bz
+    # rho = R c_b; centre of mass acceleration a_c = a + al x rho + w x (w x rho)
+    rx = R00 * cx + R01 * cy + R02 * cz
+    ry = R10 * cx + R11 * cy + R12 * cz
+    rz = R20 * cx + R21 * cy + R22 * cz
+    tx = wy * rz - wz * ry
+    ty = wz * rx - wx * rz
+    tz = wx * ry - wy * rx
+    fx = mass * (twa[0] + (by * rz - bz * ry) + (wy * tz - wz * ty))
+    fy = mass * (twa[1] + (bz * rx - bx * rz) + (wz * tx - wx * tz))
+    fz = mass * (twa[2] + (bx * ry - by * rx) + (wx * ty - wy * tx))
+    # rate of angular momentum about the COM in body axes: I alpha_b + w_b x I w_b
+    iw0 = I[0, 0] * w0 + I[0, 1] * w1 + I[0, 2] * w2
+    iw1 = I[1, 0] * w0 + I[1, 1] * w1 + I[1, 2] * w2
+    iw2 = I[2, 0] * w0 + I[2, 1] * w1 + I[2, 2] * w2
+    h0 = I[0, 0] * a0 + I[0, 1] * a1 + I[0, 2] * a2 + (w1 * iw2 - w2 * iw1)
+    h1 = I[1, 0] * a0 + I[1, 1] * a1 + I[1, 2] * a2 + (w2 * iw0 - w0 * iw2)
+    h2 = I[2, 0] * a0 + I[2, 1] * a1 + I[2, 2] * a2 + (w0 * iw1 - w1 * iw0)
+    wp[0, n, 0] = fx
+    wp[0, n, 1] = fy
+    wp[0, n, 2] = fz
+    wp[0, n, 3] = R00 * h0 + R01 * h1 + R02 * h2 + (ry * fz - rz * fy)
+    wp[0, n, 4] = R10 * h0 + R11 * h1 + R12 * h2 + (rz * fx - rx * fz)
+    wp[0, n, 5] = R20 * h0 + R21 * h1 + R22 * h2 + (rx * fy - ry * fx)
+    # gravity: the legs must supply -m g at the COM
+    fx = -mass * gx
+    fy = -mass * gy
+    fz = -mass * gz
+    wp[1, n, 0] = fx
+    wp[1, n, 1] = fy
+    wp[1, n, 2] = fz
+    wp[1, n, 3] = ry * fz - rz * fy
+    wp[1, n, 4] = rz * fx - rx * fz
+    wp[1, n, 5] = rx * fy - ry * fx
+
+
+@njit(**JIT)
+def _load_wrench(R, load_force, load_moment, load_point, load_in_platform, j, wp, n):
+    """External loads at points fixed on the platform, row j of the load arrays: fills
+    wp[2, n] with the wrench the legs must apply to cancel them (minus their resultant about
+    O', base components).  Shapes as in :func:`inverse_dynamics_batch`."""
+    R00, R01, R02 = R[0, 0], R[0, 1], R[0, 2]
+    R10, R11, R12 = R[1, 0], R[1, 1], R[1, 2]
+    R20, R21, R22 = R[2, 0], R[2, 1], R[2, 2]
+    ex = ey = ez = 0.0
+    mx = my = mz = 0.0
+    for k in range(load_force.shape[0]):
+        f0, f1, f2 = load_force[k, j, 0], load_force[k, j, 1], load_force[k, j, 2]
+        m0, m1, m2 = load_moment[k, j, 0], load_moment[k, j, 1], load_moment[k, j, 2]
+        if load_in_platform[k]:
+            f0, f1, f2 = (
+                R00 * f0 + R01 * f1 + R02 * f2,
+                R10 * f0 + R11 * f1 + R12 * f2,
+                R20 * f0 + R21 * f1 + R22 * f2,
+            )
+            m0, m1, m2 = (
+                R00 * m0 + R01 * m1 + R02 * m2,
+                R10 * m0 + R11 * m1 + R12 * m2,
+                R20 * m0 + R21 * m1 + R22 * m2,
+            )
+        p0, p1, p2 = load_point[k, 0], load_point[k, 1], load_point[k, 2]
+        qx = R00 * p0 + R01 * p1 + R02 * p2
+        qy = R10 * p0 + R11 * p1 + R12 * p2
+        qz = R20 * p0 + R21 * p1 + R22 * p2
+        ex += f0
+        ey += f1
+        ez += f2
+        mx += qy * f2 - qz * f1 + m0
+        my += qz * f0 - qx * f2 + m1
+        mz += qx * f1 - qy * f0 + m2
+    wp[2, n, 0] = -ex
+    wp[2, n, 1] = -ey
+    wp[2, n, 2] = -ez
+    wp[2, n, 3] = -mx
+    wp[2, n, 4] = -my
+    wp[2, n, 5] = -mz
+
+
+@njit(**JIT)
+def inverse_dynamics_batch(
+    pose, rate, accel, euler, a, b, mass, com, inertia, gravity,
+    load_force, load_moment, load_point, load_in_platform, legs, has_legs,
+    lengths, speeds, accels, J, wrench_parts, force_parts, forces, cond1, leg_q,
+):
+    """Inverse dynamics for N samples: Newton-Euler of the platform, plus the legs' inertia.
+
+    Parameters (shapes): pose, rate, accel, euler: the motion, in Euler form (pose (N, 6),
+    Euler-angle rates) or twist form (position and rotation (N, 12), base-frame twist and
+    twist acceleration (N, 6)), see :func:`_load_sample`; a, b (6, 3); mass scalar; com (3,) in the platform
+    frame; inertia (3, 3) about the COM, platform axes; gravity (3,) base frame; load_force,
+    load_moment (K, M, 3) with M = 1 (constant) or N; load_point (K, 3) platform frame;
+    load_in_platform (K,) bool, True if the load components turn with the platform; legs
+    (6, 6) rows (m_c, e_c, I_c, m_p, e_p, I_p) per leg; has_legs: False skips the legs.
+
+    Outputs (filled): lengths, speeds, accels (N, 6); J (N, 6, 6); wrench_parts (3, N, 6)
+    = the wrench the legs must apply to the platform at O' (force; moment about O', base
+    components) split into inertial, gravity and external parts; force_parts (3, N, 6) the
+    actuator forces of each part (with massive legs: the platform's wrench plus the legs'
+    own); forces (N, 6) their sum; cond1 (N,) the 1-norm condition number of J^T; leg_q
+    (3, N, 6, 3), only if has_legs: see :func:`_leg_dynamics`.
+    """
+    p = np.empty(3)
+    R = np.empty((3, 3))
+    tw = np.empty(6)
+    twa = np.empty(6)
+    M = np.empty((6, 12))
+    vA = np.empty((6, 3))
+    aA = np.empty((6, 3))
+    rhs = np.empty((3, 6))
+    leg_in = np.zeros(6)
+    leg_g = np.zeros(6)
+    gx, gy, gz = gravity[0], gravity[1], gravity[2]
+    per_sample = load_force.shape[1] > 1
+    for n in range(pose.shape[0]):
+        _load_sample(pose, rate, accel, n, euler, p, R, tw, twa)
+        _legs(p, R, tw, twa, n, a, b, lengths, speeds, accels, J, vA, aA)
+        _platform_wrenches(R, tw, twa, mass, com, inertia, gx, gy, gz, wrench_parts, n)
+        _load_wrench(R, load_force, load_moment, load_point, load_in_platform, n if per_sample else 0,
+                     wrench_parts, n)
+        for k in range(3):
+            for i in range(6):
+                rhs[k, i] = wrench_parts[k, n, i]
+        if has_legs:
+            _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz, leg_q, leg_in, leg_g)
+            for i in range(6):
+                rhs[0, i] += leg_in[i]
+                rhs[1, i] += leg_g[i]
+        cond1[n] = _solve_wrenches(J, n, M, rhs, force_parts)
+        for i in range(6):
+            forces[n, i] = force_parts[0, n, i] + force_parts[1, n, i] + force_parts[2, n, i]

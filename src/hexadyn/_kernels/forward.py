@@ -1,0 +1,260 @@
+"""Forward-kinematics kernel: damped Newton-Raphson on the rotation group, one sample at a
+time (see :mod:`hexadyn.kinematics.forward` for the method, the branch rules and the status
+codes, which are those of ``FKStatus``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ._jit import JIT
+from .geometry import leg_row, rotation
+from .linalg import cond1, determinant, solve
+
+#: Pivots below this fraction of the largest Jacobian entry make the Newton step singular.
+PIVOT_RTOL = 1e-13
+
+
+@njit(**JIT)
+def _residual(p, R, a, b, target, f, J):
+    """Fill f (6,) = lengths - target and the twist Jacobian J (6, 6); return sum f^2."""
+    s = 0.0
+    J3 = J.reshape((1, 6, 6))
+    for i in range(6):
+        L = leg_row(p, R, a, b, i, J3, 0)[0]
+        f[i] = L - target[i]
+        s += f[i] * f[i]
+    return s
+
+
+@njit(**JIT)
+def _rotate(dx, dy, dz, alpha, R, out):
+    """out = exp(alpha [d]x) @ R (Rodrigues)."""
+    wx, wy, wz = alpha * dx, alpha * dy, alpha * dz
+    th = math.sqrt(wx * wx + wy * wy + wz * wz)
+    if th < 1e-8:
+        s = 1.0 - th * th / 6.0
+        c = 0.5 - th * th / 24.0
+    else:
+        s = math.sin(th) / th
+        c = (1.0 - math.cos(th)) / (th * th)
+    E00 = 1.0 - c * (wy * wy + wz * wz)
+    E11 = 1.0 - c * (wx * wx + wz * wz)
+    E22 = 1.0 - c * (wx * wx + wy * wy)
+    E01 = -s * wz + c * wx * wy
+    E10 = s * wz + c * wx * wy
+    E02 = s * wy + c * wx * wz
+    E20 = -s * wy + c * wx * wz
+    E12 = -s * wx + c * wy * wz
+    E21 = s * wx + c * wy * wz
+    for j in range(3):
+        r0, r1, r2 = R[0, j], R[1, j], R[2, j]
+        out[0, j] = E00 * r0 + E01 * r1 + E02 * r2
+        out[1, j] = E10 * r0 + E11 * r1 + E12 * r2
+        out[2, j] = E20 * r0 + E21 * r1 + E22 * r2
+
+
+@njit(**JIT)
+def _orthonormalise(R):
+    """Gram-Schmidt on the columns of R, in place (removes round-off drift)."""
+    n0 = math.sqrt(R[0, 0] ** 2 + R[1, 0] ** 2 + R[2, 0] ** 2)
+    for i in range(3):
+        R[i, 0] /= n0
+    d = R[0, 0] * R[0, 1] + R[1, 0] * R[1, 1] + R[2, 0] * R[2, 1]
+    for i in range(3):
+        R[i, 1] -= d * R[i, 0]
+    n1 = math.sqrt(R[0, 1] ** 2 + R[1, 1] ** 2 + R[2, 1] ** 2)
+    for i in range(3):
+        R[i, 1] /= n1
+    R[0, 2] = R[1, 0] * R[2, 1] - R[2, 0] * R[1, 1]
+    R[1, 2] = R[2, 0] * R[0, 1] - R[0, 0] * R[2, 1]
+    R[2, 2] = R[0, 0] * R[1, 1] - R[1, 0] * R[0, 1]
+
+
+@njit(**JIT)
+def _max_abs(f):
+    """max_i |f_i| of f (6,)."""
+    fmax = 0.0
+    for i in range(6):
+        if abs(f[i]) > fmax:
+            fmax = abs(f[i])
+    return fmax
+
+
+@njit(**JIT)
+def _accept(p, R, f, J, pt, Rt, ft, Jt):
+    """Make the trial iterate (pt, Rt, ft, Jt) the current one (p, R, f, J)."""
+    for i in range(3):
+        p[i] = pt[i]
+        for j in range(3):
+            R[i, j] = Rt[i, j]
+    for i in range(6):
+        f[i] = ft[i]
+        for j in range(6):
+            J[i, j] = Jt[i, j]
+
+
+@njit(**JIT)
+def _line_search(p, R, dx, s, tgt, a, b, max_dp, max_dr, tol2, pt, Rt, ft, Jt):
+    """The damped step from (p, R) along dx: limited in size, then halved until the residual
+    decreases (Armijo).  Fills the trial iterate (pt, Rt, ft, Jt); returns
+    ``(accepted, sum of squares there)``."""
+    dp = math.sqrt(dx[0] ** 2 + dx[1] ** 2 + dx[2] ** 2)
+    dr = math.sqrt(dx[3] ** 2 + dx[4] ** 2 + dx[5] ** 2)
+    alpha = 1.0
+    if dp > max_dp:
+        alpha = max_dp / dp
+    if dr * alpha > max_dr:
+        alpha = max_dr / dr
+    st = 0.0
+    for ls in range(30):
+        for i in range(3):
+            pt[i] = p[i] + alpha * dx[i]
+        _rotate(dx[3], dx[4], dx[5], alpha, R, Rt)
+        st = _residual(pt, Rt, a, b, tgt, ft, Jt)
+        if st <= (1.0 - 1e-4 * alpha) * s or st <= tol2:
+            return True, st
+        alpha *= 0.5
+    return False, st
+
+
+@njit(**JIT)
+def _newton(p, R, tgt, a, b, tol, max_iter, max_dp, max_dr, near, f, J, pt, Rt, ft, Jt, rhs, dx, A):
+    """Damped Newton from (p, R) towards the lengths tgt (6,); (p, R, f, J) end at the last
+    iterate.  Returns ``(code, iterations, sign of det J at the start)``; code 0 converged,
+    1 out of iterations, 2 stuck near a solution (singular), 3 no solution."""
+    s = _residual(p, R, a, b, tgt, f, J)
+    for i in range(6):
+        rhs[i] = -f[i]
+    det0 = solve(J, rhs, dx, A, PIVOT_RTOL)
+    sign0 = 0 if det0 == 0.0 else (1 if det0 > 0.0 else -1)
+    k = 0
+    stall = 0
+    tol2 = tol * tol
+    while True:
+        fmax = _max_abs(f)
+        if fmax <= tol:
+            return 0, k, sign0
+        if k >= max_iter:
+            return 1, k, sign0
+        for i in range(6):
+            rhs[i] = -f[i]
+        if solve(J, rhs, dx, A, PIVOT_RTOL) == 0.0:
+            return (2 if fmax <= near else 3), k, sign0
+        accepted, st = _line_search(p, R, dx, s, tgt, a, b, max_dp, max_dr, tol2, pt, Rt, ft, Jt)
+        k += 1
+        if not accepted:
+            return (2 if fmax <= near else 3), k, sign0
+        # stagnation far from a solution: the residual barely moves any more
+        if st > (1.0 - 1e-6) * s and fmax > near:
+            stall += 1
+            if stall >= 5:
+                for i in range(6):
+                    f[i] = ft[i]
+                    for j in range(6):
+                        J[i, j] = Jt[i, j]
+                return 3, k, sign0
+        else:
+            stall = 0
+        s = st
+        _accept(p, R, f, J, pt, Rt, ft, Jt)
+
+
+@njit(**JIT)
+def _final_status(code, fmax, near, c1, sign0, J, f, A):
+    """The status of a finished Newton run (code from :func:`_newton`, fmax = max |f|, c1 the
+    1-norm condition number at the last iterate)."""
+    if code == 1 and fmax > near:
+        # out of iterations far from a solution: at a stationary point of |f| (J^T f ~ 0,
+        # which needs a singular J) there is no pose with these lengths nearby
+        gn = 0.0
+        jn = 0.0
+        fn = 0.0
+        for j in range(6):
+            g = 0.0
+            for i in range(6):
+                g += J[i, j] * f[i]
+                jn += J[i, j] * J[i, j]
+            gn += g * g
+            fn += f[j] * f[j]
+        if math.sqrt(gn) <= 1e-6 * math.sqrt(jn * fn):
+            return 3
+    if code == 0:
+        if not (c1 < 1e300):
+            return 2
+        if sign0 != 0:
+            det = determinant(J, A, PIVOT_RTOL)
+            if det != 0.0 and (1 if det > 0.0 else -1) != sign0:
+                return 4
+    return code
+
+
+@njit(**JIT)
+def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, max_dr, near,
+              pos, Rout, status, iters, resid, cond1_out):
+    """Damped Newton per sample; see :func:`hexadyn.forward_kinematics`.  Status codes = FKStatus.
+
+    target (N, 6) lengths; guess (1 or N, 6) poses; outside (N,) bool: skip (status 5).
+    Fills pos (N, 3), Rout (N, 3, 3), status (N,) int8, iters (N,), resid (N,) = max |f|,
+    cond1_out (N,) the 1-norm condition number of J at the last iterate.
+    """
+    p = np.empty(3)
+    R = np.empty((3, 3))
+    pt = np.empty(3)
+    Rt = np.empty((3, 3))
+    f = np.empty(6)
+    ft = np.empty(6)
+    J = np.empty((6, 6))
+    Jt = np.empty((6, 6))
+    rhs = np.empty(6)
+    dx = np.empty(6)
+    A = np.empty((6, 7))
+    M = np.empty((6, 12))
+    have_prev = False
+    prevp = np.empty(3)
+    prevR = np.empty((3, 3))
+    n_guess = guess.shape[0]
+    for n in range(target.shape[0]):
+        if outside[n]:
+            status[n] = 5
+            iters[n] = 0
+            resid[n] = np.nan
+            cond1_out[n] = np.nan
+            for i in range(3):
+                pos[n, i] = np.nan
+                for j in range(3):
+                    Rout[n, i, j] = np.nan
+            continue
+        if sequential and have_prev:
+            for i in range(3):
+                p[i] = prevp[i]
+                for j in range(3):
+                    R[i, j] = prevR[i, j]
+            _orthonormalise(R)
+        else:
+            gi = n if n_guess > 1 else 0
+            for i in range(3):
+                p[i] = guess[gi, i]
+            rotation(guess[gi, 3], guess[gi, 4], guess[gi, 5], R)
+        code, k, sign0 = _newton(p, R, target[n], a, b, tol, max_iter, max_dp, max_dr, near,
+                                 f, J, pt, Rt, ft, Jt, rhs, dx, A)
+        fmax = _max_abs(f)
+        c1 = cond1(J, M)
+        code = _final_status(code, fmax, near, c1, sign0, J, f, A)
+        status[n] = code
+        iters[n] = k
+        resid[n] = fmax
+        cond1_out[n] = c1
+        for i in range(3):
+            pos[n, i] = p[i]
+            for j in range(3):
+                Rout[n, i, j] = R[i, j]
+        if code == 0 or code == 4:
+            have_prev = True
+            for i in range(3):
+                prevp[i] = p[i]
+                for j in range(3):
+                    prevR[i, j] = R[i, j]
