@@ -102,3 +102,57 @@ def test_bad_shapes_are_named():
         rpy_matrix([1.0, 2.0])
     with pytest.raises(ValueError, match=r"angles: every value must be finite; angles\[1\] is nan"):
         rpy_matrix([0.0, np.nan, 0.0])
+
+
+def test_matrix_to_rpy_exact_away_from_gimbal_lock():
+    # the kernel's atan2 formulas recover the angles to a rounding error (scipy's quaternion
+    # route, used before, was off by up to ~4e-15 here and ~2e-11 within 1e-5 rad of the lock)
+    rng = np.random.default_rng(7)
+    a = np.column_stack([rng.uniform(-3.1, 3.1, 20000), rng.uniform(-1.4, 1.4, 20000), rng.uniform(-3.1, 3.1, 20000)])
+    out = matrix_to_rpy(rpy_matrix(a))
+    np.testing.assert_allclose(out, a, rtol=0, atol=1e-15)
+    ref = Rotation.from_matrix(rpy_matrix(a)).as_euler("xyz")
+    np.testing.assert_allclose(out, ref, rtol=0, atol=1e-14)
+    # near the lock pitch stays accurate (atan2, not asin)
+    near = np.array([0.3, np.pi / 2 - 1e-7, -0.4])
+    np.testing.assert_allclose(matrix_to_rpy(rpy_matrix(near)), near, rtol=0, atol=1e-8)
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_matrix_to_rpy_at_gimbal_lock_gives_roll_zero(sign):
+    # pitch = +-90 deg: only psi - phi (pitch +90) or psi + phi (pitch -90) is defined; roll = 0
+    phi, psi = 0.3, 0.5
+    R = rpy_matrix([phi, sign * np.pi / 2, psi])
+    out = matrix_to_rpy(R)
+    np.testing.assert_allclose(out, [0.0, sign * np.pi / 2, psi - sign * phi], atol=1e-15)
+    np.testing.assert_allclose(rpy_matrix(out), R, atol=1e-15)
+
+
+def test_forward_kinematics_and_matrix_to_rpy_agree_at_gimbal_lock():
+    # one kernel for both paths: the FK pose angles are matrix_to_rpy of the FK rotation
+    from hexadyn import leg_lengths
+    from hexadyn.kinematics.forward import forward_kinematics
+
+    from conftest import symmetric_hexapod
+
+    hexapod = symmetric_hexapod(neutral_height=0.5)
+    pose = np.array([0.05, 0.0, 0.5, 0.3, np.pi / 2, 0.5])
+    fk = forward_kinematics(hexapod, leg_lengths(hexapod, pose), guess=pose + 0.01, max_condition=np.inf)
+    assert fk.residual <= 1e-12
+    np.testing.assert_array_equal(fk.pose[3:], matrix_to_rpy(fk.rotation))
+    exact = rpy_matrix(pose[3:])
+    exact[2, 0] = -1.0  # exactly at the lock
+    exact[0, 0] = exact[1, 0] = exact[2, 1] = exact[2, 2] = 0.0
+    fk_pose = np.empty((1, 3))
+    from hexadyn import _kernels
+
+    _kernels.rpy_batch(exact[None], fk_pose)
+    np.testing.assert_array_equal(fk_pose[0], matrix_to_rpy(exact))
+    np.testing.assert_allclose(fk_pose[0], [0.0, np.pi / 2, 0.2], atol=1e-15)
+
+
+def test_matrix_to_rpy_rejects_non_rotations():
+    with pytest.raises(ValueError, match=r"matrix: sample 1 is not a rotation matrix"):
+        matrix_to_rpy([np.eye(3), 1.1 * np.eye(3)])
+    with pytest.raises(ValueError, match=r"matrix: sample 0 is not a rotation matrix.*det = -1"):
+        matrix_to_rpy(np.diag([1.0, 1.0, -1.0]))
