@@ -18,7 +18,7 @@ PKG = SRC / "hexadyn"
 #: order is written in the package docstring (src/hexadyn/__init__.py).
 LAYERS = [
     ("errors",),
-    ("_version", "_arrays", "units", "_files", "_kernels"),
+    ("_version", "_arrays", "units", "_files", "_progress", "_kernels"),
     ("model",),
     ("kinematics",),
     ("dynamics",),
@@ -43,13 +43,10 @@ LONG_MODULES: dict[str, str] = {}
 #: Violations still being mended in this restructure (each commit of the series removes its
 #: own; the series ends with both sets empty).
 PENDING_IMPORTS = {
-    "hexadyn.design.sweep -> hexadyn.io.config",
     "hexadyn.dynamics.control -> hexadyn.viz.legs",
     "hexadyn.dynamics.forward -> hexadyn.viz.legs",
-    "hexadyn.viz.report -> hexadyn.papers.tanaka2015",
 }
-PENDING_LONG = {"hexadyn.design.analysis", "hexadyn.design.sweep", "hexadyn.dynamics.forward",
-                "hexadyn.io.config", "hexadyn.viz.report"}
+PENDING_LONG = {"hexadyn.dynamics.forward"}
 
 
 def _modules() -> dict[str, Path]:

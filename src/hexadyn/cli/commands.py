@@ -17,7 +17,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from .._files import progress_bar
+from .._progress import progress_bar
 from ..errors import HexadynError
 
 __all__ = ["app", "CliError", "output_folder"]

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from .._files import progress_bar
+from .._progress import progress_bar
 from ..errors import HexadynError
 from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, app, output_folder
 

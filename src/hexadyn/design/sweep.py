@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .._files import progress_bar
+from .._progress import progress_bar
 
 __all__ = [
     "sweep",
