@@ -11,6 +11,10 @@ from ._jit import JIT
 from .geometry import _legs, _load_sample
 from .linalg import _solve_wrenches
 
+#: The per-sample pieces of :func:`inverse_dynamics_batch` are inlined by numba (as calls they
+#: cost ~10 % of the batch: the compiler loses sight of the caller's local scratch arrays).
+_INLINE = dict(inline="always", **JIT)
+
 
 @njit(**JIT)
 def _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz, q, leg_inertial, leg_gravity):
@@ -93,7 +97,7 @@ def _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz,
         q[2, n, i, 2] = mc * (acz - gz) + mp * (apz - gz)
 
 
-@njit(**JIT)
+@njit(**_INLINE)
 def _platform_wrenches(R, tw, twa, mass, com, inertia, gx, gy, gz, wp, n):
     """Newton-Euler of the rigid platform at sample n: fills wp[0, n] (inertial) and wp[1, n]
     (gravity), the wrenches (force; moment about O', base components) the legs must apply.
@@ -150,7 +154,7 @@ def _platform_wrenches(R, tw, twa, mass, com, inertia, gx, gy, gz, wp, n):
     wp[1, n, 5] = rx * fy - ry * fx
 
 
-@njit(**JIT)
+@njit(**_INLINE)
 def _load_wrench(R, load_force, load_moment, load_point, load_in_platform, j, wp, n):
     """External loads at points fixed on the platform, row j of the load arrays: fills
     wp[2, n] with the wrench the legs must apply to cancel them (minus their resultant about

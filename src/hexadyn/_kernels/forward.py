@@ -98,10 +98,9 @@ def _accept(p, R, f, J, pt, Rt, ft, Jt):
 
 
 @njit(**JIT)
-def _line_search(p, R, dx, s, tgt, a, b, max_dp, max_dr, tol2, pt, Rt, ft, Jt):
-    """The damped step from (p, R) along dx: limited in size, then halved until the residual
-    decreases (Armijo).  Fills the trial iterate (pt, Rt, ft, Jt); returns
-    ``(accepted, sum of squares there)``."""
+def _step_scale(dx, max_dp, max_dr):
+    """The step length alpha <= 1 that limits the Newton step dx (6,) to max_dp in position
+    and max_dr in rotation."""
     dp = math.sqrt(dx[0] ** 2 + dx[1] ** 2 + dx[2] ** 2)
     dr = math.sqrt(dx[3] ** 2 + dx[4] ** 2 + dx[5] ** 2)
     alpha = 1.0
@@ -109,58 +108,7 @@ def _line_search(p, R, dx, s, tgt, a, b, max_dp, max_dr, tol2, pt, Rt, ft, Jt):
         alpha = max_dp / dp
     if dr * alpha > max_dr:
         alpha = max_dr / dr
-    st = 0.0
-    for ls in range(30):
-        for i in range(3):
-            pt[i] = p[i] + alpha * dx[i]
-        _rotate(dx[3], dx[4], dx[5], alpha, R, Rt)
-        st = _residual(pt, Rt, a, b, tgt, ft, Jt)
-        if st <= (1.0 - 1e-4 * alpha) * s or st <= tol2:
-            return True, st
-        alpha *= 0.5
-    return False, st
-
-
-@njit(**JIT)
-def _newton(p, R, tgt, a, b, tol, max_iter, max_dp, max_dr, near, f, J, pt, Rt, ft, Jt, rhs, dx, A):
-    """Damped Newton from (p, R) towards the lengths tgt (6,); (p, R, f, J) end at the last
-    iterate.  Returns ``(code, iterations, sign of det J at the start)``; code 0 converged,
-    1 out of iterations, 2 stuck near a solution (singular), 3 no solution."""
-    s = _residual(p, R, a, b, tgt, f, J)
-    for i in range(6):
-        rhs[i] = -f[i]
-    det0 = solve(J, rhs, dx, A, PIVOT_RTOL)
-    sign0 = 0 if det0 == 0.0 else (1 if det0 > 0.0 else -1)
-    k = 0
-    stall = 0
-    tol2 = tol * tol
-    while True:
-        fmax = _max_abs(f)
-        if fmax <= tol:
-            return 0, k, sign0
-        if k >= max_iter:
-            return 1, k, sign0
-        for i in range(6):
-            rhs[i] = -f[i]
-        if solve(J, rhs, dx, A, PIVOT_RTOL) == 0.0:
-            return (2 if fmax <= near else 3), k, sign0
-        accepted, st = _line_search(p, R, dx, s, tgt, a, b, max_dp, max_dr, tol2, pt, Rt, ft, Jt)
-        k += 1
-        if not accepted:
-            return (2 if fmax <= near else 3), k, sign0
-        # stagnation far from a solution: the residual barely moves any more
-        if st > (1.0 - 1e-6) * s and fmax > near:
-            stall += 1
-            if stall >= 5:
-                for i in range(6):
-                    f[i] = ft[i]
-                    for j in range(6):
-                        J[i, j] = Jt[i, j]
-                return 3, k, sign0
-        else:
-            stall = 0
-        s = st
-        _accept(p, R, f, J, pt, Rt, ft, Jt)
+    return alpha
 
 
 @njit(**JIT)
@@ -193,13 +141,31 @@ def _final_status(code, fmax, near, c1, sign0, J, f, A):
 
 
 @njit(**JIT)
+def _start(n, guess, sequential, have_prev, prevp, prevR, p, R):
+    """The starting iterate (p, R) of sample n: the previous solution (sequential), else the
+    guess (one for all samples, or one per sample)."""
+    if sequential and have_prev:
+        for i in range(3):
+            p[i] = prevp[i]
+            for j in range(3):
+                R[i, j] = prevR[i, j]
+        _orthonormalise(R)
+    else:
+        gi = n if guess.shape[0] > 1 else 0
+        for i in range(3):
+            p[i] = guess[gi, i]
+        rotation(guess[gi, 3], guess[gi, 4], guess[gi, 5], R)
+
+
+@njit(**JIT)
 def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, max_dr, near,
               pos, Rout, status, iters, resid, cond1_out):
     """Damped Newton per sample; see :func:`hexadyn.forward_kinematics`.  Status codes = FKStatus.
 
     target (N, 6) lengths; guess (1 or N, 6) poses; outside (N,) bool: skip (status 5).
     Fills pos (N, 3), Rout (N, 3, 3), status (N,) int8, iters (N,), resid (N,) = max |f|,
-    cond1_out (N,) the 1-norm condition number of J at the last iterate.
+    cond1_out (N,) the 1-norm condition number of J at the last iterate.  The Newton loop
+    stays in this function: its scratch arrays are then local, which the compiler exploits.
     """
     p = np.empty(3)
     R = np.empty((3, 3))
@@ -216,7 +182,7 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
     have_prev = False
     prevp = np.empty(3)
     prevR = np.empty((3, 3))
-    n_guess = guess.shape[0]
+    tol2 = tol * tol
     for n in range(target.shape[0]):
         if outside[n]:
             status[n] = 5
@@ -228,19 +194,58 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
                 for j in range(3):
                     Rout[n, i, j] = np.nan
             continue
-        if sequential and have_prev:
-            for i in range(3):
-                p[i] = prevp[i]
-                for j in range(3):
-                    R[i, j] = prevR[i, j]
-            _orthonormalise(R)
-        else:
-            gi = n if n_guess > 1 else 0
-            for i in range(3):
-                p[i] = guess[gi, i]
-            rotation(guess[gi, 3], guess[gi, 4], guess[gi, 5], R)
-        code, k, sign0 = _newton(p, R, target[n], a, b, tol, max_iter, max_dp, max_dr, near,
-                                 f, J, pt, Rt, ft, Jt, rhs, dx, A)
+        _start(n, guess, sequential, have_prev, prevp, prevR, p, R)
+        tgt = target[n]
+        s = _residual(p, R, a, b, tgt, f, J)
+        for i in range(6):
+            rhs[i] = -f[i]
+        det0 = solve(J, rhs, dx, A, PIVOT_RTOL)
+        sign0 = 0 if det0 == 0.0 else (1 if det0 > 0.0 else -1)
+        code = 1
+        k = 0
+        stall = 0
+        while True:  # the Newton iteration of sample n
+            fmax = _max_abs(f)
+            if fmax <= tol:
+                code = 0
+                break
+            if k >= max_iter:
+                code = 1
+                break
+            for i in range(6):
+                rhs[i] = -f[i]
+            if solve(J, rhs, dx, A, PIVOT_RTOL) == 0.0:
+                code = 2 if fmax <= near else 3
+                break
+            alpha = _step_scale(dx, max_dp, max_dr)
+            accepted = False
+            for ls in range(30):  # Armijo backtracking
+                for i in range(3):
+                    pt[i] = p[i] + alpha * dx[i]
+                _rotate(dx[3], dx[4], dx[5], alpha, R, Rt)
+                st = _residual(pt, Rt, a, b, tgt, ft, Jt)
+                if st <= (1.0 - 1e-4 * alpha) * s or st <= tol2:
+                    accepted = True
+                    break
+                alpha *= 0.5
+            k += 1
+            if not accepted:
+                code = 2 if fmax <= near else 3
+                break
+            # stagnation far from a solution: the residual barely moves any more
+            if st > (1.0 - 1e-6) * s and fmax > near:
+                stall += 1
+                if stall >= 5:
+                    code = 3
+                    for i in range(6):
+                        f[i] = ft[i]
+                        for j in range(6):
+                            J[i, j] = Jt[i, j]
+                    break
+            else:
+                stall = 0
+            s = st
+            _accept(p, R, f, J, pt, Rt, ft, Jt)
         fmax = _max_abs(f)
         c1 = cond1(J, M)
         code = _final_status(code, fmax, near, c1, sign0, J, f, A)

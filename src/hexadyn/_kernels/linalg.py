@@ -17,12 +17,15 @@ from ._jit import JIT
 
 
 @njit(**JIT)
-def gauss_jordan(M, ncols, tiny):
-    """Gauss-Jordan elimination with partial pivoting of M (6, ncols), in place.
+def gauss_jordan(M, ncols, tiny, full=True):
+    """Gaussian elimination with partial pivoting of M (6, ncols), in place.
 
-    The left 6 x 6 block is reduced to the identity; the columns 6 .. ncols - 1 end up
-    holding ``A^-1 @ M[:, 6:]`` (the identity there gives the inverse, a right-hand side the
-    solution).
+    The pivoting (and so the determinant and the singularity test) is shared by two sweeps:
+    ``full`` (Gauss-Jordan) divides each pivot row by its pivot and clears the pivot column
+    from all other rows, so the left 6 x 6 block ends as the identity and columns
+    6 .. ncols - 1 hold ``A^-1 @ M[:, 6:]`` (with the identity there, the inverse);
+    ``full=False`` clears it only below the diagonal, leaving the upper triangle (pivots on
+    the diagonal), half the work for one right-hand side, which :func:`solve` back-substitutes.
 
     Parameters
     ----------
@@ -33,6 +36,8 @@ def gauss_jordan(M, ncols, tiny):
     tiny : float
         Absolute pivot threshold: a pivot whose magnitude is <= ``tiny`` (or not finite) counts
         as zero.  ``0.0`` stops only at exactly singular matrices.
+    full : bool
+        Clear the pivot columns above the diagonal too (Gauss-Jordan).
 
     Returns
     -------
@@ -41,9 +46,8 @@ def gauss_jordan(M, ncols, tiny):
         pivot was <= ``tiny``; M is then left part-reduced.  For the package's leg Jacobians
         (entries ~1 and ~hexapod size) six pivots above ``tiny`` do not underflow.
 
-    Every loop has a fixed trip count once the caller's ``ncols`` is known (the call is
-    inlined), which lets the compiler unroll it; this is faster than LU with separate
-    substitutions for several right-hand sides.
+    Every loop has a fixed trip count, which lets the compiler unroll it; for several
+    right-hand sides this is faster than LU with separate substitutions.
     """
     det = 1.0
     for k in range(6):
@@ -63,13 +67,20 @@ def gauss_jordan(M, ncols, tiny):
                 M[p, j] = tmp
         det *= M[k, k]
         inv = 1.0 / M[k, k]
-        for j in range(ncols):
-            M[k, j] *= inv
-        for i in range(6):
-            if i != k:
-                f = M[i, k]
+        if full:
+            for j in range(ncols):
+                M[k, j] *= inv
+            for i in range(6):
+                if i != k:
+                    f = M[i, k]
+                    if f != 0.0:
+                        for j in range(ncols):
+                            M[i, j] -= f * M[k, j]
+        else:
+            for i in range(k + 1, 6):
+                f = M[i, k] * inv
                 if f != 0.0:
-                    for j in range(ncols):
+                    for j in range(k, ncols):
                         M[i, j] -= f * M[k, j]
     return det
 
@@ -172,14 +183,17 @@ def solve(J, rhs, x, A, rtol):
     tiny = _load(J, A, rtol)
     for i in range(6):
         A[i, 6] = rhs[i]
-    det = gauss_jordan(A, 7, tiny)
+    det = gauss_jordan(A, 7, tiny, False)
     if det != 0.0:
-        for i in range(6):
-            x[i] = A[i, 6]
+        for i in range(5, -1, -1):
+            acc = A[i, 6]
+            for j in range(i + 1, 6):
+                acc -= A[i, j] * x[j]
+            x[i] = acc / A[i, i]
     return det
 
 
 @njit(**JIT)
 def determinant(J, A, rtol):
     """det J (J (6, 6); A (6, >= 6) scratch); 0.0 if a pivot is below rtol * max |J_ij|."""
-    return gauss_jordan(A, 6, _load(J, A, rtol))
+    return gauss_jordan(A, 6, _load(J, A, rtol), False)
