@@ -8,15 +8,9 @@ import pytest
 
 import hexadyn
 from hexadyn import ExternalLoad, LegModel, Motion, RigidBody, Sinusoid, inverse_dynamics, task_space_dynamics
-from hexadyn.dynamics.forward import (
-    SimulationStatus,
-    TimedLoad,
-    _initial_state,
-    _legs_state,
-    _Model,
-    forward_dynamics,
-    quaternion_to_rotation,
-)
+from hexadyn.dynamics._forward_setup import _initial_state, _Model, quaternion_to_rotation
+from hexadyn.dynamics._platform_kernels import _legs_state
+from hexadyn.dynamics.forward import SimulationStatus, TimedLoad, forward_dynamics
 
 UP = hexadyn.STANDARD_GRAVITY
 HANGING = [0.0, 0.0, UP]  # gravity pulls the platform away from the base: legs in tension

@@ -7,7 +7,7 @@ import pytest
 
 import hexadyn
 from hexadyn import ExternalLoad, LegModel, Motion, Sinusoid
-from hexadyn.dynamics.control import ServoActuator, PIDController, plot_tracking, simulate_tracking, tracking_study
+from hexadyn.dynamics.control import ServoActuator, PIDController, simulate_tracking, tracking_study
 from hexadyn.errors import ModelError
 from hexadyn.dynamics.forward import TimedLoad
 
@@ -62,11 +62,6 @@ def test_noise_and_legs(surge):
     assert res.summary()["rms_length_error_m"] < 1e-4
     df = res.to_dataframe()
     assert {"time_s", "error_x_m", "force_1_N", "saturated_6", "feedforward_3_N"} <= set(df.columns)
-    handle = plot_tracking(res, title="legs")
-    assert len(handle.lines) == 18
-    import matplotlib.pyplot as plt
-
-    plt.close(handle.figure)
 
 
 def test_study_ratios():

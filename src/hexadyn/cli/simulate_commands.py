@@ -49,12 +49,12 @@ def simulate_cmd(
 
                 title = f"{cfg.hexapod.name}: {s.kind} run"
                 if s.kind == "tracking":
-                    from ..dynamics.control import plot_tracking
+                    from ..viz.simulation import plot_tracking
 
                     save_figure(plot_tracking(result, title=title).figure, tmp / "tracking.png")
                     result = result.simulation
                 if len(result):
-                    from ..dynamics.forward import plot_forward_dynamics
+                    from ..viz.simulation import plot_forward_dynamics
 
                     save_figure(plot_forward_dynamics(result, title=title).figure,
                                 tmp / ("motion.png" if s.kind == "tracking" else "forward.png"))

@@ -14,15 +14,17 @@ The loop (one control period ``dt`` between consecutive samples of the desired m
    when retracting); the integrator stops while saturated (anti-windup);
 4. hold the command for the period; the actuator force follows it with a first-order lag of
    bandwidth ``f_b`` (``tau dF/dt = F_cmd - F``, ``tau = 1 / (2 pi f_b)``, solved exactly);
-5. integrate the platform (:mod:`hexadyn.simulate` right-hand side, massless legs compiled,
-   leg inertia through :func:`hexadyn.task_space_dynamics`) with classical Runge-Kutta, 4th
-   order, ``substeps`` steps per period; external loads and timed disturbances act on it (the
+5. integrate the platform (the right-hand side of :mod:`hexadyn.dynamics.forward`, massless
+   legs compiled, leg inertia through :func:`hexadyn.task_space_dynamics`) with classical
+   Runge-Kutta, 4th order, ``substeps`` steps per period (one routine: compiled for massless
+   legs, run by Python for leg inertia); external loads and timed disturbances act on it (the
    controller knows only ``loads``, for the feed-forward, not ``disturbances``).
+
+The figures of a run: :func:`hexadyn.viz.simulation.plot_tracking`.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
@@ -30,7 +32,6 @@ from os import PathLike
 from typing import Literal
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
 from .inverse import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
@@ -40,19 +41,11 @@ from ..model.hexapod import Hexapod
 from ..kinematics.inverse import leg_kinematics
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import AXES, POSE_COLUMNS, Motion
-from .forward import (
-    TimedLoad,
-    _initial_state,
-    _legs_state,
-    _massless_rhs,
-    _Model,
-    _package,
-    _timed,
-)
+from ._forward_setup import _initial_state, _Model
+from ._platform_kernels import _legs_state, _rk4_period
+from .forward import TimedLoad, _package, _timed
 
-__all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "plot_tracking", "tracking_study"]
-
-_JIT = dict(cache=True, error_model="numpy", nogil=True)
+__all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "tracking_study"]
 
 
 def _per_leg(value, name, unit, allow_none=True, positive=False):
@@ -205,75 +198,6 @@ class TrackingResult:
         write_dataframe(self.to_dataframe(), path, **kwargs)
 
 
-@njit(**_JIT)
-def _rk4_period(y, Fcmd, F0, tau, dt, substeps, a, b, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active):
-    """Integrate one control period of a massless-leg platform; returns (y_end, F_end)."""
-    R = np.empty((3, 3))
-    J = np.empty((6, 6))
-    L = np.empty(6)
-    Ld = np.empty(6)
-    F = np.empty(6)
-    k1 = np.empty(13)
-    k2 = np.empty(13)
-    k3 = np.empty(13)
-    k4 = np.empty(13)
-    tmp = np.empty(13)
-    h = dt / substeps
-    y = y.copy()
-    for s in range(substeps):
-        t0 = s * h
-        for stage in range(4):
-            tt = t0 if stage == 0 else (t0 + 0.5 * h if stage < 3 else t0 + h)
-            decay = math.exp(-tt / tau) if tau > 0 else 0.0
-            for i in range(6):
-                F[i] = Fcmd[i] + (F0[i] - Fcmd[i]) * decay
-            if stage == 0:
-                src = y
-            else:
-                c = 0.5 * h if stage < 3 else h
-                kk = k1 if stage == 1 else (k2 if stage == 2 else k3)
-                for j in range(13):
-                    tmp[j] = y[j] + c * kk[j]
-                src = tmp
-            _legs_state(src, a, b, R, L, Ld, J)
-            out = k1 if stage == 0 else (k2 if stage == 1 else (k3 if stage == 2 else k4))
-            _massless_rhs(src, F, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, R, J, out)
-        for j in range(13):
-            y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-        nq = math.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2 + y[6] ** 2)
-        for j in range(3, 7):
-            y[j] /= nq
-    decay = math.exp(-dt / tau) if tau > 0 else 0.0
-    Fend = np.empty(6)
-    for i in range(6):
-        Fend[i] = Fcmd[i] + (F0[i] - Fcmd[i]) * decay
-    return y, Fend
-
-
-def _rk4_period_python(model, y, Fcmd, F0, tau, dt, substeps, active):
-    h = dt / substeps
-    y = y.copy()
-
-    def f(tt, yy):
-        decay = math.exp(-tt / tau) if tau > 0 else 0.0
-        F = Fcmd + (F0 - Fcmd) * decay
-        _legs_state(yy, model.a, model.b, model.R, model.L, model.Ld, model.J)
-        out = np.empty(13)
-        model.accel(yy, F, active, out)
-        return out
-
-    for s in range(substeps):
-        t0 = s * h
-        k1 = f(t0, y)
-        k2 = f(t0 + h / 2, y + h / 2 * k1)
-        k3 = f(t0 + h / 2, y + h / 2 * k2)
-        k4 = f(t0 + h, y + h * k3)
-        y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        y[3:7] /= np.linalg.norm(y[3:7])
-    decay = math.exp(-dt / tau) if tau > 0 else 0.0
-    return y, Fcmd + (F0 - Fcmd) * decay
-
-
 def simulate_tracking(
     hexapod: Hexapod,
     motion: Motion,
@@ -387,50 +311,12 @@ def simulate_tracking(
         dt = t[k + 1] - t[k]
         integral = integral + np.where(sat, 0.0, e) * dt
         active = model.active(t[k])
-        if model.massless:
-            y, F = _rk4_period(y, cmd, F, tau, dt, substeps, model.a, model.b, model.mass, model.cb, model.Ib,
-                               model.Ibinv, model.g, model.lf, model.lm, model.lp, model.lplat, active)
-        else:
-            y, F = _rk4_period_python(model, y, cmd, F, tau, dt, substeps, active)
+        # one RK4: compiled for massless legs, the same code run by Python for leg inertia
+        rk4 = _rk4_period if model.massless else _rk4_period.py_func
+        y, F = rk4(y, cmd, F, tau, dt, substeps, model.plant(active))
     sim = _package(hexapod, t.copy(), Y, Fact, None, "", None, None, n * substeps * 4, "RK4", 0.0, 0.0)
     return TrackingResult(t.copy(), motion.pose.copy(), sim.pose, kin.lengths.copy(), sim.leg_lengths, Fact, Cmd,
                           np.asarray(ff).copy(), Sat, sim, controller, actuator)
-
-
-def plot_tracking(result: TrackingResult, *, axes=None, title: str | None = None):
-    """Three panels: pose error (mm, deg), leg length error (mm), actuator forces (N)."""
-    from ..viz.legs import LEG_STYLES, PlotHandle, new_figure
-
-    if axes is None:
-        _, ax = new_figure(3, 1, height=3.0)
-        axes = ax[:, 0]
-    lines = []
-    e = result.pose_error
-    for j, a in enumerate(AXES):
-        f, unit = (1e3, "mm") if j < 3 else (np.degrees(1.0), "deg")
-        (line,) = axes[0].plot(result.time, e[:, j] * f, label=f"{a} [{unit}]")
-        lines.append(line)
-    axes[0].set_ylabel("Pose error [mm, deg]")
-    axes[0].legend(fontsize="small", ncols=3)
-    for i in range(6):
-        color, style = LEG_STYLES[i]
-        (line,) = axes[1].plot(result.time, result.length_error[:, i] * 1e3, color=color, linestyle=style,
-                               label=f"Cylinder {i + 1}")
-        lines.append(line)
-        (line,) = axes[2].plot(result.time, result.leg_forces[:, i], color=color, linestyle=style)
-        lines.append(line)
-    axes[1].set_ylabel("Length error [mm]")
-    axes[1].legend(fontsize="small", ncols=3)
-    axes[2].set_ylabel("Cylinder force [N]")
-    axes[2].set_xlabel("Time t [s]")
-    if result.actuator.force_limit is not None:
-        for s in (1, -1):
-            axes[2].axhline(s * result.actuator.force_limit.max(), color="k", linewidth=0.8, linestyle=":")
-    for ax in axes:
-        ax.grid(True, alpha=0.3)
-    if title:
-        axes[0].set_title(title)
-    return PlotHandle(axes[0].figure, axes, lines, axes[1].get_legend())
 
 
 def tracking_study(
