@@ -114,25 +114,6 @@ class _Model:
         _legs_state(y, self.a, self.b, self.R, self.L, self.Ld, self.J)
         self.accel(y, F, active, ydot)
 
-    def plant(self, active):
-        """What :func:`~hexadyn.dynamics._platform_kernels._rk4_period` integrates: the packed
-        tuple (compiled path) for massless legs, else a Python object with ``ydot(y, F, out)``."""
-        if self.massless:
-            return (self.a, self.b, self.mass, self.cb, self.Ib, self.Ibinv, self.g, self.lf, self.lm, self.lp,
-                    self.lplat, active, np.empty((3, 3)), np.empty((6, 6)), np.empty(6), np.empty(6))
-        return _PythonPlant(self, active)
-
-
-class _PythonPlant:
-    """A :class:`_Model` with its active loads, for the Python path of ``_rk4_period``."""
-
-    def __init__(self, model: _Model, active: np.ndarray):
-        self.model = model
-        self.active = active
-
-    def ydot(self, y, F, ydot):
-        self.model.ydot(y, F, self.active, ydot)
-
 
 def _initial_state(hexapod, initial_pose, initial_velocity, initial_twist):
     pose = as_array(initial_pose, (6,), "initial_pose")

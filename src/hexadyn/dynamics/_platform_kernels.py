@@ -15,7 +15,6 @@ import math
 
 import numpy as np
 from numba import njit
-from numba.extending import overload
 
 from .._kernels import cond1 as _cond1
 from .._kernels import leg_row
@@ -283,37 +282,22 @@ def _log_cond2(J):
 # -- one control period: classical Runge-Kutta, 4th order -----------------------------------
 
 
-def _plant_ydot(plant, y, F, ydot):
-    """Fill ydot (13,) of state y under leg forces F (6,).
-
-    Run as Python, ``plant`` is any object with ``ydot(y, F, ydot)`` (leg inertia: the right-hand
-    side calls :func:`hexadyn.task_space_dynamics`).  Compiled, ``plant`` is the tuple ``(a, b,
-    mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, R, J, L, Ld)`` of a massless-leg platform
-    (``_Model.plant``) and the right-hand side is :func:`_massless_rhs` (see the overload below).
-    """
-    plant.ydot(y, F, ydot)
-
-
-@overload(_plant_ydot, jit_options=_JIT)
-def _plant_ydot_compiled(plant, y, F, ydot):
-    def impl(plant, y, F, ydot):
-        a, b, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, R, J, L, Ld = plant
-        _legs_state(y, a, b, R, L, Ld, J)
-        _massless_rhs(y, F, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, R, J, ydot)
-
-    return impl
-
-
 @njit(**_JIT)
-def _rk4_period(y, Fcmd, F0, tau, dt, substeps, plant):
+def _rk4_period(y, Fcmd, F0, tau, dt, substeps, a, b, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, model):
     """Integrate one control period dt [s] in ``substeps`` RK4 steps; returns (y_end, F_end).
 
     The actuator force relaxes from F0 (6,) towards the held command Fcmd (6,) with time
     constant tau [s] (0: at once), solved exactly inside the period; the quaternion is
-    normalised after every step.  Call it compiled for massless legs (``plant`` the packed
-    tuple of :func:`_plant_ydot`), or as ``_rk4_period.py_func`` (the same code, run by Python)
-    with a Python ``plant``: both paths share these lines, so they step alike.
+    normalised after every step.  ``a .. active`` are the packed platform of
+    :class:`~hexadyn.dynamics._forward_setup._Model`.  Call it compiled with ``model=None`` for
+    massless legs (:func:`_massless_rhs`), or run it by Python as ``_rk4_period.py_func`` with
+    the ``model``, whose ``ydot`` is the right-hand side (leg inertia: it calls
+    :func:`hexadyn.task_space_dynamics`).  Both paths share these lines, so they step alike.
     """
+    R = np.empty((3, 3))
+    J = np.empty((6, 6))
+    L = np.empty(6)
+    Ld = np.empty(6)
     F = np.empty(6)
     k1 = np.empty(13)
     k2 = np.empty(13)
@@ -338,7 +322,11 @@ def _rk4_period(y, Fcmd, F0, tau, dt, substeps, plant):
                     tmp[j] = y[j] + c * kk[j]
                 src = tmp
             out = k1 if stage == 0 else (k2 if stage == 1 else (k3 if stage == 2 else k4))
-            _plant_ydot(plant, src, F, out)
+            if model is None:  # compiled: massless legs (numba prunes the other branch)
+                _legs_state(src, a, b, R, L, Ld, J)
+                _massless_rhs(src, F, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, R, J, out)
+            else:  # run by Python: the model's right-hand side (leg inertia)
+                model.ydot(src, F, active, out)
         for j in range(13):
             y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
         nq = math.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2 + y[6] ** 2)

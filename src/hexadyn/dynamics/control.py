@@ -311,9 +311,10 @@ def simulate_tracking(
         dt = t[k + 1] - t[k]
         integral = integral + np.where(sat, 0.0, e) * dt
         active = model.active(t[k])
-        # one RK4: compiled for massless legs, the same code run by Python for leg inertia
-        rk4 = _rk4_period if model.massless else _rk4_period.py_func
-        y, F = rk4(y, cmd, F, tau, dt, substeps, model.plant(active))
+        # one RK4 for both: compiled for massless legs, run by Python for leg inertia
+        rk4, plant = (_rk4_period, None) if model.massless else (_rk4_period.py_func, model)
+        y, F = rk4(y, cmd, F, tau, dt, substeps, model.a, model.b, model.mass, model.cb, model.Ib, model.Ibinv,
+                   model.g, model.lf, model.lm, model.lp, model.lplat, active, plant)
     sim = _package(hexapod, t.copy(), Y, Fact, None, "", None, None, n * substeps * 4, "RK4", 0.0, 0.0)
     return TrackingResult(t.copy(), motion.pose.copy(), sim.pose, kin.lengths.copy(), sim.leg_lengths, Fact, Cmd,
                           np.asarray(ff).copy(), Sat, sim, controller, actuator)
