@@ -242,28 +242,14 @@ def simulate_tracking(
     -------
     TrackingResult
     """
-    if not isinstance(motion, Motion):
-        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
-    if motion.n_samples < 2:
-        raise ValueError("motion: needs at least 2 samples (the control instants)")
-    substeps = int(substeps)
-    if substeps < 1:
-        raise ValueError(f"substeps: must be >= 1, got {substeps}")
-    for name, v in (("length_noise", length_noise), ("velocity_noise", velocity_noise)):
-        if not (np.isfinite(v) and v >= 0):
-            raise ValueError(f"{name}: must be >= 0, got {v!r}")
+    substeps = _check_tracking(motion, substeps, length_noise, velocity_noise)
     g = gravity_vector(gravity)
     loads = tuple(loads)
     timed = tuple(TimedLoad(ld) for ld in loads) + _timed(disturbances)
     model = _Model(hexapod, timed, g)
     kin = leg_kinematics(hexapod, motion)
     n = motion.n_samples
-    if controller.feedforward == "full":
-        ff = inverse_dynamics(hexapod, motion, loads=loads, gravity=g).leg_forces
-    elif controller.feedforward == "gravity":
-        ff = leg_forces(hexapod, motion.pose, loads=loads, gravity=g)
-    else:
-        ff = np.zeros((n, 6))
+    ff = _feedforward(hexapod, motion, controller.feedforward, loads, g)
     if initial_pose is None:
         y = _initial_state(hexapod, motion.pose[0], motion.pose_rate[0], None)
     else:
@@ -272,8 +258,6 @@ def simulate_tracking(
     noise_L = rng.normal(0.0, 1.0, (n, 6)) * length_noise if length_noise else np.zeros((n, 6))
     noise_V = rng.normal(0.0, 1.0, (n, 6)) * velocity_noise if velocity_noise else np.zeros((n, 6))
     kp, kd, ki = controller.kp, controller.kd, controller.ki
-    fmax = actuator.force_limit
-    vmax = actuator.speed_limit
     tau = actuator.time_constant
     Y = np.empty((n, 13))
     Fact = np.empty((n, 6))
@@ -282,25 +266,15 @@ def simulate_tracking(
     integral = np.zeros(6)
     R, J, L, Ld = np.empty((3, 3)), np.empty((6, 6)), np.empty(6), np.empty(6)
     F = ff[0].copy() if tau > 0 else np.zeros(6)  # the actuator starts at the first feed-forward
-    if fmax is not None:
-        F = np.clip(F, -fmax, fmax)
+    if actuator.force_limit is not None:
+        F = np.clip(F, -actuator.force_limit, actuator.force_limit)
     t = motion.time
     for k in range(n):
         Y[k] = y
         _legs_state(y, model.a, model.b, R, L, Ld, J)
         e = kin.lengths[k] - (L + noise_L[k])
         ed = kin.velocities[k] - (Ld + noise_V[k])
-        cmd = ff[k] + kp * e + kd * ed + ki * integral
-        sat = np.zeros(6, dtype=bool)
-        if fmax is not None:
-            hi = fmax.copy()
-            lo = -fmax.copy()
-            if vmax is not None:
-                v = Ld + noise_V[k]
-                hi = fmax * np.clip(1.0 - v / vmax, 0.0, 1.0)
-                lo = -fmax * np.clip(1.0 + v / vmax, 0.0, 1.0)
-            sat = (cmd > hi) | (cmd < lo)
-            cmd = np.clip(cmd, lo, hi)
+        cmd, sat = _saturate(actuator, ff[k] + kp * e + kd * ed + ki * integral, Ld + noise_V[k])
         Cmd[k] = cmd
         Sat[k] = sat
         if tau == 0:
@@ -318,6 +292,45 @@ def simulate_tracking(
     sim = _package(hexapod, t.copy(), Y, Fact, None, "", None, None, n * substeps * 4, "RK4", 0.0, 0.0)
     return TrackingResult(t.copy(), motion.pose.copy(), sim.pose, kin.lengths.copy(), sim.leg_lengths, Fact, Cmd,
                           np.asarray(ff).copy(), Sat, sim, controller, actuator)
+
+
+def _check_tracking(motion, substeps, length_noise, velocity_noise) -> int:
+    """The arguments of :func:`simulate_tracking` checked; returns ``substeps`` as an int."""
+    if not isinstance(motion, Motion):
+        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
+    if motion.n_samples < 2:
+        raise ValueError("motion: needs at least 2 samples (the control instants)")
+    substeps = int(substeps)
+    if substeps < 1:
+        raise ValueError(f"substeps: must be >= 1, got {substeps}")
+    for name, v in (("length_noise", length_noise), ("velocity_noise", velocity_noise)):
+        if not (np.isfinite(v) and v >= 0):
+            raise ValueError(f"{name}: must be >= 0, got {v!r}")
+    return substeps
+
+
+def _feedforward(hexapod, motion, mode, loads, g) -> np.ndarray:
+    """The feed-forward leg forces (N, 6) [N] of ``mode`` ("full", "gravity", "none")."""
+    if mode == "full":
+        return inverse_dynamics(hexapod, motion, loads=loads, gravity=g).leg_forces
+    if mode == "gravity":
+        return leg_forces(hexapod, motion.pose, loads=loads, gravity=g)
+    return np.zeros((motion.n_samples, 6))
+
+
+def _saturate(actuator: ServoActuator, cmd: np.ndarray, speed: np.ndarray):
+    """The command (6,) [N] clipped to the actuator's force-speed envelope at the measured leg
+    ``speed`` (6,) [m/s], and which legs were clipped (6,) bool."""
+    fmax, vmax = actuator.force_limit, actuator.speed_limit
+    if fmax is None:
+        return cmd, np.zeros(6, dtype=bool)
+    hi = fmax.copy()
+    lo = -fmax.copy()
+    if vmax is not None:
+        hi = fmax * np.clip(1.0 - speed / vmax, 0.0, 1.0)
+        lo = -fmax * np.clip(1.0 + speed / vmax, 0.0, 1.0)
+    sat = (cmd > hi) | (cmd < lo)
+    return np.clip(cmd, lo, hi), sat
 
 
 def tracking_study(
