@@ -278,7 +278,6 @@ def _log_cond2(J):
     return math.log(s[0] / s[5])
 
 
-
 # -- one control period: classical Runge-Kutta, 4th order -----------------------------------
 
 

@@ -140,7 +140,6 @@ def _timed(loads) -> tuple[TimedLoad, ...]:
     return tuple(out)
 
 
-
 # -- state for callables -----------------------------------------------------------------
 
 
@@ -248,7 +247,6 @@ class ForwardDynamicsResult:
         from .._files import write_dataframe
 
         write_dataframe(self.to_dataframe(), path, **kwargs)
-
 
 
 # -- leg forces --------------------------------------------------------------------------
