@@ -42,11 +42,8 @@ LONG_MODULES: dict[str, str] = {}
 
 #: Violations still being mended in this restructure (each commit of the series removes its
 #: own; the series ends with both sets empty).
-PENDING_IMPORTS = {
-    "hexadyn.dynamics.control -> hexadyn.viz.legs",
-    "hexadyn.dynamics.forward -> hexadyn.viz.legs",
-}
-PENDING_LONG = {"hexadyn.dynamics.forward"}
+PENDING_IMPORTS: set[str] = set()
+PENDING_LONG: set[str] = set()
 
 
 def _modules() -> dict[str, Path]:
