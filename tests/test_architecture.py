@@ -40,11 +40,6 @@ MAX_LINES = 600
 #: straight-line numerical code reads best unsplit.
 LONG_MODULES: dict[str, str] = {}
 
-#: Violations still being mended in this restructure (each commit of the series removes its
-#: own; the series ends with both sets empty).
-PENDING_IMPORTS: set[str] = set()
-PENDING_LONG: set[str] = set()
-
 
 def _modules() -> dict[str, Path]:
     mods = {}
@@ -90,8 +85,7 @@ def _layer_of(module: str) -> int | None:
 def _graph() -> dict[str, set[str]]:
     graph = {}
     for name, path in MODULES.items():
-        graph[name] = {t for t, _ in _imports(name, path)
-                       if t in MODULES and t != name and f"{name} -> {t}" not in PENDING_IMPORTS}
+        graph[name] = {t for t, _ in _imports(name, path) if t in MODULES and t != name}
     return graph
 
 
@@ -106,7 +100,7 @@ def test_no_import_runs_up_the_layers():
         own = _layer_of(name)
         for target, line in _imports(name, path):
             rank = _layer_of(target)
-            if rank is not None and rank > own and f"{name} -> {target}" not in PENDING_IMPORTS:
+            if rank is not None and rank > own:
                 bad.append(f"{path.relative_to(SRC)}:{line} imports {target}")
     assert not bad, "imports up the layers:\n" + "\n".join(bad)
 
@@ -151,7 +145,7 @@ def test_modules_stay_small():
         if name.startswith("hexadyn._kernels"):
             continue
         n = len(path.read_text().splitlines())
-        if n > MAX_LINES and name not in LONG_MODULES and name not in PENDING_LONG:
+        if n > MAX_LINES and name not in LONG_MODULES:
             long[name] = n
     assert not long, f"modules past {MAX_LINES} lines (split them, or justify in LONG_MODULES): {long}"
 
