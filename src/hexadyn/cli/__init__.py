@@ -1,7 +1,7 @@
 """The ``hexadyn`` command-line tool: a thin layer over the library.
 
 :func:`main` is the console-script entry.  Every error hexadyn raises on purpose
-(:class:`~hexadyn.errors.HexadynError`, including :class:`~hexadyn.config.ConfigError`) and
+(:class:`~hexadyn.errors.HexadynError`, including :class:`~hexadyn.io.config.ConfigError`) and
 every operating-system error becomes one line on stderr, ``hexadyn: error: ...``, and exit
 status 2; ``--debug`` shows the traceback instead.  Commands live in
 :mod:`hexadyn.cli.commands`.

@@ -78,7 +78,7 @@ def _motion_arrays(motion) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return q, qd, qdd
 
 
-# -- kinematics, derived independently of hexadyn.rotation / hexadyn._kernels --------------
+# -- kinematics, derived independently of hexadyn.kinematics.rotation / hexadyn._kernels --------------
 
 
 def rotation_matrices(angles: ArrayLike) -> np.ndarray:

@@ -6,7 +6,7 @@ The state is ``y = (p, q, v, omega)`` (13 numbers): the position ``p`` of O' [m]
 quaternion ``q = (w, x, y, z)`` (scalar first) of the platform-to-base rotation, the velocity
 ``v`` of O' [m/s] and the angular velocity ``omega`` [rad/s], both in base components (the
 twist of :func:`hexadyn.task_space_dynamics`).  Quaternions do not break at pitch = +-90 deg;
-results report roll-pitch-yaw angles (:mod:`hexadyn.rotation`), unwrapped along time.
+results report roll-pitch-yaw angles (:mod:`hexadyn.kinematics.rotation`), unwrapped along time.
 
 Equations
 ---------

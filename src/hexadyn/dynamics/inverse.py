@@ -304,7 +304,7 @@ def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condit
     """Run the kernel on validated arrays, then the reachability and singularity checks.
 
     ``euler`` selects the input form (see ``_kernels._load_sample``); ``packed_loads`` is
-    :func:`~hexadyn.loads.stack_loads` output.
+    :func:`~hexadyn.model.loads.stack_loads` output.
     """
     n = pose.shape[0]
     lf, lm, lp, lplat = packed_loads

@@ -143,7 +143,7 @@ def to_mjcf(
     limits = hexapod.leg_limits
 
     x = ['<mujoco model=' + quoteattr(f"hexadyn {hexapod.name}") + '>',
-         "  <!-- written by hexadyn.mjcf: SI units; leg i = actuator leg{i}, ctrl = leg force [N], "
+         "  <!-- written by hexadyn.io.mjcf: SI units; leg i = actuator leg{i}, ctrl = leg force [N], "
          "positive pushes the platform away from the base; slide qpos = stretch [m] -->",
          '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
          f'  <option timestep="{timestep:.12g}" gravity="{_f(g)}" integrator="implicitfast" solver="Newton" '

@@ -2,7 +2,7 @@
 
 A :class:`Motion` holds absolute poses (not offsets from the neutral pose) and the time
 derivatives of the pose *vector*: for the angles these are Euler-angle rates, not angular
-velocities (:mod:`hexadyn.rotation` converts).
+velocities (:mod:`hexadyn.kinematics.rotation` converts).
 """
 
 from __future__ import annotations

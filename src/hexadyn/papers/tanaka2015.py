@@ -114,7 +114,7 @@ def draw_figure(name: str, results: dict[str, InverseDynamicsResult]):
 
     Fig. 5 and 6: (a) stretch and (b) force of each cylinder against the moved axis;
     Fig. 7: (a) surge and (b) yaw forces at 1 Hz against their axes.
-    Returns ``(figure, handles)`` (one :class:`~hexadyn.plotting.PlotHandle` per panel).
+    Returns ``(figure, handles)`` (one :class:`~hexadyn.viz.legs.PlotHandle` per panel).
     """
     from ..viz.legs import new_figure, plot_legs
 

@@ -1,9 +1,9 @@
 """Figures of the design analyses: workspace slices, envelope chart, condition map, Pareto plot.
 
-Like :mod:`hexadyn.plotting`, every function takes the data and an optional ``ax``, draws one
+Like :mod:`hexadyn.viz.legs`, every function takes the data and an optional ``ax``, draws one
 panel with units in every axis label, and returns a handle (:class:`DesignPlot`) holding the
 figure, axes and artists.  matplotlib is imported only when a function is called (through
-:mod:`hexadyn.plotting`, which picks the Agg backend unless one is set).  Data arrive in SI;
+:mod:`hexadyn.viz.legs`, which picks the Agg backend unless one is set).  Data arrive in SI;
 the plots show mm, deg.
 """
 
@@ -188,7 +188,7 @@ def envelope_figure(envelope, *, title: str | None = None) -> DesignPlot:
 def plot_pareto(table, x: str, y: str, *, mask=None, xlabel: str | None = None, ylabel: str | None = None,
                 ax=None, title: str | None = None) -> DesignPlot:
     """Scatter of a sweep table, ``x`` against ``y`` columns, with the Pareto front (``mask``,
-    from :func:`~hexadyn.sweep.pareto_front`) highlighted and joined.
+    from :func:`~hexadyn.design.sweep.pareto_front`) highlighted and joined.
 
     Axis labels default to the column names, whose suffix gives the unit
     (``workspace_volume_m3`` -> ``workspace volume [m^3]``).

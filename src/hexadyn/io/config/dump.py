@@ -63,7 +63,7 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
         doc["load"] = out
     if max_condition is not None:
         doc["analysis"] = {"max_condition": float(max_condition)}
-    return "# hexadyn config (schema_version 1), written by hexadyn.config.dump_config; SI units\n" + tomli_w.dumps(doc)
+    return "# hexadyn config (schema_version 1), written by hexadyn.io.config.dump_config; SI units\n" + tomli_w.dumps(doc)
 
 
 def _dump_actuator(act, floats) -> dict:

@@ -19,7 +19,7 @@ __all__ = ["report_from_config"]
 
 
 def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
-    """Analyse a :class:`~hexadyn.config.Config` (with a motion) and build its report.
+    """Analyse a :class:`~hexadyn.io.config.Config` (with a motion) and build its report.
 
     Motions longer than ``max_samples`` are plotted at every k-th sample (the summary table
     uses every sample).  Other keywords go to :func:`build_report`.
