@@ -26,6 +26,8 @@ from .model import presets
 from . import design
 from .model.actuators import Actuator, ActuatorLimits, ElectricActuator, Friction, HydraulicCylinder
 from .dynamics.inverse import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces, task_space_dynamics
+from .dynamics.fast import LegForceResult
+from .dynamics.feedforward import FeedForward
 from .dynamics.control import PIDController, ServoActuator, TrackingResult, simulate_tracking
 from .errors import (
     HexadynError,
@@ -63,6 +65,8 @@ __all__ = [
     "Sinusoid",
     "LegKinematics",
     "InverseDynamicsResult",
+    "LegForceResult",
+    "FeedForward",
     "STANDARD_GRAVITY",
     "inverse_dynamics",
     "leg_forces",

@@ -14,6 +14,9 @@ Modules, bottom first:
 * ``geometry``: rotation matrix and its roll-pitch-yaw angles, body rates, leg rows, leg
   lengths and kinematics of a batch;
 * ``dynamics``: inverse dynamics of a batch (platform Newton-Euler, legs' inertia);
+* ``lean``: the fast path of the massless inverse dynamics (forces, lengths, speeds only;
+  one pose per SIMD lane; generated straight-line lane kernels, see ``_lanes_gen``) and its
+  one-pose form for FeedForward; imported by its users, not here;
 * ``forward``: the forward-kinematics Newton kernel;
 * ``feasibility``: feasibility of poses and the scaled condition number (design).
 

@@ -16,7 +16,7 @@ the base.  The wrench and the forces are split into inertial, gravity and extern
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from os import PathLike
@@ -32,11 +32,13 @@ from ..model.actuators import Actuator, ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
+from .fast import LegForceResult, check_outputs, solve_lean
 from ..kinematics.motion import POSE_COLUMNS, Motion
 
 __all__ = [
     "STANDARD_GRAVITY",
     "InverseDynamicsResult",
+    "LegForceResult",
     "inverse_dynamics",
     "leg_forces",
     "task_space_dynamics",
@@ -225,7 +227,10 @@ def inverse_dynamics(
     gravity: float | ArrayLike = STANDARD_GRAVITY,
     max_condition: float = MAX_CONDITION,
     on_singular: Literal["raise", "nan"] = "raise",
-) -> InverseDynamicsResult:
+    outputs: Sequence[str] | None = None,
+    out: Mapping[str, np.ndarray] | np.ndarray | None = None,
+    parallel: bool | None = None,
+) -> InverseDynamicsResult | LegForceResult:
     """Leg forces for a prescribed motion, massless legs (paper Sections 3-4, corrected).
 
     Parameters
@@ -244,10 +249,25 @@ def inverse_dynamics(
         ``"raise"``: raise :class:`~hexadyn.errors.SingularPoseError` naming the first such
         sample and its condition number.  ``"nan"``: return NaN forces there and flag them in
         ``result.singular``.
+    outputs : sequence of str, optional
+        The fast path: compute only these, from ``"leg_forces"`` (required),
+        ``"leg_lengths"``, ``"leg_velocities"``, and return a :class:`LegForceResult`.  The
+        forces equal the full result's to 1e-12 relative (LU with one right-hand side, one
+        pose per SIMD lane); singular and unreachable samples are reported identically (a
+        cheap upper bound of the condition number screens, the SVD decides near
+        ``max_condition``).  Legs with mass take the full computation.
+    out : mapping of str to ndarray, or ndarray, optional
+        With ``outputs``: caller-owned (N, 6) float64 C-contiguous buffers to fill, by output
+        name (an array alone is ``leg_forces``).  Nothing else of size N is allocated but a
+        (N,) scratch array.
+    parallel : bool, optional
+        With ``outputs``: run on all of numba's threads (True), on one (False), or on all from
+        :data:`~hexadyn.dynamics.fast.PARALLEL_MIN_POSES` samples on (None, the default).
+        The result does not depend on it, bit for bit.
 
     Returns
     -------
-    InverseDynamicsResult
+    InverseDynamicsResult, or LegForceResult with ``outputs``
 
     Raises
     ------
@@ -274,6 +294,10 @@ def inverse_dynamics(
         raise ValueError(f"on_singular: expected 'raise' or 'nan', got {on_singular!r}")
     g = gravity_vector(gravity)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
+    if outputs is not None:
+        return _fast(hexapod, motion, loads, g, max_condition, on_singular, outputs, out, parallel)
+    if out is not None or parallel is not None:
+        raise ValueError("out: needs outputs= (out= and parallel= belong to the fast path)")
     L, Ld, Ldd, J, wrench, parts, forces, singular, leg_q = _solve(
         hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time
     )
@@ -293,6 +317,28 @@ def inverse_dynamics(
         leg_terms=leg_q,
         actuator=hexapod.actuator,
     )
+
+
+def _fast(hexapod, motion, loads, g, max_condition, on_singular, outputs, out, parallel) -> LegForceResult:
+    """The fast path of :func:`inverse_dynamics` (``outputs`` given)."""
+    names, out = check_outputs(outputs, out)
+    q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
+    loads = tuple(loads)
+    if hexapod.legs is None:
+        forces, lengths, speeds, singular = solve_lean(
+            hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time, names, out, parallel
+        )
+    else:  # legs with mass: the full computation, then the quantities asked for
+        L, Ld, _, _, _, _, forces, singular, _ = _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time)
+        lengths = L if "leg_lengths" in names else None
+        speeds = Ld if "leg_velocities" in names else None
+        for name, arr in (("leg_forces", forces), ("leg_lengths", lengths), ("leg_velocities", speeds)):
+            if name in out:
+                out[name][...] = arr
+        forces = out.get("leg_forces", forces)
+        lengths = out.get("leg_lengths", lengths)
+        speeds = out.get("leg_velocities", speeds)
+    return LegForceResult(motion.time, forces, lengths, speeds, singular, g, float(max_condition))
 
 
 def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time):

@@ -207,14 +207,19 @@ def check_reachable(hexapod: Hexapod, lengths: np.ndarray, time: np.ndarray | No
     if not bad.any():
         return
     n, i = np.argwhere(bad)[0]
+    raise unreachable_error(hexapod, n, i, lengths[n, i], int(bad.any(axis=1).sum()), lengths.shape[0], time)
+
+
+def unreachable_error(hexapod: Hexapod, n, i, length, count: int, n_total: int, time=None) -> UnreachablePoseError:
+    """The error for sample n whose leg i (0-based) needs ``length``; ``count`` of ``n_total`` bad."""
+    lo, hi = hexapod.leg_limits[:, 0], hexapod.leg_limits[:, 1]
     when = f" (t = {time[n]:.6g} s)" if time is not None else ""
-    count = int(bad.any(axis=1).sum())
-    raise UnreachablePoseError(
-        f"sample {n}{when}: leg {i + 1} needs length {lengths[n, i]:.6g} m, outside its limits "
-        f"[{lo[i]:.6g}, {hi[i]:.6g}] m ({count} of {lengths.shape[0]} samples are unreachable)",
+    return UnreachablePoseError(
+        f"sample {n}{when}: leg {i + 1} needs length {length:.6g} m, outside its limits "
+        f"[{lo[i]:.6g}, {hi[i]:.6g}] m ({count} of {n_total} samples are unreachable)",
         sample=n,
         leg=i + 1,
-        length=lengths[n, i],
+        length=length,
         limits=(lo[i], hi[i]),
     )
 

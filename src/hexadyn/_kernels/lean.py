@@ -1,0 +1,1175 @@
+"""Lean massless inverse dynamics: leg forces (and optionally lengths, speeds) only.
+
+The fast path of :func:`hexadyn.inverse_dynamics`.  Poses are processed in blocks of
+``W`` = 64, one pose per SIMD lane: :func:`_fill` transposes a block of the (N, 6) inputs into
+a structure-of-arrays buffer (with a branch-free sine and cosine), the straight-line kernels
+generated at the end of this module (by :mod:`._lanes_gen`) compute the forces of every lane,
+and the results are copied out.  :func:`one_pose` is the same for one pose (FeedForward).
+
+Everything a block touches lives in one flat buffer ``B`` whose row stride ``W`` is a
+compile-time constant, so LLVM can prove that the rows do not overlap and vectorises the lane
+loop without runtime alias checks (with separate input and output arrays the number of checks
+exceeds LLVM's limit and the loop stays scalar).
+
+Solve: ``J^T F = w`` by LU with partial pivoting and one right-hand side.  Conditioning screen
+(cheap and conservative): with ``P J^T = L U`` and ``M(T)`` the comparison matrix of a
+triangular T (|diagonal|, minus |off-diagonal|), ``|T^-1| <= M(T)^-1`` elementwise, so
+
+    cond_2(J) <= ||J||_F sqrt(6) ||M(U)^-1 M(L)^-1 e||_inf  =: bound
+
+(Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., Sec. 8.2 and 6.2).  The
+bound costs about 60 flops per pose; a pose is a candidate for the exact SVD condition number
+only if ``bound >= SCREEN * max_condition``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from ._jit import JIT
+from .geometry import leg_row, rotation
+
+
+#: Safety factor of the screen: a pose with bound < SCREEN * max_condition is non-singular.
+#: The bound is rigorous for the computed LU factors; the factor covers their rounding.
+SCREEN = 0.5
+
+#: |angle| up to which the branch-free sine/cosine is used (else libm, per block).
+TRIG_LIMIT = 1.0e5
+_INV_PIO2 = 6.36619772367581382433e-01
+_PIO2_1 = 1.57079632673412561417e+00
+_PIO2_2 = 6.07710050630396597660e-11
+_PIO2_3 = 2.02226624871116645580e-21
+
+#: Lanes per block: the row stride of the block buffer B (row r of lane k at B[r * W + k]).
+W = 64
+#: Rows of B: 42 inputs (see _lanes_gen.IN_ROWS), then 19 outputs (_lanes_gen.OUT_ROWS).
+N_IN = 42
+N_CONSTANTS = 52  # length of the constants array C (see _lanes_gen.CONSTANTS)
+_EXT = 21  # first of the 21 external-wrench input rows
+_OUT_F = N_IN
+_OUT_L = N_IN + 6
+_OUT_BOUND = N_IN + 12
+_OUT_SPEED = N_IN + 13
+N_OUT = 19
+
+
+@njit(**JIT)
+def sincos(x):
+    """``(sin x, cos x)`` without branches, for |x| <= TRIG_LIMIT (fdlibm kernels, <= 2 ulp).
+
+    Cody-Waite reduction by pi/2 in three parts (exact products for |x| < 2^19 pi/2), then the
+    fdlibm minimax polynomials on [-pi/4, pi/4] and the quadrant by selects.
+    """
+    fn = math.floor(x * _INV_PIO2 + 0.5)
+    r = ((x - fn * _PIO2_1) - fn * _PIO2_2) - fn * _PIO2_3
+    j = int(fn)
+    z = r * r
+    s = r + z * r * (-1.66666666666666324348e-01 + z * (8.33333333332248946124e-03 + z * (
+        -1.98412698298579493134e-04 + z * (2.75573137070700676789e-06 + z * (
+            -2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))))
+    c = 1.0 - (0.5 * z - z * z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * (
+        2.48015872894767294178e-05 + z * (-2.75573143513906633035e-07 + z * (
+            2.08757232129817482790e-09 + z * -1.13596475577881948265e-11))))))
+    swap = (j & 1) == 1
+    ss = c if swap else s
+    cc = s if swap else c
+    return (1.0 - (j & 2)) * ss, (1.0 - ((j + 1) & 2)) * cc
+
+
+@njit(**JIT)
+def sincos_batch(x, s, c):
+    """:func:`sincos` of every x (N,) into s, c (N,) (for tests and benchmarks)."""
+    for i in range(x.shape[0]):
+        s[i], c[i] = sincos(x[i])
+
+
+@njit(**JIT)
+def _fill(pose, rate, accel, ext, n0, m, B):
+    """Transpose poses [n0, n0 + m) into the input rows of B (cos/sin of the angles)."""
+    over = 0
+    for k in range(m):
+        n = n0 + k
+        B[0 * W + k] = pose[n, 0]
+        B[1 * W + k] = pose[n, 1]
+        B[2 * W + k] = pose[n, 2]
+        for j in range(3):
+            B[(4 + 2 * j) * W + k] = pose[n, 3 + j]  # the angle, replaced by its sine below
+            over += 1 if abs(pose[n, 3 + j]) > TRIG_LIMIT else 0
+        for j in range(6):
+            B[(9 + j) * W + k] = rate[n, j]
+            B[(15 + j) * W + k] = accel[n, j]
+    if over:  # huge angles: libm's full range reduction
+        for k in range(m):
+            for j in range(3):
+                B[(3 + 2 * j) * W + k] = math.cos(pose[n0 + k, 3 + j])
+                B[(4 + 2 * j) * W + k] = math.sin(pose[n0 + k, 3 + j])
+    else:
+        _sincos_rows(B, m)
+    if ext.shape[0] > 1:
+        for r in range(21):
+            for k in range(m):
+                B[(_EXT + r) * W + k] = ext[n0 + k, r]
+
+
+@njit(**JIT)
+def _sincos_rows(B, m):
+    """Rows 4, 6, 8 of B hold angles: replace them by their sines, rows 3, 5, 7 by cosines."""
+    for j in range(3):
+        for k in range(m):
+            s, c = sincos(B[(4 + 2 * j) * W + k])
+            B[(3 + 2 * j) * W + k] = c
+            B[(4 + 2 * j) * W + k] = s
+
+
+@njit(**JIT)
+def _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, start, stop, screen):
+    """Poses [start, stop): fill forces (N, 6), and lengths, speeds, bound if flags say so.
+
+    ``flags``: 1 lengths (N, 6), 2 speeds (N, 6), 4 the condition bound (N,).  ``lo``, ``hi``
+    (6,) leg limits (empty: none).  The poses whose bound is not below ``screen`` (NaN
+    included) are the candidates: their indices go to ``cand`` (K,) while it has room.
+    Returns ``(candidates, unreachable, first_n, first_leg, first_length)``: how many
+    candidates, how many poses need a length outside the limits, and the first such (pose,
+    leg, length) in row-major order (-1 if none).
+    """
+    want_lengths = flags & 1
+    want_speeds = flags & 2
+    want_bound = flags & 4
+    limits = lo.shape[0] == 6
+    room = cand.shape[0]
+    B = np.empty((N_IN + N_OUT) * W)
+    for r in range(21):
+        for k in range(W):
+            B[(_EXT + r) * W + k] = ext[0, r]
+    count = 0
+    unreach = 0
+    first_n = -1
+    first_i = -1
+    first_len = 0.0
+    for n0 in range(start, stop, W):
+        m = min(W, stop - n0)
+        _fill(pose, rate, accel, ext, n0, m, B)
+        lane_forces(B, m, C)
+        if want_speeds:
+            lane_speeds(B, m, C)
+        for k in range(m):
+            for i in range(6):
+                forces[n0 + k, i] = B[(_OUT_F + i) * W + k]
+        for k in range(m):
+            if not B[_OUT_BOUND * W + k] < screen:
+                if count < room:
+                    cand[count] = n0 + k
+                count += 1
+        if want_bound:
+            for k in range(m):
+                bound[n0 + k] = B[_OUT_BOUND * W + k]
+        if want_lengths:
+            for k in range(m):
+                for i in range(6):
+                    lengths[n0 + k, i] = B[(_OUT_L + i) * W + k]
+        if want_speeds:
+            for k in range(m):
+                for i in range(6):
+                    speeds[n0 + k, i] = B[(_OUT_SPEED + i) * W + k]
+        if limits:
+            for k in range(m):
+                bad = False
+                for i in range(6):
+                    length = B[(_OUT_L + i) * W + k]
+                    if length < lo[i] or length > hi[i]:
+                        if not bad and first_n < 0:
+                            first_n, first_i, first_len = n0 + k, i, length
+                        bad = True
+                unreach += 1 if bad else 0
+    return count, unreach, first_n, first_i, first_len
+
+
+@njit(**JIT)
+def lean_batch(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, screen):
+    """All N poses on one thread; see :func:`_range`.  ``candidates > cand.shape[0]``: overflow."""
+    return _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, 0, pose.shape[0],
+                  screen)
+
+
+@njit(parallel=True, **JIT)
+def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, screen,
+                        chunks):
+    """As :func:`lean_batch`, the poses split into ``chunks`` ranges run on numba's threads.
+
+    Each chunk keeps its candidates in its share of ``cand``; they are gathered to the front
+    in pose order.  Returns ``candidates = -1`` if a chunk ran out of room.
+    """
+    n = pose.shape[0]
+    per = (n + chunks - 1) // chunks
+    per = (per + W - 1) // W * W
+    room = cand.shape[0] // chunks
+    res = np.zeros((chunks, 5))
+    for c in prange(chunks):
+        start = min(c * per, n)
+        stop = min(start + per, n)
+        k, bad, fn, fi, fl = _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound,
+                                    cand[c * room:(c + 1) * room], flags, start, stop, screen)
+        res[c, 0] = k
+        res[c, 1] = bad
+        res[c, 2] = fn
+        res[c, 3] = fi
+        res[c, 4] = fl
+    count = 0
+    unreach = 0
+    first_n = -1
+    first_i = -1
+    first_len = 0.0
+    overflow = False
+    for c in range(chunks):
+        k = int(res[c, 0])
+        overflow = overflow or k > room
+        if not overflow:
+            for j in range(k):
+                cand[count + j] = cand[c * room + j]
+        count += k
+        unreach += int(res[c, 1])
+        if first_n < 0 and res[c, 2] >= 0:
+            first_n, first_i, first_len = int(res[c, 2]), int(res[c, 3]), res[c, 4]
+    return (-1 if overflow else count), unreach, first_n, first_i, first_len
+
+
+# -- one pose, for FeedForward ----------------------------------------------------------------
+#: Layout of a FeedForward state array: constants C, external wrench, leg limits, settings,
+#: two info slots written by :func:`one_pose`, then the block buffer B (whose lane 0 holds the
+#: external wrench in its rows _EXT.., see :func:`new_state`).
+ST_C = 0
+ST_EXT = 52
+ST_LO = 73
+ST_HI = 79
+ST_LIMITS = 85
+ST_SCREEN = 86
+ST_MAXCOND = 87
+ST_INFO = 88
+ST_B = 90
+STATE_SIZE = ST_B + (N_IN + N_OUT) * W
+
+#: Status codes of :func:`one_pose`.
+OK, BAD_SHAPE, NOT_FINITE, UNREACHABLE, SINGULAR = 0, 1, 2, 3, 4
+
+
+def new_state(C, ext, lo, hi, screen, max_condition):
+    """A FeedForward state array (STATE_SIZE,) from the constants, ext (21,) and limits."""
+    st = np.zeros(STATE_SIZE)
+    st[ST_C:ST_C + N_CONSTANTS] = C
+    st[ST_EXT:ST_EXT + 21] = ext
+    if lo.shape[0] == 6:
+        st[ST_LO:ST_LO + 6] = lo
+        st[ST_HI:ST_HI + 6] = hi
+        st[ST_LIMITS] = 1.0
+    st[ST_SCREEN] = screen
+    st[ST_MAXCOND] = max_condition
+    for r in range(21):
+        st[ST_B + (_EXT + r) * W] = ext[r]
+    return st
+
+
+@njit(**JIT)
+def cond2_one(pose, a, b):
+    """Exact 2-norm condition number of the twist Jacobian at one pose (6,), as numpy's SVD."""
+    R = np.empty((3, 3))
+    p = np.empty(3)
+    J = np.empty((1, 6, 6))
+    rotation(pose[3], pose[4], pose[5], R)
+    p[0], p[1], p[2] = pose[0], pose[1], pose[2]
+    for i in range(6):
+        leg_row(p, R, a, b, i, J, 0)
+    s = np.linalg.svd(J[0])[1]
+    c = s[0] / s[5]
+    return c if math.isfinite(c) else np.inf
+
+
+@njit(**JIT)
+def one_pose(state, pose, rate, accel, out):
+    """Leg forces of one pose into out (6,); returns a status code (OK ... SINGULAR).
+
+    Validates in compiled code: shapes (BAD_SHAPE), finite input (NOT_FINITE, info[0] = the
+    index 0-17 of the first bad value), leg limits (UNREACHABLE, info = leg, length) and the
+    condition number (SINGULAR, info[1] = the exact condition number; out is NaN).
+    """
+    if pose.shape[0] != 6 or rate.shape[0] != 6 or accel.shape[0] != 6 or out.shape[0] != 6:
+        return BAD_SHAPE
+    B = state[ST_B:]
+    for j in range(6):
+        for v, src in ((pose[j], 0), (rate[j], 6), (accel[j], 12)):
+            if not math.isfinite(v):
+                state[ST_INFO] = src + j
+                return NOT_FINITE
+    B[0] = pose[0]
+    B[W] = pose[1]
+    B[2 * W] = pose[2]
+    for j in range(3):
+        s, c = sincos(pose[3 + j]) if abs(pose[3 + j]) <= TRIG_LIMIT else (math.sin(pose[3 + j]), math.cos(pose[3 + j]))
+        B[(3 + 2 * j) * W] = c
+        B[(4 + 2 * j) * W] = s
+    for j in range(6):
+        B[(9 + j) * W] = rate[j]
+        B[(15 + j) * W] = accel[j]
+    lane_forces(B, 1, state[ST_C:ST_C + N_CONSTANTS])
+    for i in range(6):
+        out[i] = B[(_OUT_F + i) * W]
+    if state[ST_LIMITS] != 0.0:
+        for i in range(6):
+            length = B[(_OUT_L + i) * W]
+            if length < state[ST_LO + i] or length > state[ST_HI + i]:
+                state[ST_INFO] = i
+                state[ST_INFO + 1] = length
+                return UNREACHABLE
+    if not (B[_OUT_BOUND * W] < state[ST_SCREEN]):
+        a = state[ST_C:ST_C + 18].reshape((6, 3))
+        b = state[ST_C + 18:ST_C + 36].reshape((6, 3))
+        c2 = cond2_one(pose, a, b)
+        if not (c2 <= state[ST_MAXCOND]):
+            state[ST_INFO + 1] = c2
+            for i in range(6):
+                out[i] = np.nan
+            return SINGULAR
+    return OK
+
+
+# ---- GENERATED by _lanes_gen.py below this line: do not edit ----
+
+
+@njit(**JIT)
+def lane_forces(B, m, C):
+    """Lanes k < m of B: forces F0-5, lengths len0-5 and the condition bound."""
+    a00 = C[0]
+    a01 = C[1]
+    a02 = C[2]
+    a10 = C[3]
+    a11 = C[4]
+    a12 = C[5]
+    a20 = C[6]
+    a21 = C[7]
+    a22 = C[8]
+    a30 = C[9]
+    a31 = C[10]
+    a32 = C[11]
+    a40 = C[12]
+    a41 = C[13]
+    a42 = C[14]
+    a50 = C[15]
+    a51 = C[16]
+    a52 = C[17]
+    b00 = C[18]
+    b01 = C[19]
+    b02 = C[20]
+    b10 = C[21]
+    b11 = C[22]
+    b12 = C[23]
+    b20 = C[24]
+    b21 = C[25]
+    b22 = C[26]
+    b30 = C[27]
+    b31 = C[28]
+    b32 = C[29]
+    b40 = C[30]
+    b41 = C[31]
+    b42 = C[32]
+    b50 = C[33]
+    b51 = C[34]
+    b52 = C[35]
+    mass = C[36]
+    c0 = C[37]
+    c1 = C[38]
+    c2 = C[39]
+    I00 = C[40]
+    I01 = C[41]
+    I02 = C[42]
+    I10 = C[43]
+    I11 = C[44]
+    I12 = C[45]
+    I20 = C[46]
+    I21 = C[47]
+    I22 = C[48]
+    g0 = C[49]
+    g1 = C[50]
+    g2 = C[51]
+    for k in range(m):
+        x = B[0 + k]
+        y = B[64 + k]
+        z = B[128 + k]
+        cf = B[192 + k]
+        sf = B[256 + k]
+        ct = B[320 + k]
+        st = B[384 + k]
+        cp = B[448 + k]
+        sp = B[512 + k]
+        phd = B[768 + k]
+        thd = B[832 + k]
+        psd = B[896 + k]
+        xdd = B[960 + k]
+        ydd = B[1024 + k]
+        zdd = B[1088 + k]
+        phdd = B[1152 + k]
+        thdd = B[1216 + k]
+        psdd = B[1280 + k]
+        e0 = B[1344 + k]
+        e1 = B[1408 + k]
+        e2 = B[1472 + k]
+        e3 = B[1536 + k]
+        e4 = B[1600 + k]
+        e5 = B[1664 + k]
+        e6 = B[1728 + k]
+        e7 = B[1792 + k]
+        e8 = B[1856 + k]
+        e9 = B[1920 + k]
+        e10 = B[1984 + k]
+        e11 = B[2048 + k]
+        e12 = B[2112 + k]
+        e13 = B[2176 + k]
+        e14 = B[2240 + k]
+        e15 = B[2304 + k]
+        e16 = B[2368 + k]
+        e17 = B[2432 + k]
+        e18 = B[2496 + k]
+        e19 = B[2560 + k]
+        e20 = B[2624 + k]
+        R00 = cp * ct
+        R01 = cp * st * sf - sp * cf
+        R02 = cp * st * cf + sp * sf
+        R10 = sp * ct
+        R11 = sp * st * sf + cp * cf
+        R12 = sp * st * cf - cp * sf
+        R20 = -st
+        R21 = ct * sf
+        R22 = ct * cf
+        w0 = phd - psd * st
+        w1 = thd * cf + psd * ct * sf
+        w2 = -thd * sf + psd * ct * cf
+        al0 = phdd - psdd * st - psd * ct * thd
+        al1 = thdd * cf + psdd * ct * sf - thd * sf * phd + psd * (cf * ct * phd - sf * st * thd)
+        al2 = -thdd * sf + psdd * ct * cf - thd * cf * phd - psd * (sf * ct * phd + cf * st * thd)
+        t0 = w1 * c2 - w2 * c1
+        t1 = w2 * c0 - w0 * c2
+        t2 = w0 * c1 - w1 * c0
+        k0 = (al1 * c2 - al2 * c1) + (w1 * t2 - w2 * t1)
+        k1 = (al2 * c0 - al0 * c2) + (w2 * t0 - w0 * t2)
+        k2 = (al0 * c1 - al1 * c0) + (w0 * t1 - w1 * t0)
+        iw0 = I00 * w0 + I01 * w1 + I02 * w2
+        iw1 = I10 * w0 + I11 * w1 + I12 * w2
+        iw2 = I20 * w0 + I21 * w1 + I22 * w2
+        h0 = I00 * al0 + I01 * al1 + I02 * al2 + (w1 * iw2 - w2 * iw1)
+        h1 = I10 * al0 + I11 * al1 + I12 * al2 + (w2 * iw0 - w0 * iw2)
+        h2 = I20 * al0 + I21 * al1 + I22 * al2 + (w0 * iw1 - w1 * iw0)
+        fm0 = mass * (xdd + (R00 * k0 + R01 * k1 + R02 * k2) - g0)
+        fm1 = mass * (ydd + (R10 * k0 + R11 * k1 + R12 * k2) - g1)
+        fm2 = mass * (zdd + (R20 * k0 + R21 * k1 + R22 * k2) - g2)
+        rho0 = R00 * c0 + R01 * c1 + R02 * c2
+        rho1 = R10 * c0 + R11 * c1 + R12 * c2
+        rho2 = R20 * c0 + R21 * c1 + R22 * c2
+        fe0 = e0 + R00 * e15 + R01 * e16 + R02 * e17
+        fe1 = e1 + R10 * e15 + R11 * e16 + R12 * e17
+        fe2 = e2 + R20 * e15 + R21 * e16 + R22 * e17
+        ne0 = e3 + R00 * e18 + R01 * e19 + R02 * e20 + (R10 * e8 - R20 * e7) + (R11 * e11 - R21 * e10) + (R12 * e14 - R22 * e13)
+        ne1 = e4 + R10 * e18 + R11 * e19 + R12 * e20 + (R20 * e6 - R00 * e8) + (R21 * e9 - R01 * e11) + (R22 * e12 - R02 * e14)
+        ne2 = e5 + R20 * e18 + R21 * e19 + R22 * e20 + (R00 * e7 - R10 * e6) + (R01 * e10 - R11 * e9) + (R02 * e13 - R12 * e12)
+        q0 = fm0 - fe0
+        q1 = fm1 - fe1
+        q2 = fm2 - fe2
+        q3 = R00 * h0 + R01 * h1 + R02 * h2 + (rho1 * fm2 - rho2 * fm1) - ne0
+        q4 = R10 * h0 + R11 * h1 + R12 * h2 + (rho2 * fm0 - rho0 * fm2) - ne1
+        q5 = R20 * h0 + R21 * h1 + R22 * h2 + (rho0 * fm1 - rho1 * fm0) - ne2
+        fro = 6.0
+        r0x = R00 * a00 + R01 * a01 + R02 * a02
+        r0y = R10 * a00 + R11 * a01 + R12 * a02
+        r0z = R20 * a00 + R21 * a01 + R22 * a02
+        l0x = x + r0x - b00
+        l0y = y + r0y - b01
+        l0z = z + r0z - b02
+        len0 = math.sqrt(l0x * l0x + l0y * l0y + l0z * l0z)
+        inv0 = 1.0 / len0
+        A0_0 = l0x * inv0
+        A1_0 = l0y * inv0
+        A2_0 = l0z * inv0
+        A3_0 = r0y * A2_0 - r0z * A1_0
+        A4_0 = r0z * A0_0 - r0x * A2_0
+        A5_0 = r0x * A1_0 - r0y * A0_0
+        fro += A3_0 * A3_0 + A4_0 * A4_0 + A5_0 * A5_0
+        r1x = R00 * a10 + R01 * a11 + R02 * a12
+        r1y = R10 * a10 + R11 * a11 + R12 * a12
+        r1z = R20 * a10 + R21 * a11 + R22 * a12
+        l1x = x + r1x - b10
+        l1y = y + r1y - b11
+        l1z = z + r1z - b12
+        len1 = math.sqrt(l1x * l1x + l1y * l1y + l1z * l1z)
+        inv1 = 1.0 / len1
+        A0_1 = l1x * inv1
+        A1_1 = l1y * inv1
+        A2_1 = l1z * inv1
+        A3_1 = r1y * A2_1 - r1z * A1_1
+        A4_1 = r1z * A0_1 - r1x * A2_1
+        A5_1 = r1x * A1_1 - r1y * A0_1
+        fro += A3_1 * A3_1 + A4_1 * A4_1 + A5_1 * A5_1
+        r2x = R00 * a20 + R01 * a21 + R02 * a22
+        r2y = R10 * a20 + R11 * a21 + R12 * a22
+        r2z = R20 * a20 + R21 * a21 + R22 * a22
+        l2x = x + r2x - b20
+        l2y = y + r2y - b21
+        l2z = z + r2z - b22
+        len2 = math.sqrt(l2x * l2x + l2y * l2y + l2z * l2z)
+        inv2 = 1.0 / len2
+        A0_2 = l2x * inv2
+        A1_2 = l2y * inv2
+        A2_2 = l2z * inv2
+        A3_2 = r2y * A2_2 - r2z * A1_2
+        A4_2 = r2z * A0_2 - r2x * A2_2
+        A5_2 = r2x * A1_2 - r2y * A0_2
+        fro += A3_2 * A3_2 + A4_2 * A4_2 + A5_2 * A5_2
+        r3x = R00 * a30 + R01 * a31 + R02 * a32
+        r3y = R10 * a30 + R11 * a31 + R12 * a32
+        r3z = R20 * a30 + R21 * a31 + R22 * a32
+        l3x = x + r3x - b30
+        l3y = y + r3y - b31
+        l3z = z + r3z - b32
+        len3 = math.sqrt(l3x * l3x + l3y * l3y + l3z * l3z)
+        inv3 = 1.0 / len3
+        A0_3 = l3x * inv3
+        A1_3 = l3y * inv3
+        A2_3 = l3z * inv3
+        A3_3 = r3y * A2_3 - r3z * A1_3
+        A4_3 = r3z * A0_3 - r3x * A2_3
+        A5_3 = r3x * A1_3 - r3y * A0_3
+        fro += A3_3 * A3_3 + A4_3 * A4_3 + A5_3 * A5_3
+        r4x = R00 * a40 + R01 * a41 + R02 * a42
+        r4y = R10 * a40 + R11 * a41 + R12 * a42
+        r4z = R20 * a40 + R21 * a41 + R22 * a42
+        l4x = x + r4x - b40
+        l4y = y + r4y - b41
+        l4z = z + r4z - b42
+        len4 = math.sqrt(l4x * l4x + l4y * l4y + l4z * l4z)
+        inv4 = 1.0 / len4
+        A0_4 = l4x * inv4
+        A1_4 = l4y * inv4
+        A2_4 = l4z * inv4
+        A3_4 = r4y * A2_4 - r4z * A1_4
+        A4_4 = r4z * A0_4 - r4x * A2_4
+        A5_4 = r4x * A1_4 - r4y * A0_4
+        fro += A3_4 * A3_4 + A4_4 * A4_4 + A5_4 * A5_4
+        r5x = R00 * a50 + R01 * a51 + R02 * a52
+        r5y = R10 * a50 + R11 * a51 + R12 * a52
+        r5z = R20 * a50 + R21 * a51 + R22 * a52
+        l5x = x + r5x - b50
+        l5y = y + r5y - b51
+        l5z = z + r5z - b52
+        len5 = math.sqrt(l5x * l5x + l5y * l5y + l5z * l5z)
+        inv5 = 1.0 / len5
+        A0_5 = l5x * inv5
+        A1_5 = l5y * inv5
+        A2_5 = l5z * inv5
+        A3_5 = r5y * A2_5 - r5z * A1_5
+        A4_5 = r5z * A0_5 - r5x * A2_5
+        A5_5 = r5x * A1_5 - r5y * A0_5
+        fro += A3_5 * A3_5 + A4_5 * A4_5 + A5_5 * A5_5
+        y0 = 1.0
+        y1 = 1.0
+        y2 = 1.0
+        y3 = 1.0
+        y4 = 1.0
+        y5 = 1.0
+        s = abs(A1_0) > abs(A0_0)
+        tmp = A1_0 if s else A0_0
+        A1_0 = A0_0 if s else A1_0
+        A0_0 = tmp
+        tmp = A1_1 if s else A0_1
+        A1_1 = A0_1 if s else A1_1
+        A0_1 = tmp
+        tmp = A1_2 if s else A0_2
+        A1_2 = A0_2 if s else A1_2
+        A0_2 = tmp
+        tmp = A1_3 if s else A0_3
+        A1_3 = A0_3 if s else A1_3
+        A0_3 = tmp
+        tmp = A1_4 if s else A0_4
+        A1_4 = A0_4 if s else A1_4
+        A0_4 = tmp
+        tmp = A1_5 if s else A0_5
+        A1_5 = A0_5 if s else A1_5
+        A0_5 = tmp
+        tmp = q1 if s else q0
+        q1 = q0 if s else q1
+        q0 = tmp
+        tmp = y1 if s else y0
+        y1 = y0 if s else y1
+        y0 = tmp
+        s = abs(A2_0) > abs(A0_0)
+        tmp = A2_0 if s else A0_0
+        A2_0 = A0_0 if s else A2_0
+        A0_0 = tmp
+        tmp = A2_1 if s else A0_1
+        A2_1 = A0_1 if s else A2_1
+        A0_1 = tmp
+        tmp = A2_2 if s else A0_2
+        A2_2 = A0_2 if s else A2_2
+        A0_2 = tmp
+        tmp = A2_3 if s else A0_3
+        A2_3 = A0_3 if s else A2_3
+        A0_3 = tmp
+        tmp = A2_4 if s else A0_4
+        A2_4 = A0_4 if s else A2_4
+        A0_4 = tmp
+        tmp = A2_5 if s else A0_5
+        A2_5 = A0_5 if s else A2_5
+        A0_5 = tmp
+        tmp = q2 if s else q0
+        q2 = q0 if s else q2
+        q0 = tmp
+        tmp = y2 if s else y0
+        y2 = y0 if s else y2
+        y0 = tmp
+        s = abs(A3_0) > abs(A0_0)
+        tmp = A3_0 if s else A0_0
+        A3_0 = A0_0 if s else A3_0
+        A0_0 = tmp
+        tmp = A3_1 if s else A0_1
+        A3_1 = A0_1 if s else A3_1
+        A0_1 = tmp
+        tmp = A3_2 if s else A0_2
+        A3_2 = A0_2 if s else A3_2
+        A0_2 = tmp
+        tmp = A3_3 if s else A0_3
+        A3_3 = A0_3 if s else A3_3
+        A0_3 = tmp
+        tmp = A3_4 if s else A0_4
+        A3_4 = A0_4 if s else A3_4
+        A0_4 = tmp
+        tmp = A3_5 if s else A0_5
+        A3_5 = A0_5 if s else A3_5
+        A0_5 = tmp
+        tmp = q3 if s else q0
+        q3 = q0 if s else q3
+        q0 = tmp
+        tmp = y3 if s else y0
+        y3 = y0 if s else y3
+        y0 = tmp
+        s = abs(A4_0) > abs(A0_0)
+        tmp = A4_0 if s else A0_0
+        A4_0 = A0_0 if s else A4_0
+        A0_0 = tmp
+        tmp = A4_1 if s else A0_1
+        A4_1 = A0_1 if s else A4_1
+        A0_1 = tmp
+        tmp = A4_2 if s else A0_2
+        A4_2 = A0_2 if s else A4_2
+        A0_2 = tmp
+        tmp = A4_3 if s else A0_3
+        A4_3 = A0_3 if s else A4_3
+        A0_3 = tmp
+        tmp = A4_4 if s else A0_4
+        A4_4 = A0_4 if s else A4_4
+        A0_4 = tmp
+        tmp = A4_5 if s else A0_5
+        A4_5 = A0_5 if s else A4_5
+        A0_5 = tmp
+        tmp = q4 if s else q0
+        q4 = q0 if s else q4
+        q0 = tmp
+        tmp = y4 if s else y0
+        y4 = y0 if s else y4
+        y0 = tmp
+        s = abs(A5_0) > abs(A0_0)
+        tmp = A5_0 if s else A0_0
+        A5_0 = A0_0 if s else A5_0
+        A0_0 = tmp
+        tmp = A5_1 if s else A0_1
+        A5_1 = A0_1 if s else A5_1
+        A0_1 = tmp
+        tmp = A5_2 if s else A0_2
+        A5_2 = A0_2 if s else A5_2
+        A0_2 = tmp
+        tmp = A5_3 if s else A0_3
+        A5_3 = A0_3 if s else A5_3
+        A0_3 = tmp
+        tmp = A5_4 if s else A0_4
+        A5_4 = A0_4 if s else A5_4
+        A0_4 = tmp
+        tmp = A5_5 if s else A0_5
+        A5_5 = A0_5 if s else A5_5
+        A0_5 = tmp
+        tmp = q5 if s else q0
+        q5 = q0 if s else q5
+        q0 = tmp
+        tmp = y5 if s else y0
+        y5 = y0 if s else y5
+        y0 = tmp
+        d0 = 1.0 / A0_0
+        f = A1_0 * d0
+        A1_1 -= f * A0_1
+        A1_2 -= f * A0_2
+        A1_3 -= f * A0_3
+        A1_4 -= f * A0_4
+        A1_5 -= f * A0_5
+        q1 -= f * q0
+        y1 += abs(f) * y0
+        f = A2_0 * d0
+        A2_1 -= f * A0_1
+        A2_2 -= f * A0_2
+        A2_3 -= f * A0_3
+        A2_4 -= f * A0_4
+        A2_5 -= f * A0_5
+        q2 -= f * q0
+        y2 += abs(f) * y0
+        f = A3_0 * d0
+        A3_1 -= f * A0_1
+        A3_2 -= f * A0_2
+        A3_3 -= f * A0_3
+        A3_4 -= f * A0_4
+        A3_5 -= f * A0_5
+        q3 -= f * q0
+        y3 += abs(f) * y0
+        f = A4_0 * d0
+        A4_1 -= f * A0_1
+        A4_2 -= f * A0_2
+        A4_3 -= f * A0_3
+        A4_4 -= f * A0_4
+        A4_5 -= f * A0_5
+        q4 -= f * q0
+        y4 += abs(f) * y0
+        f = A5_0 * d0
+        A5_1 -= f * A0_1
+        A5_2 -= f * A0_2
+        A5_3 -= f * A0_3
+        A5_4 -= f * A0_4
+        A5_5 -= f * A0_5
+        q5 -= f * q0
+        y5 += abs(f) * y0
+        s = abs(A2_1) > abs(A1_1)
+        tmp = A2_1 if s else A1_1
+        A2_1 = A1_1 if s else A2_1
+        A1_1 = tmp
+        tmp = A2_2 if s else A1_2
+        A2_2 = A1_2 if s else A2_2
+        A1_2 = tmp
+        tmp = A2_3 if s else A1_3
+        A2_3 = A1_3 if s else A2_3
+        A1_3 = tmp
+        tmp = A2_4 if s else A1_4
+        A2_4 = A1_4 if s else A2_4
+        A1_4 = tmp
+        tmp = A2_5 if s else A1_5
+        A2_5 = A1_5 if s else A2_5
+        A1_5 = tmp
+        tmp = q2 if s else q1
+        q2 = q1 if s else q2
+        q1 = tmp
+        tmp = y2 if s else y1
+        y2 = y1 if s else y2
+        y1 = tmp
+        s = abs(A3_1) > abs(A1_1)
+        tmp = A3_1 if s else A1_1
+        A3_1 = A1_1 if s else A3_1
+        A1_1 = tmp
+        tmp = A3_2 if s else A1_2
+        A3_2 = A1_2 if s else A3_2
+        A1_2 = tmp
+        tmp = A3_3 if s else A1_3
+        A3_3 = A1_3 if s else A3_3
+        A1_3 = tmp
+        tmp = A3_4 if s else A1_4
+        A3_4 = A1_4 if s else A3_4
+        A1_4 = tmp
+        tmp = A3_5 if s else A1_5
+        A3_5 = A1_5 if s else A3_5
+        A1_5 = tmp
+        tmp = q3 if s else q1
+        q3 = q1 if s else q3
+        q1 = tmp
+        tmp = y3 if s else y1
+        y3 = y1 if s else y3
+        y1 = tmp
+        s = abs(A4_1) > abs(A1_1)
+        tmp = A4_1 if s else A1_1
+        A4_1 = A1_1 if s else A4_1
+        A1_1 = tmp
+        tmp = A4_2 if s else A1_2
+        A4_2 = A1_2 if s else A4_2
+        A1_2 = tmp
+        tmp = A4_3 if s else A1_3
+        A4_3 = A1_3 if s else A4_3
+        A1_3 = tmp
+        tmp = A4_4 if s else A1_4
+        A4_4 = A1_4 if s else A4_4
+        A1_4 = tmp
+        tmp = A4_5 if s else A1_5
+        A4_5 = A1_5 if s else A4_5
+        A1_5 = tmp
+        tmp = q4 if s else q1
+        q4 = q1 if s else q4
+        q1 = tmp
+        tmp = y4 if s else y1
+        y4 = y1 if s else y4
+        y1 = tmp
+        s = abs(A5_1) > abs(A1_1)
+        tmp = A5_1 if s else A1_1
+        A5_1 = A1_1 if s else A5_1
+        A1_1 = tmp
+        tmp = A5_2 if s else A1_2
+        A5_2 = A1_2 if s else A5_2
+        A1_2 = tmp
+        tmp = A5_3 if s else A1_3
+        A5_3 = A1_3 if s else A5_3
+        A1_3 = tmp
+        tmp = A5_4 if s else A1_4
+        A5_4 = A1_4 if s else A5_4
+        A1_4 = tmp
+        tmp = A5_5 if s else A1_5
+        A5_5 = A1_5 if s else A5_5
+        A1_5 = tmp
+        tmp = q5 if s else q1
+        q5 = q1 if s else q5
+        q1 = tmp
+        tmp = y5 if s else y1
+        y5 = y1 if s else y5
+        y1 = tmp
+        d1 = 1.0 / A1_1
+        f = A2_1 * d1
+        A2_2 -= f * A1_2
+        A2_3 -= f * A1_3
+        A2_4 -= f * A1_4
+        A2_5 -= f * A1_5
+        q2 -= f * q1
+        y2 += abs(f) * y1
+        f = A3_1 * d1
+        A3_2 -= f * A1_2
+        A3_3 -= f * A1_3
+        A3_4 -= f * A1_4
+        A3_5 -= f * A1_5
+        q3 -= f * q1
+        y3 += abs(f) * y1
+        f = A4_1 * d1
+        A4_2 -= f * A1_2
+        A4_3 -= f * A1_3
+        A4_4 -= f * A1_4
+        A4_5 -= f * A1_5
+        q4 -= f * q1
+        y4 += abs(f) * y1
+        f = A5_1 * d1
+        A5_2 -= f * A1_2
+        A5_3 -= f * A1_3
+        A5_4 -= f * A1_4
+        A5_5 -= f * A1_5
+        q5 -= f * q1
+        y5 += abs(f) * y1
+        s = abs(A3_2) > abs(A2_2)
+        tmp = A3_2 if s else A2_2
+        A3_2 = A2_2 if s else A3_2
+        A2_2 = tmp
+        tmp = A3_3 if s else A2_3
+        A3_3 = A2_3 if s else A3_3
+        A2_3 = tmp
+        tmp = A3_4 if s else A2_4
+        A3_4 = A2_4 if s else A3_4
+        A2_4 = tmp
+        tmp = A3_5 if s else A2_5
+        A3_5 = A2_5 if s else A3_5
+        A2_5 = tmp
+        tmp = q3 if s else q2
+        q3 = q2 if s else q3
+        q2 = tmp
+        tmp = y3 if s else y2
+        y3 = y2 if s else y3
+        y2 = tmp
+        s = abs(A4_2) > abs(A2_2)
+        tmp = A4_2 if s else A2_2
+        A4_2 = A2_2 if s else A4_2
+        A2_2 = tmp
+        tmp = A4_3 if s else A2_3
+        A4_3 = A2_3 if s else A4_3
+        A2_3 = tmp
+        tmp = A4_4 if s else A2_4
+        A4_4 = A2_4 if s else A4_4
+        A2_4 = tmp
+        tmp = A4_5 if s else A2_5
+        A4_5 = A2_5 if s else A4_5
+        A2_5 = tmp
+        tmp = q4 if s else q2
+        q4 = q2 if s else q4
+        q2 = tmp
+        tmp = y4 if s else y2
+        y4 = y2 if s else y4
+        y2 = tmp
+        s = abs(A5_2) > abs(A2_2)
+        tmp = A5_2 if s else A2_2
+        A5_2 = A2_2 if s else A5_2
+        A2_2 = tmp
+        tmp = A5_3 if s else A2_3
+        A5_3 = A2_3 if s else A5_3
+        A2_3 = tmp
+        tmp = A5_4 if s else A2_4
+        A5_4 = A2_4 if s else A5_4
+        A2_4 = tmp
+        tmp = A5_5 if s else A2_5
+        A5_5 = A2_5 if s else A5_5
+        A2_5 = tmp
+        tmp = q5 if s else q2
+        q5 = q2 if s else q5
+        q2 = tmp
+        tmp = y5 if s else y2
+        y5 = y2 if s else y5
+        y2 = tmp
+        d2 = 1.0 / A2_2
+        f = A3_2 * d2
+        A3_3 -= f * A2_3
+        A3_4 -= f * A2_4
+        A3_5 -= f * A2_5
+        q3 -= f * q2
+        y3 += abs(f) * y2
+        f = A4_2 * d2
+        A4_3 -= f * A2_3
+        A4_4 -= f * A2_4
+        A4_5 -= f * A2_5
+        q4 -= f * q2
+        y4 += abs(f) * y2
+        f = A5_2 * d2
+        A5_3 -= f * A2_3
+        A5_4 -= f * A2_4
+        A5_5 -= f * A2_5
+        q5 -= f * q2
+        y5 += abs(f) * y2
+        s = abs(A4_3) > abs(A3_3)
+        tmp = A4_3 if s else A3_3
+        A4_3 = A3_3 if s else A4_3
+        A3_3 = tmp
+        tmp = A4_4 if s else A3_4
+        A4_4 = A3_4 if s else A4_4
+        A3_4 = tmp
+        tmp = A4_5 if s else A3_5
+        A4_5 = A3_5 if s else A4_5
+        A3_5 = tmp
+        tmp = q4 if s else q3
+        q4 = q3 if s else q4
+        q3 = tmp
+        tmp = y4 if s else y3
+        y4 = y3 if s else y4
+        y3 = tmp
+        s = abs(A5_3) > abs(A3_3)
+        tmp = A5_3 if s else A3_3
+        A5_3 = A3_3 if s else A5_3
+        A3_3 = tmp
+        tmp = A5_4 if s else A3_4
+        A5_4 = A3_4 if s else A5_4
+        A3_4 = tmp
+        tmp = A5_5 if s else A3_5
+        A5_5 = A3_5 if s else A5_5
+        A3_5 = tmp
+        tmp = q5 if s else q3
+        q5 = q3 if s else q5
+        q3 = tmp
+        tmp = y5 if s else y3
+        y5 = y3 if s else y5
+        y3 = tmp
+        d3 = 1.0 / A3_3
+        f = A4_3 * d3
+        A4_4 -= f * A3_4
+        A4_5 -= f * A3_5
+        q4 -= f * q3
+        y4 += abs(f) * y3
+        f = A5_3 * d3
+        A5_4 -= f * A3_4
+        A5_5 -= f * A3_5
+        q5 -= f * q3
+        y5 += abs(f) * y3
+        s = abs(A5_4) > abs(A4_4)
+        tmp = A5_4 if s else A4_4
+        A5_4 = A4_4 if s else A5_4
+        A4_4 = tmp
+        tmp = A5_5 if s else A4_5
+        A5_5 = A4_5 if s else A5_5
+        A4_5 = tmp
+        tmp = q5 if s else q4
+        q5 = q4 if s else q5
+        q4 = tmp
+        tmp = y5 if s else y4
+        y5 = y4 if s else y5
+        y4 = tmp
+        d4 = 1.0 / A4_4
+        f = A5_4 * d4
+        A5_5 -= f * A4_5
+        q5 -= f * q4
+        y5 += abs(f) * y4
+        d5 = 1.0 / A5_5
+        F5 = (q5) * d5
+        z5 = (y5) * abs(d5)
+        F4 = (q4 - A4_5 * F5) * d4
+        z4 = (y4 + abs(A4_5) * z5) * abs(d4)
+        F3 = (q3 - A3_4 * F4 - A3_5 * F5) * d3
+        z3 = (y3 + abs(A3_4) * z4 + abs(A3_5) * z5) * abs(d3)
+        F2 = (q2 - A2_3 * F3 - A2_4 * F4 - A2_5 * F5) * d2
+        z2 = (y2 + abs(A2_3) * z3 + abs(A2_4) * z4 + abs(A2_5) * z5) * abs(d2)
+        F1 = (q1 - A1_2 * F2 - A1_3 * F3 - A1_4 * F4 - A1_5 * F5) * d1
+        z1 = (y1 + abs(A1_2) * z2 + abs(A1_3) * z3 + abs(A1_4) * z4 + abs(A1_5) * z5) * abs(d1)
+        F0 = (q0 - A0_1 * F1 - A0_2 * F2 - A0_3 * F3 - A0_4 * F4 - A0_5 * F5) * d0
+        z0 = (y0 + abs(A0_1) * z1 + abs(A0_2) * z2 + abs(A0_3) * z3 + abs(A0_4) * z4 + abs(A0_5) * z5) * abs(d0)
+        zm = max(max(max(z0, z1), max(z2, z3)), max(z4, z5))
+        bound = math.sqrt(6.0 * fro) * zm
+        B[2688 + k] = F0
+        B[2752 + k] = F1
+        B[2816 + k] = F2
+        B[2880 + k] = F3
+        B[2944 + k] = F4
+        B[3008 + k] = F5
+        B[3072 + k] = len0
+        B[3136 + k] = len1
+        B[3200 + k] = len2
+        B[3264 + k] = len3
+        B[3328 + k] = len4
+        B[3392 + k] = len5
+        B[3456 + k] = bound
+
+
+@njit(**JIT)
+def lane_speeds(B, m, C):
+    """Lanes k < m of B: leg speeds sp0-5."""
+    a00 = C[0]
+    a01 = C[1]
+    a02 = C[2]
+    a10 = C[3]
+    a11 = C[4]
+    a12 = C[5]
+    a20 = C[6]
+    a21 = C[7]
+    a22 = C[8]
+    a30 = C[9]
+    a31 = C[10]
+    a32 = C[11]
+    a40 = C[12]
+    a41 = C[13]
+    a42 = C[14]
+    a50 = C[15]
+    a51 = C[16]
+    a52 = C[17]
+    b00 = C[18]
+    b01 = C[19]
+    b02 = C[20]
+    b10 = C[21]
+    b11 = C[22]
+    b12 = C[23]
+    b20 = C[24]
+    b21 = C[25]
+    b22 = C[26]
+    b30 = C[27]
+    b31 = C[28]
+    b32 = C[29]
+    b40 = C[30]
+    b41 = C[31]
+    b42 = C[32]
+    b50 = C[33]
+    b51 = C[34]
+    b52 = C[35]
+    for k in range(m):
+        x = B[0 + k]
+        y = B[64 + k]
+        z = B[128 + k]
+        cf = B[192 + k]
+        sf = B[256 + k]
+        ct = B[320 + k]
+        st = B[384 + k]
+        cp = B[448 + k]
+        sp = B[512 + k]
+        xd = B[576 + k]
+        yd = B[640 + k]
+        zd = B[704 + k]
+        phd = B[768 + k]
+        thd = B[832 + k]
+        psd = B[896 + k]
+        R00 = cp * ct
+        R01 = cp * st * sf - sp * cf
+        R02 = cp * st * cf + sp * sf
+        R10 = sp * ct
+        R11 = sp * st * sf + cp * cf
+        R12 = sp * st * cf - cp * sf
+        R20 = -st
+        R21 = ct * sf
+        R22 = ct * cf
+        w0 = phd - psd * st
+        w1 = thd * cf + psd * ct * sf
+        w2 = -thd * sf + psd * ct * cf
+        wb0 = R00 * w0 + R01 * w1 + R02 * w2
+        wb1 = R10 * w0 + R11 * w1 + R12 * w2
+        wb2 = R20 * w0 + R21 * w1 + R22 * w2
+        r0x = R00 * a00 + R01 * a01 + R02 * a02
+        r0y = R10 * a00 + R11 * a01 + R12 * a02
+        r0z = R20 * a00 + R21 * a01 + R22 * a02
+        l0x = x + r0x - b00
+        l0y = y + r0y - b01
+        l0z = z + r0z - b02
+        len0 = math.sqrt(l0x * l0x + l0y * l0y + l0z * l0z)
+        inv0 = 1.0 / len0
+        A0_0 = l0x * inv0
+        A1_0 = l0y * inv0
+        A2_0 = l0z * inv0
+        sp0 = A0_0 * (xd + (wb1 * r0z - wb2 * r0y)) + A1_0 * (yd + (wb2 * r0x - wb0 * r0z)) + A2_0 * (zd + (wb0 * r0y - wb1 * r0x))
+        r1x = R00 * a10 + R01 * a11 + R02 * a12
+        r1y = R10 * a10 + R11 * a11 + R12 * a12
+        r1z = R20 * a10 + R21 * a11 + R22 * a12
+        l1x = x + r1x - b10
+        l1y = y + r1y - b11
+        l1z = z + r1z - b12
+        len1 = math.sqrt(l1x * l1x + l1y * l1y + l1z * l1z)
+        inv1 = 1.0 / len1
+        A0_1 = l1x * inv1
+        A1_1 = l1y * inv1
+        A2_1 = l1z * inv1
+        sp1 = A0_1 * (xd + (wb1 * r1z - wb2 * r1y)) + A1_1 * (yd + (wb2 * r1x - wb0 * r1z)) + A2_1 * (zd + (wb0 * r1y - wb1 * r1x))
+        r2x = R00 * a20 + R01 * a21 + R02 * a22
+        r2y = R10 * a20 + R11 * a21 + R12 * a22
+        r2z = R20 * a20 + R21 * a21 + R22 * a22
+        l2x = x + r2x - b20
+        l2y = y + r2y - b21
+        l2z = z + r2z - b22
+        len2 = math.sqrt(l2x * l2x + l2y * l2y + l2z * l2z)
+        inv2 = 1.0 / len2
+        A0_2 = l2x * inv2
+        A1_2 = l2y * inv2
+        A2_2 = l2z * inv2
+        sp2 = A0_2 * (xd + (wb1 * r2z - wb2 * r2y)) + A1_2 * (yd + (wb2 * r2x - wb0 * r2z)) + A2_2 * (zd + (wb0 * r2y - wb1 * r2x))
+        r3x = R00 * a30 + R01 * a31 + R02 * a32
+        r3y = R10 * a30 + R11 * a31 + R12 * a32
+        r3z = R20 * a30 + R21 * a31 + R22 * a32
+        l3x = x + r3x - b30
+        l3y = y + r3y - b31
+        l3z = z + r3z - b32
+        len3 = math.sqrt(l3x * l3x + l3y * l3y + l3z * l3z)
+        inv3 = 1.0 / len3
+        A0_3 = l3x * inv3
+        A1_3 = l3y * inv3
+        A2_3 = l3z * inv3
+        sp3 = A0_3 * (xd + (wb1 * r3z - wb2 * r3y)) + A1_3 * (yd + (wb2 * r3x - wb0 * r3z)) + A2_3 * (zd + (wb0 * r3y - wb1 * r3x))
+        r4x = R00 * a40 + R01 * a41 + R02 * a42
+        r4y = R10 * a40 + R11 * a41 + R12 * a42
+        r4z = R20 * a40 + R21 * a41 + R22 * a42
+        l4x = x + r4x - b40
+        l4y = y + r4y - b41
+        l4z = z + r4z - b42
+        len4 = math.sqrt(l4x * l4x + l4y * l4y + l4z * l4z)
+        inv4 = 1.0 / len4
+        A0_4 = l4x * inv4
+        A1_4 = l4y * inv4
+        A2_4 = l4z * inv4
+        sp4 = A0_4 * (xd + (wb1 * r4z - wb2 * r4y)) + A1_4 * (yd + (wb2 * r4x - wb0 * r4z)) + A2_4 * (zd + (wb0 * r4y - wb1 * r4x))
+        r5x = R00 * a50 + R01 * a51 + R02 * a52
+        r5y = R10 * a50 + R11 * a51 + R12 * a52
+        r5z = R20 * a50 + R21 * a51 + R22 * a52
+        l5x = x + r5x - b50
+        l5y = y + r5y - b51
+        l5z = z + r5z - b52
+        len5 = math.sqrt(l5x * l5x + l5y * l5y + l5z * l5z)
+        inv5 = 1.0 / len5
+        A0_5 = l5x * inv5
+        A1_5 = l5y * inv5
+        A2_5 = l5z * inv5
+        sp5 = A0_5 * (xd + (wb1 * r5z - wb2 * r5y)) + A1_5 * (yd + (wb2 * r5x - wb0 * r5z)) + A2_5 * (zd + (wb0 * r5y - wb1 * r5x))
+        B[3520 + k] = sp0
+        B[3584 + k] = sp1
+        B[3648 + k] = sp2
+        B[3712 + k] = sp3
+        B[3776 + k] = sp4
+        B[3840 + k] = sp5

@@ -1,0 +1,185 @@
+"""The fast path of the massless inverse dynamics: only the requested quantities, in place.
+
+:func:`hexadyn.inverse_dynamics` with ``outputs=`` lands here (see :func:`solve_lean`).  The
+kernel (:mod:`hexadyn._kernels.lean`) solves ``J^T F = w`` by LU with one right-hand side, one
+pose per SIMD lane, and screens conditioning with a cheap upper bound of the 2-norm condition
+number; the exact (SVD) condition number is computed only where that bound reaches
+``SCREEN * max_condition``, so the singular samples are exactly today's.  Reachability is
+checked in the same pass.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from .._kernels import lean
+from ..errors import ShapeError
+from ..kinematics.inverse import cond2, kinematics_arrays, raise_singular, unreachable_error
+from ..model.hexapod import Hexapod
+from ..model.loads import ExternalLoad, stack_loads
+
+__all__ = ["OUTPUTS", "LegForceResult", "PARALLEL_MIN_POSES"]
+
+#: Quantities the fast path can return (``inverse_dynamics(..., outputs=...)``).
+OUTPUTS = ("leg_forces", "leg_lengths", "leg_velocities")
+
+#: Batch size from which ``parallel=None`` runs the fast path on all of numba's threads:
+#: below it, waking the threads costs more than they save (measured: benchmarks/bench_fast_path.py).
+PARALLEL_MIN_POSES = 200_000
+
+#: Room per thread for the indices of poses the condition screen passes on to the SVD
+#: (normally none; when more, the batch runs once more with room for all).
+CANDIDATE_ROOM = 1024
+
+
+@dataclass(frozen=True, eq=False)
+class LegForceResult:
+    """What the fast path computed, for N samples (the quantities not asked for are None).
+
+    Attributes
+    ----------
+    time : ndarray, shape (N,), [s]
+    leg_forces : ndarray, shape (N, 6), [N]
+        As :attr:`InverseDynamicsResult.leg_forces` (to rounding, 1e-12 relative).
+    leg_lengths : ndarray, shape (N, 6), [m], or None
+    leg_velocities : ndarray, shape (N, 6), [m/s], or None
+    singular : ndarray of bool, shape (N,)
+        Samples flagged singular (forces NaN), as with ``on_singular="nan"``.
+    gravity : ndarray, shape (3,), [m/s^2]
+    max_condition : float
+    """
+
+    time: np.ndarray
+    leg_forces: np.ndarray
+    leg_lengths: np.ndarray | None
+    leg_velocities: np.ndarray | None
+    singular: np.ndarray
+    gravity: np.ndarray
+    max_condition: float
+
+    def __len__(self) -> int:
+        return self.leg_forces.shape[0]
+
+
+def pack_constants(hexapod: Hexapod, g: np.ndarray) -> np.ndarray:
+    """The kernel's constants (52,): a_i, b_i, mass, COM, inertia, gravity (lean.CONSTANTS)."""
+    body = hexapod.moving_body
+    return np.concatenate([hexapod.platform_joints.ravel(), hexapod.base_joints.ravel(), [body.mass],
+                           body.com, body.inertia.ravel(), g]).astype(np.float64)
+
+
+def pack_loads(loads: Sequence[ExternalLoad], n: int) -> np.ndarray:
+    """External loads as the 21 wrench terms of the kernel, (1, 21) or (N, 21).
+
+    The legs see ``f = Fb + R Fp`` and ``n = Mb + sum_j R[:, j] x Fj + R Pm`` (base
+    components), with Fb, Mb the summed base-frame forces and moments, ``Fj = sum_k p_kj f_k``
+    over the base-frame loads (p_k their points, platform frame), Fp the summed platform-frame
+    forces and ``Pm = sum_k (p_k x f_k + m_k)`` over the platform-frame loads: exact, since
+    ``(R p) x f`` is linear in the columns of R.
+    """
+    lf, lm, lp, lplat = stack_loads(loads, n)
+    ext = np.zeros((lf.shape[1], 21))
+    for k in range(lf.shape[0]):
+        f, m, p = lf[k], lm[k], lp[k]
+        if lplat[k]:
+            ext[:, 15:18] += f
+            ext[:, 18:21] += np.cross(p, f) + m
+        else:
+            ext[:, 0:3] += f
+            ext[:, 3:6] += m
+            for j in range(3):
+                ext[:, 6 + 3 * j:9 + 3 * j] += p[j] * f
+    return ext
+
+
+def _limits(hexapod: Hexapod) -> tuple[np.ndarray, np.ndarray]:
+    if hexapod.leg_limits is None:
+        return np.empty(0), np.empty(0)
+    return np.ascontiguousarray(hexapod.leg_limits[:, 0]), np.ascontiguousarray(hexapod.leg_limits[:, 1])
+
+
+def _buffer(out: Mapping[str, np.ndarray], name: str, n: int) -> np.ndarray:
+    arr = out.get(name)
+    if arr is None:
+        return np.empty((n, 6))
+    if not (isinstance(arr, np.ndarray) and arr.dtype == np.float64 and arr.shape == (n, 6) and arr.flags.c_contiguous
+            and arr.flags.writeable):
+        raise ShapeError(f"out[{name!r}]: expected a writeable C-contiguous float64 array of shape ({n}, 6), got "
+                         f"{getattr(arr, 'dtype', type(arr).__name__)} {np.shape(arr)}")
+    return arr
+
+
+def _threads(parallel: bool | None, n: int) -> int:
+    """Chunks for the parallel kernel (0: run serially)."""
+    if parallel is False or (parallel is None and n < PARALLEL_MIN_POSES):
+        return 0
+    import numba
+
+    threads = numba.get_num_threads()
+    return 0 if threads < 2 else 4 * threads
+
+
+def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time, outputs, out, parallel):
+    """Fast path on validated (N, 6) arrays; returns (forces, lengths, speeds, singular).
+
+    ``outputs`` a set of names from :data:`OUTPUTS`; ``out`` a mapping name -> (N, 6) buffer.
+    Raises as :func:`~hexadyn.inverse_dynamics` does, with the same messages.
+    """
+    n = q.shape[0]
+    forces = _buffer(out, "leg_forces", n)
+    lengths = _buffer(out, "leg_lengths", n) if ("leg_lengths" in outputs or hexapod.leg_limits is not None) else forces
+    speeds = _buffer(out, "leg_velocities", n) if "leg_velocities" in outputs else forces
+    flags = (1 if lengths is not forces else 0) | (2 if speeds is not forces else 0)
+    C = pack_constants(hexapod, g)
+    ext = pack_loads(loads, n)
+    lo, hi = _limits(hexapod)
+    screen = lean.SCREEN * float(max_condition)
+    chunks = _threads(parallel, n)
+    args = (q, qd, qdd, C, ext, lo, hi, forces, lengths, speeds, np.empty(0))
+    cand = np.empty(CANDIDATE_ROOM * max(chunks, 1), dtype=np.int64)
+    if chunks:
+        res = lean.lean_batch_parallel(*args, cand, flags, screen, chunks)
+    else:
+        res = lean.lean_batch(*args, cand, flags, screen)
+    candidates, unreachable, first_n, first_leg, first_length = res
+    if candidates < 0 or candidates > cand.shape[0]:  # more candidates than room: again, with room for all
+        cand = np.empty(n, dtype=np.int64)
+        candidates = lean.lean_batch(*args, cand, flags, screen)[0]
+    if unreachable:
+        raise unreachable_error(hexapod, first_n, first_leg, first_length, unreachable, n, time)
+    singular = np.zeros(n, dtype=bool)
+    if candidates:
+        idx = cand[:candidates]
+        J = kinematics_arrays(hexapod, q[idx], qd[idx], qdd[idx])[3]
+        c2 = cond2(J)
+        over = ~(c2 <= max_condition)
+        bad, cond = idx[over], c2[over]
+        if bad.size:
+            if on_singular == "raise":
+                raise_singular(bad, cond, n, max_condition, time)
+            singular[bad] = True
+            forces[bad] = np.nan
+    return forces, (lengths if "leg_lengths" in outputs else None), (speeds if "leg_velocities" in outputs else None), singular
+
+
+
+def check_outputs(outputs, out) -> tuple[frozenset, Mapping]:
+    """Validate ``outputs=`` and ``out=`` of :func:`~hexadyn.inverse_dynamics`."""
+    names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    for name in names:
+        if name not in OUTPUTS:
+            raise ValueError(f"outputs: unknown {name!r}; choose from {OUTPUTS}")
+    if "leg_forces" not in names:
+        raise ValueError("outputs: must include 'leg_forces'")
+    if out is None:
+        out = {}
+    elif isinstance(out, np.ndarray):
+        out = {"leg_forces": out}
+    elif not isinstance(out, Mapping):
+        raise TypeError(f"out: expected a mapping of output name to array, got {type(out).__name__}")
+    for name in out:
+        if name not in names:
+            raise ValueError(f"out: {name!r} is not one of the requested outputs {names}")
+    return frozenset(names), out
