@@ -28,6 +28,7 @@ from .model.actuators import Actuator, ActuatorLimits, ElectricActuator, Frictio
 from .dynamics.inverse import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics, leg_forces, task_space_dynamics
 from .dynamics.fast import LegForceResult
 from .dynamics.feedforward import FeedForward
+from .dynamics.stream import inverse_dynamics_chunks
 from .dynamics.control import PIDController, ServoActuator, TrackingResult, simulate_tracking
 from .errors import (
     HexadynError,
@@ -67,6 +68,7 @@ __all__ = [
     "InverseDynamicsResult",
     "LegForceResult",
     "FeedForward",
+    "inverse_dynamics_chunks",
     "STANDARD_GRAVITY",
     "inverse_dynamics",
     "leg_forces",

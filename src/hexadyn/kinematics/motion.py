@@ -139,6 +139,16 @@ class Motion:
         """Number of time samples N."""
         return self.time.shape[0]
 
+    def chunks(self, size: int):
+        """The motion in consecutive pieces of ``size`` samples (the last may be shorter).
+
+        A generator of :class:`Motion`; feed it to :func:`~hexadyn.inverse_dynamics_chunks`.
+        """
+        size = int(size)
+        if size < 1:
+            raise ValueError(f"size: must be >= 1, got {size}")
+        return (self[start:start + size] for start in range(0, len(self), size))
+
     def __getitem__(self, index) -> "Motion":
         """The samples selected by a slice, an index array or a boolean mask, as a Motion."""
         if isinstance(index, (int, np.integer)):

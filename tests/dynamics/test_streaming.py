@@ -1,0 +1,98 @@
+"""Streaming inverse dynamics: chunk results equal the one-shot result, memory stays flat."""
+
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from conftest import random_poses
+from hexadyn import (
+    ExternalLoad,
+    ModelError,
+    Motion,
+    MotionError,
+    SingularPoseError,
+    UnreachablePoseError,
+    inverse_dynamics,
+    inverse_dynamics_chunks,
+)
+
+LOAD = [ExternalLoad(force=[5.0, 0.0, -20.0], point=[0.1, 0.0, 0.05])]
+
+
+def _motion(hexapod, rng, n):
+    return Motion(np.arange(n) * 1e-3, random_poses(rng, hexapod, n), rng.normal(size=(n, 6)), rng.normal(size=(n, 6)))
+
+
+def test_chunks_cover_the_motion(tanaka, rng):
+    motion = _motion(tanaka, rng, 25)
+    pieces = list(motion.chunks(10))
+    assert [len(p) for p in pieces] == [10, 10, 5]
+    np.testing.assert_array_equal(np.concatenate([p.pose for p in pieces]), motion.pose)
+    with pytest.raises(ValueError, match="size: must be >= 1, got 0"):
+        motion.chunks(0)
+
+
+@pytest.mark.parametrize("outputs", [None, ("leg_forces", "leg_lengths", "leg_velocities")])
+def test_chunked_results_concatenate_to_the_one_shot_result_bit_for_bit(tanaka, rng, outputs):
+    motion = _motion(tanaka, rng, 1000)
+    whole = inverse_dynamics(tanaka, motion, loads=LOAD, outputs=outputs)
+    parts = list(inverse_dynamics_chunks(tanaka, motion.chunks(137), loads=LOAD, outputs=outputs))
+    assert len(parts) == 8
+    names = ("leg_forces", "leg_lengths", "leg_velocities") + (("leg_force_parts",) if outputs is None else ())
+    for name in names:
+        axis = 1 if name == "leg_force_parts" else 0
+        np.testing.assert_array_equal(np.concatenate([getattr(p, name) for p in parts], axis=axis), getattr(whole, name))
+
+
+def test_errors_count_samples_from_the_start_of_the_stream(tanaka, rng):
+    motion = _motion(tanaka, rng, 300)
+    pose = motion.pose.copy()
+    pose[250] = tanaka.neutral_pose + [0, 0, 0, 0, 0, np.pi / 2]
+    singular = Motion(motion.time, pose, motion.pose_rate, motion.pose_accel)
+    with pytest.raises(SingularPoseError, match=r"^sample 250 \(t = 0.25 s\): .* \[chunk 2: samples 200-299 of the stream\]") as info:
+        for _ in inverse_dynamics_chunks(tanaka, singular.chunks(100)):
+            pass
+    assert info.value.samples == (250,)
+    limited = tanaka.with_leg_limits((0.18, 0.21))
+    with pytest.raises(UnreachablePoseError) as whole:
+        inverse_dynamics(limited, motion)
+    with pytest.raises(UnreachablePoseError) as streamed:
+        list(inverse_dynamics_chunks(limited, motion.chunks(7), outputs=("leg_forces",)))
+    assert streamed.value.sample == whole.value.sample
+    assert str(streamed.value).startswith(str(whole.value).split(" (")[0])
+
+
+def test_stream_arguments_are_checked(tanaka, rng):
+    with pytest.raises(ModelError, match=r"loads\[0\]: has 5 rows; streamed loads must be constant"):
+        inverse_dynamics_chunks(tanaka, [], loads=[ExternalLoad(force=np.zeros((5, 3)))])
+    with pytest.raises(TypeError, match=r"motion_chunks\[0\]: expected a hexadyn.Motion, got ndarray"):
+        list(inverse_dynamics_chunks(tanaka, [np.zeros((3, 6))]))
+    motion = _motion(tanaka, rng, 10)
+    with pytest.raises(MotionError, match=r"motion_chunks\[1\]: time must keep increasing across chunks"):
+        list(inverse_dynamics_chunks(tanaka, [motion, motion]))
+
+
+def test_a_long_stream_runs_in_flat_memory(tanaka, rng):
+    """2e6 samples through the stream: numpy's peak allocation stays that of a few chunks.
+
+    The one-shot result would need about 97 doubles per sample (1.5 GB); the limit is 40 MB.
+    """
+    chunk, count = 20_000, 100
+    base = _motion(tanaka, rng, chunk)
+
+    def chunks():
+        for k in range(count):
+            yield Motion(base.time + k * chunk * 1e-3, base.pose, base.pose_rate, base.pose_accel)
+
+    peak_force = 0.0
+    tracemalloc.start()
+    try:
+        for result in inverse_dynamics_chunks(tanaka, chunks(), loads=LOAD, outputs=("leg_forces",)):
+            peak_force = max(peak_force, float(np.abs(result.leg_forces).max()))
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 40e6, f"peak {peak / 1e6:.0f} MB"
+    one = inverse_dynamics(tanaka, base, loads=LOAD, outputs=("leg_forces",)).leg_forces
+    assert peak_force == float(np.abs(one).max())
