@@ -83,6 +83,8 @@ def test_generated_lanes_are_current():
     assert _lanes_gen.current(), "run python -m hexadyn._kernels._lanes_gen"
     assert (lean.W, lean.N_IN, lean.N_OUT) == (_lanes_gen.W, len(_lanes_gen.IN_ROWS), len(_lanes_gen.OUT_ROWS))
     assert lean.N_CONSTANTS == len(_lanes_gen.CONSTANTS)
+    codes = ("OK", "BAD_SHAPE", "NOT_FINITE", "UNREACHABLE", "SINGULAR")
+    assert [getattr(FeedForward, c) for c in codes] == [getattr(lean, c) for c in codes]
 
 
 @pytest.mark.parametrize("per_sample", [False, True])

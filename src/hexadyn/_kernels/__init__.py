@@ -21,25 +21,52 @@ Modules, bottom first:
 * ``feasibility``: feasibility of poses and the scaled condition number (design).
 
 May import: numpy, numba, and each other; nothing else of hexadyn (not even ``errors``).
+The names above are re-exported lazily: a kernel module (and numba) loads when one of its
+names is first used, not at ``import hexadyn``.
 """
 
-from .dynamics import _leg_dynamics, inverse_dynamics_batch
-from .feasibility import _segment_distance, feasibility_batch, scaled_cond1_batch
-from .forward import _fk_batch
-from .geometry import (
-    _load_sample,
-    _legs,
-    body_rates,
-    body_rates_batch,
-    kinematics_batch,
-    leg_row,
-    lengths_batch,
-    matrix_rpy,
-    rotation,
-    rotation_batch,
-    rpy_batch,
-)
-from .linalg import _invert_transpose, _solve_wrenches, cond1, determinant, gauss_jordan, solve
+import importlib
+
+# Submodules load on first use of one of their names (PEP 562), so that ``import hexadyn``
+# does not import numba (0.15-0.4 s): only the first computation does.
+_WHERE = {
+    "_leg_dynamics": "dynamics",
+    "inverse_dynamics_batch": "dynamics",
+    "_segment_distance": "feasibility",
+    "feasibility_batch": "feasibility",
+    "scaled_cond1_batch": "feasibility",
+    "_fk_batch": "forward",
+    "_load_sample": "geometry",
+    "_legs": "geometry",
+    "body_rates": "geometry",
+    "body_rates_batch": "geometry",
+    "kinematics_batch": "geometry",
+    "leg_row": "geometry",
+    "lengths_batch": "geometry",
+    "matrix_rpy": "geometry",
+    "rotation": "geometry",
+    "rotation_batch": "geometry",
+    "rpy_batch": "geometry",
+    "_invert_transpose": "linalg",
+    "_solve_wrenches": "linalg",
+    "cond1": "linalg",
+    "determinant": "linalg",
+    "gauss_jordan": "linalg",
+    "solve": "linalg",
+}
+
+
+def __getattr__(name: str):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value  # later look-ups skip this function
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))
+
 
 __all__ = [
     "body_rates",

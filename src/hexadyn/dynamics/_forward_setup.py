@@ -15,7 +15,6 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._platform_kernels import _legs_state, _massless_rhs, _quat_matrix
 from .._arrays import as_array, as_batch
 from ..errors import SingularPoseError, UnreachablePoseError
 from ..model.hexapod import Hexapod
@@ -37,6 +36,8 @@ def rotation_to_quaternion(rotation: ArrayLike) -> np.ndarray:
 
 def quaternion_to_rotation(quaternion: ArrayLike) -> np.ndarray:
     """Rotation matrices of quaternions ``(w, x, y, z)`` (normalised first), (3, 3) or (N, 3, 3)."""
+    from ._platform_kernels import _quat_matrix
+
     q, single = as_batch(quaternion, (4,), "quaternion")
     R = np.empty((q.shape[0], 3, 3))
     for n in range(q.shape[0]):
@@ -71,6 +72,9 @@ class _Model:
     """
 
     def __init__(self, hexapod: Hexapod, timed: tuple, g: np.ndarray):
+        from ._platform_kernels import _legs_state, _massless_rhs  # numba loads here, not at import
+
+        self._legs_state, self._massless_rhs = _legs_state, _massless_rhs
         self.hexapod = hexapod
         body = hexapod.moving_body
         self.mass = body.mass
@@ -94,8 +98,8 @@ class _Model:
     def accel(self, y, F, active, ydot):
         """Fill ydot (13,) given that _legs_state has filled R, J for y."""
         if self.massless:
-            _massless_rhs(y, F, self.mass, self.cb, self.Ib, self.Ibinv, self.g, self.lf, self.lm, self.lp,
-                          self.lplat, active, self.R, self.J, ydot)
+            self._massless_rhs(y, F, self.mass, self.cb, self.Ib, self.Ibinv, self.g, self.lf, self.lm, self.lp,
+                               self.lplat, active, self.R, self.J, ydot)
             return
         from .inverse import task_space_dynamics
 
@@ -111,7 +115,7 @@ class _Model:
 
     def ydot(self, y, F, active, ydot):
         """Fill ydot (13,) of state y under leg forces F (6,), the loads ``active`` (K,) on."""
-        _legs_state(y, self.a, self.b, self.R, self.L, self.Ld, self.J)
+        self._legs_state(y, self.a, self.b, self.R, self.L, self.Ld, self.J)
         self.accel(y, F, active, ydot)
 
 
@@ -132,6 +136,7 @@ def _initial_state(hexapod, initial_pose, initial_velocity, initial_twist):
 
 def _check_start(hexapod, y0, max_condition):
     from ..kinematics.inverse import cond2
+    from ._platform_kernels import _legs_state
 
     R, J, L, Ld = np.empty((3, 3)), np.empty((6, 6)), np.empty(6), np.empty(6)
     _legs_state(y0, hexapod.platform_joints, hexapod.base_joints, R, L, Ld, J)

@@ -42,7 +42,6 @@ from ..kinematics.inverse import leg_kinematics
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import AXES, POSE_COLUMNS, Motion
 from ._forward_setup import _initial_state, _Model
-from ._platform_kernels import _legs_state, _rk4_period
 from .forward import TimedLoad, _package, _timed
 
 __all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "tracking_study"]
@@ -242,6 +241,8 @@ def simulate_tracking(
     -------
     TrackingResult
     """
+    from ._platform_kernels import _legs_state, _rk4_period  # numba loads here, not at import
+
     substeps = _check_tracking(motion, substeps, length_noise, velocity_noise)
     g = gravity_vector(gravity)
     loads = tuple(loads)

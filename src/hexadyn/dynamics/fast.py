@@ -14,7 +14,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from .._kernels import lean
 from ..errors import ShapeError
 from ..kinematics.inverse import cond2, kinematics_arrays, raise_singular, unreachable_error
 from ..model.hexapod import Hexapod
@@ -127,6 +126,8 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
     ``outputs`` a set of names from :data:`OUTPUTS`; ``out`` a mapping name -> (N, 6) buffer.
     Raises as :func:`~hexadyn.inverse_dynamics` does, with the same messages.
     """
+    from .._kernels import lean  # here: numba loads with the first computation, not at import
+
     n = q.shape[0]
     forces = _buffer(out, "leg_forces", n)
     lengths = _buffer(out, "leg_lengths", n) if ("leg_lengths" in outputs or hexapod.leg_limits is not None) else forces

@@ -12,7 +12,6 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._kernels import lean
 from ..errors import ModelError, MotionError, ShapeError
 from ..kinematics.inverse import raise_singular, unreachable_error
 from ..model.hexapod import MAX_CONDITION, Hexapod
@@ -77,8 +76,8 @@ class FeedForward:
     54.7
     """
 
-    OK, BAD_SHAPE, NOT_FINITE, UNREACHABLE, SINGULAR = (lean.OK, lean.BAD_SHAPE, lean.NOT_FINITE, lean.UNREACHABLE,
-                                                        lean.SINGULAR)
+    #: Status codes of ``kernel`` (those of :func:`hexadyn._kernels.lean.one_pose`).
+    OK, BAD_SHAPE, NOT_FINITE, UNREACHABLE, SINGULAR = 0, 1, 2, 3, 4
 
     def __init__(self, hexapod: Hexapod, *, gravity: float | ArrayLike = STANDARD_GRAVITY, loads: Sequence[ExternalLoad] = (),
                  max_condition: float = MAX_CONDITION):
@@ -99,6 +98,9 @@ class FeedForward:
         self.max_condition = max_condition
         limits = hexapod.leg_limits
         lo, hi = (np.empty(0), np.empty(0)) if limits is None else (limits[:, 0], limits[:, 1])
+        from .._kernels import lean  # here: numba loads with the first FeedForward, not at import
+
+        self._lean = lean
         st = lean.new_state(pack_constants(hexapod, self.gravity), pack_loads(loads, 1)[0], lo, hi,
                             lean.SCREEN * max_condition, max_condition)
         #: The kernel's state: constants, settings, info slots and scratch (see _kernels.lean).
@@ -117,13 +119,14 @@ class FeedForward:
             out = np.empty(6)
         elif not (type(out) is np.ndarray and out.dtype is _F8 and out.flags.c_contiguous and out.flags.writeable):
             raise ShapeError(f"out: expected a writeable C-contiguous float64 array of shape (6,), got {out!r}")
-        status = lean.one_pose(self.state, q, qd, qdd, out)
+        status = self.kernel(self.state, q, qd, qdd, out)
         if status:
             raise self.describe(status, q, qd, qdd, out)
         return out
 
     def describe(self, status: int, pose=None, pose_rate=None, pose_accel=None, out=None) -> Exception:
         """The hexadyn error matching a kernel status (after the call that returned it)."""
+        lean = self._lean
         info = self.state[lean.ST_INFO:lean.ST_INFO + 2]
         if status == lean.BAD_SHAPE:
             shapes = ", ".join(str(np.shape(a)) for a in (pose, pose_rate, pose_accel, out))

@@ -54,21 +54,9 @@ from ._forward_setup import (
     quaternion_to_rotation,
     rotation_to_quaternion,
 )
-from ._platform_kernels import (
-    _cond_margin,
-    _det_state,
-    _interp_batch,
-    _interp_forces,
-    _leg_margin,
-    _legs_state,
-    _outputs,
-    _rhs_sampled,
-    _singular_margin,
-)
 from .inverse import STANDARD_GRAVITY, gravity_vector
 from .._arrays import as_array
 from ..errors import ModelError
-from .._kernels import rpy_batch as _rpy_batch
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import POSE_COLUMNS
@@ -162,6 +150,8 @@ class PlatformState:
 
     @cached_property
     def pose(self) -> np.ndarray:
+        from .._kernels import rpy_batch as _rpy_batch
+
         out = np.empty((1, 3))
         _rpy_batch(self.rotation[None], out)
         return np.concatenate([self.position, out[0]])
@@ -256,12 +246,15 @@ class _SampledForces:
     """Leg forces interpolated from samples at ``times`` (M,) (compiled interpolation)."""
 
     def __init__(self, times: np.ndarray, forces: np.ndarray, interpolation: str):
+        from ._platform_kernels import _interp_batch, _interp_forces, _rhs_sampled
+
         self.times = times
         self.coef, self.kind = _force_table(times, forces, interpolation)
         self._buf = np.empty(6)
+        self._interp_forces, self._interp_batch, self._rhs_sampled = _interp_forces, _interp_batch, _rhs_sampled
 
     def __call__(self, t, y):
-        _interp_forces(t, self.times, self.coef, self.kind, self._buf)
+        self._interp_forces(t, self.times, self.coef, self.kind, self._buf)
         return self._buf
 
     def rhs(self, model: _Model, active: np.ndarray):
@@ -270,12 +263,13 @@ class _SampledForces:
             return _python_rhs(model, self, active)
         args = (model.a, model.b, self.times, self.coef, self.kind, model.mass, model.cb, model.Ib, model.Ibinv,
                 model.g, model.lf, model.lm, model.lp, model.lplat, active)
-        return lambda t, y: _rhs_sampled(t, y, *args)
+        rhs_sampled = self._rhs_sampled
+        return lambda t, y: rhs_sampled(t, y, *args)
 
     def at(self, model: _Model, times: np.ndarray, Y: np.ndarray) -> np.ndarray:
         """The forces (N, 6) [N] at the output samples."""
         out = np.empty((times.size, 6))
-        _interp_batch(np.ascontiguousarray(times), self.times, self.coef, self.kind, out)
+        self._interp_batch(np.ascontiguousarray(times), self.times, self.coef, self.kind, out)
         return out
 
 
@@ -320,6 +314,8 @@ def _leg_force_source(leg_forces, force_times, interpolation, t0, model):
 
 
 def _python_rhs(model, forces, active):
+    from ._platform_kernels import _legs_state
+
     def rhs(t, y):
         _legs_state(y, model.a, model.b, model.R, model.L, model.Ld, model.J)
         F = forces(t, y)
@@ -331,6 +327,8 @@ def _python_rhs(model, forces, active):
 
 
 def _call_forces(forces, model, t, y):
+    from ._platform_kernels import _legs_state
+
     _legs_state(y, model.a, model.b, model.R, model.L, model.Ld, model.J)
     return np.array(forces(t, y), dtype=float)
 
@@ -343,6 +341,8 @@ class _StopEvents:
     length limits (``hexapod.leg_limits``), the pose becoming singular (``max_condition``)."""
 
     def __init__(self, hexapod: Hexapod, model: _Model, y0: np.ndarray, max_condition: float | None):
+        from ._platform_kernels import _det_state, _leg_margin, _singular_margin
+
         self.functions = []
         self.max_condition = max_condition
         a, b = model.a, model.b
@@ -377,6 +377,8 @@ class _StopEvents:
     def located(self, sol, t_start: float):
         """(status, message, event_time, event_leg, state) of the event that stopped ``sol``,
         a solve_ivp solution with dense output of the segment begun at ``t_start``."""
+        from ._platform_kernels import _cond_margin
+
         which = [i for i, te in enumerate(sol.t_events) if te.size]
         ev = self.functions[which[0]]
         event_time = float(sol.t_events[which[0]][0])
@@ -398,6 +400,8 @@ class _StopEvents:
         return SimulationStatus.SINGULAR, message, event_time, None, ye
 
     def _leg_limit(self, event_time, ye):
+        from ._platform_kernels import _legs_state
+
         lo, hi = self.lo, self.hi
         Lbuf, Ldbuf, Rbuf, Jbuf = np.empty(6), np.empty(6), np.empty((3, 3)), np.empty((6, 6))
         _legs_state(ye, self.a, self.b, Rbuf, Lbuf, Ldbuf, Jbuf)
@@ -550,6 +554,9 @@ def _result(model, ts, ys, Fs, status, message, event_time, event_leg, nfev, met
 
 
 def _package(hexapod, time, Y, F, status, message, event_time, event_leg, nfev, method, rtol, atol):
+    from .._kernels import rpy_batch as _rpy_batch
+    from ._platform_kernels import _outputs
+
     n = time.shape[0]
     quat = Y[:, 3:7] / np.linalg.norm(Y[:, 3:7], axis=1, keepdims=True)
     if n > 1:  # continuous sign

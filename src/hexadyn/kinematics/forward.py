@@ -37,8 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch
-from .._kernels import _fk_batch
-from .._kernels import rpy_batch as _rpy_batch
+from .. import _kernels
 from ..errors import HexadynError, ShapeError
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
@@ -254,7 +253,7 @@ def forward_kinematics(
         outside = np.any((lengths < lo) | (lengths > hi), axis=1)
     else:
         outside = np.zeros(n, dtype=np.bool_)
-    _fk_batch(lengths, g, bool(sequential), outside, hexapod.platform_joints, hexapod.base_joints,
+    _kernels._fk_batch(lengths, g, bool(sequential), outside, hexapod.platform_joints, hexapod.base_joints,
               tol, max_iter, 0.25 * size, 0.5, 1e-6 * size, pos, R, status, iters, resid, cond1)
     # exact 2-norm condition number where the cheap 1-norm bound cannot rule out singularity
     cand = np.flatnonzero(((status == FKStatus.CONVERGED) | (status == FKStatus.BRANCH_CHANGED))
@@ -266,7 +265,7 @@ def forward_kinematics(
         status[cand[~(c2 <= max_condition)]] = FKStatus.SINGULAR
     pose = np.empty((n, 6))
     pose[:, :3] = pos
-    _rpy_batch(R, pose[:, 3:])
+    _kernels.rpy_batch(R, pose[:, 3:])
     failed = (status == FKStatus.MAX_ITERATIONS) | (status == FKStatus.NO_SOLUTION) | (status == FKStatus.OUTSIDE_LIMITS)
     pose[failed] = np.nan
     R[failed] = np.nan
