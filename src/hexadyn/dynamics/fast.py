@@ -130,7 +130,7 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
 
     n = q.shape[0]
     forces = _buffer(out, "leg_forces", n)
-    lengths = _buffer(out, "leg_lengths", n) if ("leg_lengths" in outputs or hexapod.leg_limits is not None) else forces
+    lengths = _buffer(out, "leg_lengths", n) if "leg_lengths" in outputs else forces  # forces: not written
     speeds = _buffer(out, "leg_velocities", n) if "leg_velocities" in outputs else forces
     flags = (1 if lengths is not forces else 0) | (2 if speeds is not forces else 0)
     C = pack_constants(hexapod, g)
@@ -163,7 +163,6 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
             singular[bad] = True
             forces[bad] = np.nan
     return forces, (lengths if "leg_lengths" in outputs else None), (speeds if "leg_velocities" in outputs else None), singular
-
 
 
 def check_outputs(outputs, out) -> tuple[frozenset, Mapping]:

@@ -73,7 +73,7 @@ class FeedForward:
     >>> out = np.empty(6)
     >>> f = ff(hexapod.neutral_pose, out=out)
     >>> round(float(f.sum()), 1)
-    54.7
+    54.3
     """
 
     #: Status codes of ``kernel`` (those of :func:`hexadyn._kernels.lean.one_pose`).

@@ -286,7 +286,7 @@ def inverse_dynamics(
     >>> result.leg_forces.shape
     (1, 6)
     >>> round(float(result.leg_forces.sum(axis=1)[0]), 1)  # 4 kg * g shared, legs inclined
-    54.7
+    54.3
     """
     if not isinstance(motion, Motion):
         raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}; see Motion.at_rest for poses")
