@@ -296,6 +296,10 @@ def test_feedforward_errors_match_leg_forces(tanaka):
         ff(tanaka.neutral_pose, None, [np.inf, 0, 0, 0, 0, 0])
     with pytest.raises(MotionError, match=r"FeedForward: pose, pose_rate, pose_accel and out must have shape \(6,\)"):
         ff(tanaka.neutral_pose[:5])
+    with pytest.raises(MotionError, match=r"pose: expected shape \(6,\), got \(1, 6\); FeedForward takes one pose per call"):
+        ff(tanaka.neutral_pose[None])
+    with pytest.raises(MotionError, match="pose_rate: expected 6 numbers, got 'fast'"):
+        ff(tanaka.neutral_pose, "fast")
     with pytest.raises(ShapeError, match="out: expected a writeable C-contiguous float64 array of shape"):
         ff(tanaka.neutral_pose, out=np.empty(6, dtype=np.float32))
 

@@ -26,12 +26,16 @@ _F8 = np.dtype(np.float64)
 
 
 def _vector(x, name: str) -> np.ndarray:
-    if type(x) is np.ndarray and x.dtype is _F8 and x.flags.c_contiguous:
+    """x as a C-contiguous float64 vector (the kernel's only signature; no copy if it is one)."""
+    if type(x) is np.ndarray and x.dtype is _F8 and x.ndim == 1 and x.flags.c_contiguous:
         return x
     try:
-        return np.ascontiguousarray(x, dtype=np.float64)
+        arr = np.ascontiguousarray(x, dtype=np.float64)
     except (TypeError, ValueError):
         raise MotionError(f"{name}: expected 6 numbers, got {x!r}") from None
+    if arr.ndim != 1:
+        raise MotionError(f"{name}: expected shape (6,), got {arr.shape}; FeedForward takes one pose per call")
+    return arr
 
 
 class FeedForward:
@@ -117,7 +121,8 @@ class FeedForward:
         qdd = self._zeros if pose_accel is None else _vector(pose_accel, "pose_accel")
         if out is None:
             out = np.empty(6)
-        elif not (type(out) is np.ndarray and out.dtype is _F8 and out.flags.c_contiguous and out.flags.writeable):
+        elif not (type(out) is np.ndarray and out.dtype is _F8 and out.ndim == 1 and out.flags.c_contiguous
+                  and out.flags.writeable):
             raise ShapeError(f"out: expected a writeable C-contiguous float64 array of shape (6,), got {out!r}")
         status = self.kernel(self.state, q, qd, qdd, out)
         if status:
