@@ -30,6 +30,16 @@ SCALAR_BOUND = 8.5e6
 SIMD_BOUND = 77e6
 
 
+def best_cpu(fn, repeat: int) -> float:
+    """Best CPU time of ``repeat`` calls [s]: on a shared machine, the time this process ran."""
+    best = np.inf
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        best = min(best, time.process_time() - t0)
+    return best
+
+
 def kernel_flops() -> dict[str, int]:
     """Operations per pose in the generated lane kernel (read with ast), plus sin/cos."""
     import ast
@@ -77,30 +87,33 @@ def main() -> None:
           f"numba threads: {__import__('numba').get_num_threads()}, cpus: {os.cpu_count()}; best of {reps}")
     motion = random_motion(hexapod, n_big, rng)
     out = np.empty((n_big, 6))
-    t_today = best_of(lambda: inverse_dynamics(hexapod, motion, loads=load), max(2, reps - 2))
-    t_fast = best_of(lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=forces_only, parallel=False), reps)
-    t_out = best_of(lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=forces_only, parallel=False,
-                                             out={"leg_forces": out}), reps)
-    t_full = best_of(lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=full, parallel=False), reps)
+    cases = [
+        ("today: inverse_dynamics (full result)", lambda: inverse_dynamics(hexapod, motion, loads=load)),
+        ("fast path, forces only, 1 thread",
+         lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=forces_only, parallel=False)),
+        ("  the same into out= buffers",
+         lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=forces_only, parallel=False,
+                                  out={"leg_forces": out})),
+        ("fast path, forces+lengths+speeds, 1 thr",
+         lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=full, parallel=False)),
+    ]
+    rows = [(name, best_of(fn, reps), best_cpu(fn, reps)) for name, fn in cases]
     n_np = 2000
     t_np = best_of(lambda: [numpy_per_pose(hexapod, motion.pose[i], motion.pose_rate[i], motion.pose_accel[i])
                             for i in range(n_np)], 3) / n_np * n_big
-    rows = [
-        ("today: inverse_dynamics (full result)", t_today),
-        ("fast path, forces only, 1 thread", t_fast),
-        ("  the same into out= buffers", t_out),
-        ("fast path, forces+lengths+speeds, 1 thr", t_full),
-        ("per-pose numpy loop (extrapolated)", t_np),
-    ]
-    print(f"\n{'case':<42}{'N':>10}{'time [s]':>11}{'M poses/s':>11}{'vs today':>10}{'vs numpy':>10}")
-    for name, t in rows:
-        print(f"{name:<42}{n_big:>10}{t:>11.4f}{n_big / t / 1e6:>11.2f}{t_today / t:>9.1f}x{t_np / t:>9.0f}x")
+    rows.append(("per-pose numpy loop (extrapolated)", t_np, t_np))
+    t_today = rows[0][1]
+    print("\n(wall: best wall-clock time; cpu: best CPU time of this process, less disturbed by other load)")
+    print(f"{'case':<42}{'N':>9}{'wall [s]':>10}{'M/s wall':>10}{'M/s cpu':>9}{'vs today':>10}{'vs numpy':>10}")
+    for name, t, tc in rows:
+        print(f"{name:<42}{n_big:>9}{t:>10.4f}{n_big / t / 1e6:>10.2f}{n_big / tc / 1e6:>9.2f}{t_today / t:>9.1f}x"
+              f"{t_np / t:>9.0f}x")
 
     flops = kernel_flops()
-    rate = n_big / t_out
+    rate = n_big / min(rows[2][1], rows[2][2])
     print(f"\nper pose in the kernel: {flops.pop('total flops')} flops (" + ", ".join(f"{k} {v}" for k, v in flops.items())
           + "); the physics needs about 650 (issue 13)")
-    print(f"forces only, into out=: {rate / 1e6:.2f} M/s = {rate / SCALAR_BOUND:.0%} of the scalar bound "
+    print(f"forces only, into out= (best of wall and cpu): {rate / 1e6:.2f} M/s = {rate / SCALAR_BOUND:.0%} of the scalar bound "
           f"({SCALAR_BOUND / 1e6:.1f} M/s), {rate / SIMD_BOUND:.0%} of the SIMD bound ({SIMD_BOUND / 1e6:.0f} M/s)")
 
     print(f"\n{'threads (forces only, into out=)':<42}{'N':>10}{'1 thread':>11}{'all':>11}{'ratio':>10}")
