@@ -215,6 +215,8 @@ def test_outputs_are_validated(tanaka):
         inverse_dynamics(tanaka, motion, outputs=("leg_lengths",))
     with pytest.raises(ValueError, match="out: needs outputs="):
         inverse_dynamics(tanaka, motion, out={"leg_forces": np.empty((1, 6))})
+    with pytest.raises(ValueError, match="parallel: needs outputs="):
+        inverse_dynamics(tanaka, motion, parallel=True)
 
 
 def test_huge_angles_use_the_full_range_reduction(tanaka, rng):

@@ -297,7 +297,8 @@ def inverse_dynamics(
     if outputs is not None:
         return _fast(hexapod, motion, loads, g, max_condition, on_singular, outputs, out, parallel)
     if out is not None or parallel is not None:
-        raise ValueError("out: needs outputs= (out= and parallel= belong to the fast path)")
+        name = "out" if out is not None else "parallel"
+        raise ValueError(f"{name}: needs outputs= (out= and parallel= belong to the fast path)")
     L, Ld, Ldd, J, wrench, parts, forces, singular, leg_q = _solve(
         hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time
     )
