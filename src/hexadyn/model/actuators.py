@@ -52,7 +52,11 @@ class _PerLeg:
 
     def __post_init__(self):
         for name, (unit, rules) in self._spec.items():
-            object.__setattr__(self, name, _per_leg(type(self).__name__, name, getattr(self, name), unit, **rules))
+            rules = dict(rules)
+            value = getattr(self, name)
+            if rules.pop("optional", False) and value is None:
+                continue
+            object.__setattr__(self, name, _per_leg(type(self).__name__, name, value, unit, **rules))
         self._check()
 
     def _check(self):
@@ -102,18 +106,39 @@ class HydraulicCylinder(_PerLeg):
         Rod diameter d, 0 <= d < D.
     back_pressure : float or (6,), [Pa]
         Pressure on the side that is not driving (return line / tank), >= 0.
+    bulk_modulus : float or (6,), [Pa], optional
+        Effective bulk modulus beta of the oil (with hose and entrained-air compliance), > 0.
+        Given, the oil column is a spring of stiffness :meth:`stiffness` in series with the
+        strut (:meth:`Actuator.leg_stiffness`); None (default): incompressible oil.
+    dead_volume : float, (cap, rod), or (6, 2) rows of (cap, rod), [m^3]
+        Oil volume of each chamber that the piston does not sweep (hoses, valve ports, the
+        end clearance), >= 0: one value for both chambers of every leg, one (cap, rod) pair
+        for every leg, or one pair per leg.
+    stroke : float or (6,), [m], optional
+        Piston travel from fully retracted to fully extended.  None (default): on a hexapod
+        the stroke is the leg's length range (see :meth:`Actuator.leg_stiffness`).
     """
 
     bore: ArrayLike = 0.05
     rod: ArrayLike = 0.025
     back_pressure: ArrayLike = 0.0
-    _spec = {"bore": ("m", dict(positive=True)), "rod": ("m", dict(nonneg=True)), "back_pressure": ("Pa", dict(nonneg=True))}
+    bulk_modulus: ArrayLike | None = None
+    dead_volume: ArrayLike = 0.0
+    stroke: ArrayLike | None = None
+    _spec = {
+        "bore": ("m", dict(positive=True)),
+        "rod": ("m", dict(nonneg=True)),
+        "back_pressure": ("Pa", dict(nonneg=True)),
+        "bulk_modulus": ("Pa", dict(positive=True, optional=True)),
+        "stroke": ("m", dict(positive=True, optional=True)),
+    }
 
     def _check(self):
         bad = np.flatnonzero(self.rod >= self.bore)
         if bad.size:
             i = int(bad[0])
             raise ModelError(f"HydraulicCylinder.rod: leg {i + 1} rod {float(self.rod[i])!r} m must be smaller than the bore {float(self.bore[i])!r} m")
+        object.__setattr__(self, "dead_volume", _dead_volumes(self.dead_volume))
 
     @property
     def cap_area(self) -> np.ndarray:
@@ -124,6 +149,90 @@ class HydraulicCylinder(_PerLeg):
     def rod_area(self) -> np.ndarray:
         """Annulus (rod-side) area pi (D^2 - d^2) / 4, (6,) [m^2]."""
         return np.pi * (self.bore**2 - self.rod**2) / 4.0
+
+    def chamber_volumes(self, position: ArrayLike, stroke: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Oil volumes ``(V_cap, V_rod)`` [m^3] at piston positions [m] from fully retracted.
+
+        ``V_cap = V0_cap + A_cap x`` and ``V_rod = V0_rod + A_rod (stroke - x)``; shapes as
+        :meth:`stiffness`.
+        """
+        x, s = self._position(position, stroke)
+        return self.dead_volume[:, 0] + self.cap_area * x, self.dead_volume[:, 1] + self.rod_area * (s - x)
+
+    def stiffness(self, position: ArrayLike, stroke: ArrayLike | None = None) -> np.ndarray:
+        """Axial stiffness of the two oil columns [N/m] at a piston position.
+
+        ``k = beta (A_cap^2 / V_cap + A_rod^2 / V_rod)``: both chambers are closed (a blocked
+        valve, or a servo valve near null) and each acts as a spring on the piston.
+
+        Parameters
+        ----------
+        position : float, (6,) or (N, 6), [m]
+            Piston travel from fully retracted, ``0 <= x <= stroke``.
+        stroke : float or (6,), [m], optional
+            Overrides :attr:`stroke` (needed if that is None).
+
+        Returns
+        -------
+        ndarray, shape (6,) or (N, 6), [N/m]
+
+        Raises
+        ------
+        ModelError
+            Without ``bulk_modulus`` or a stroke, or where a chamber volume would be zero.
+        ValueError
+            For a position outside ``[0, stroke]``.
+        """
+        if self.bulk_modulus is None:
+            raise ModelError("HydraulicCylinder.bulk_modulus: needed for the oil-column stiffness (Pa); it is None")
+        V_cap, V_rod = self.chamber_volumes(position, stroke)
+        for name, V in (("cap", V_cap), ("rod", V_rod)):
+            if np.any(V <= 0.0):
+                raise ModelError(f"HydraulicCylinder.dead_volume: the {name}-side chamber is empty at the end of the "
+                                 "stroke (infinite oil stiffness); give a positive dead volume")
+        return self.bulk_modulus * (self.cap_area**2 / V_cap + self.rod_area**2 / V_rod)
+
+    def _position(self, position, stroke):
+        if stroke is None:
+            if self.stroke is None:
+                raise ModelError("HydraulicCylinder.stroke: needed for the rod-side volume (m); it is None "
+                                 "(on a hexapod the leg length limits give it)")
+            s = self.stroke
+        else:
+            s = _per_leg("HydraulicCylinder", "stroke", stroke, "m", positive=True)
+        x = np.asarray(position, dtype=np.float64)
+        if x.ndim == 0:
+            x = np.full(6, float(x))
+        if x.shape[-1:] != (6,) or x.ndim > 2:
+            raise ValueError(f"position: expected a number, (6,) or (N, 6) [m], got shape {x.shape}")
+        tol = 1e-9 * s
+        if not np.all(np.isfinite(x)) or np.any(x < -tol) or np.any(x > s + tol):
+            bad = np.argwhere(~((x >= -tol) & (x <= s + tol)))[0]
+            leg = int(bad[-1])
+            raise ValueError(f"position: leg {leg + 1} piston position {float(x[tuple(bad)])!r} m is outside the stroke "
+                             f"[0, {float(s[leg])!r}] m")
+        return np.clip(x, 0.0, s), s
+
+
+def _dead_volumes(value) -> np.ndarray:
+    """Dead volumes as a read-only (6, 2) array of (cap, rod) [m^3]."""
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ModelError(f"HydraulicCylinder.dead_volume: expected m^3 as a number, a (cap, rod) pair or (6, 2), got {value!r}") from None
+    if arr.ndim == 0:
+        arr = np.full((6, 2), float(arr))
+    elif arr.shape == (2,):
+        arr = np.tile(arr, (6, 1))
+    if arr.shape != (6, 2):
+        raise ModelError(f"HydraulicCylinder.dead_volume: expected a number, a (cap, rod) pair or (6, 2), got shape {arr.shape}")
+    bad = np.argwhere(~(np.isfinite(arr) & (arr >= 0.0)))
+    if bad.size:
+        i, j = (int(v) for v in bad[0])
+        raise ModelError(f"HydraulicCylinder.dead_volume: leg {i + 1} {('cap', 'rod')[j]} side is {float(arr[i, j])!r} m^3; "
+                         "must be finite and >= 0")
+    arr.flags.writeable = False
+    return arr
 
 
 @dataclass(frozen=True, eq=False)
@@ -215,11 +324,26 @@ class ActuatorLimits:
 
 @dataclass(frozen=True, eq=False)
 class Actuator:
-    """How the legs are driven: friction, a hydraulic or an electric drive, and ratings.
+    """How the legs are driven: friction, a hydraulic or an electric drive, ratings, compliance.
 
     Give at most one of ``hydraulic`` and ``electric``.  Mounted on a hexapod with
     :meth:`hexadyn.Hexapod.with_actuator`; every inverse-dynamics result of that hexapod
     then carries :class:`ActuatorResult` as ``result.actuation``.
+
+    Parameters
+    ----------
+    stiffness : float or (6,), [N/m], optional
+        The strut's own axial stiffness (screw and nut, structure, the spring of an
+        isolation strut), > 0; None (default): a rigid strut.
+    damping : float or (6,), [N s/m], optional
+        Axial damping of the whole leg, between its joints (in parallel with the spring
+        chain), >= 0; None (default): none.
+
+    Notes
+    -----
+    The leg's compliances act in series (:meth:`leg_stiffness`): the strut and, with a
+    ``bulk_modulus``, the oil column of the hydraulic cylinder.  A leg with neither is a pure
+    force source (stiffness 0), as in :func:`hexadyn.forward_dynamics`.
     """
 
     friction: Friction | None = None
@@ -227,6 +351,8 @@ class Actuator:
     electric: ElectricActuator | None = None
     limits: ActuatorLimits | None = None
     name: str = ""
+    stiffness: ArrayLike | None = None
+    damping: ArrayLike | None = None
 
     def __post_init__(self):
         for field_name, cls in (("friction", Friction), ("hydraulic", HydraulicCylinder), ("electric", ElectricActuator), ("limits", ActuatorLimits)):
@@ -235,11 +361,71 @@ class Actuator:
                 raise ModelError(f"Actuator.{field_name}: expected a {cls.__name__}, got {type(value).__name__}")
         if self.hydraulic is not None and self.electric is not None:
             raise ModelError("Actuator: give either hydraulic or electric, not both")
+        if self.stiffness is not None:
+            object.__setattr__(self, "stiffness", _per_leg("Actuator", "stiffness", self.stiffness, "N/m", positive=True))
+        if self.damping is not None:
+            object.__setattr__(self, "damping", _per_leg("Actuator", "damping", self.damping, "N s/m", nonneg=True))
+
+    @property
+    def compliant(self) -> bool:
+        """True if the legs have a stiffness (strut or oil column), else they are force sources."""
+        return self.stiffness is not None or (self.hydraulic is not None and self.hydraulic.bulk_modulus is not None)
+
+    @property
+    def leg_damping(self) -> np.ndarray:
+        """Axial damping of each leg, (6,) [N s/m] (zeros if none is given)."""
+        return np.zeros(6) if self.damping is None else np.array(self.damping)
+
+    def leg_stiffness(self, lengths: ArrayLike, leg_limits: ArrayLike | None = None) -> np.ndarray:
+        """Axial stiffness of each leg [N/m] at leg lengths [m]: the compliances in series.
+
+        ``1 / k = 1 / k_strut + 1 / k_oil``, each term present only if modelled
+        (:attr:`stiffness`; :meth:`HydraulicCylinder.stiffness` with a ``bulk_modulus``);
+        zeros if neither is (force-source legs).
+
+        The oil-column term needs the piston's position: the leg is fully retracted at the
+        lower end of its length range, so the piston travel is ``x = L - L_min``, and the
+        stroke is :attr:`HydraulicCylinder.stroke`, or else ``L_max - L_min``.  The range is
+        :attr:`ActuatorLimits.stroke` where given, else ``leg_limits`` (the hexapod's).
+
+        Parameters
+        ----------
+        lengths : (6,) or (N, 6), [m]
+        leg_limits : (2,) or (6, 2), [m], optional
+            The hexapod's leg length limits (used when ``limits.stroke`` is not given).
+
+        Returns
+        -------
+        ndarray, shape as ``lengths``, [N/m]
+        """
+        L = np.asarray(lengths, dtype=np.float64)
+        compliance = np.zeros(L.shape)
+        if self.stiffness is not None:
+            compliance = compliance + 1.0 / self.stiffness
+        hyd = self.hydraulic
+        if hyd is not None and hyd.bulk_modulus is not None:
+            rng = self.limits.stroke if self.limits is not None and self.limits.stroke is not None else leg_limits
+            if rng is None:
+                raise ModelError("Actuator.hydraulic: the oil-column stiffness needs the leg's retracted length: give the "
+                                 "hexapod leg_limits (or ActuatorLimits.stroke); the lower limit is fully retracted")
+            rng = as_limits(rng)
+            stroke = hyd.stroke if hyd.stroke is not None else rng[:, 1] - rng[:, 0]
+            compliance = compliance + 1.0 / hyd.stiffness(L - rng[:, 0], stroke)
+        if not self.compliant:
+            return np.zeros(L.shape)
+        return 1.0 / compliance
 
     def __eq__(self, other):
         if not isinstance(other, Actuator):
             return NotImplemented
-        return all(getattr(self, f.name) == getattr(other, f.name) for f in fields(self))
+        for f in fields(self):
+            a, b = getattr(self, f.name), getattr(other, f.name)
+            if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+                if a is None or b is None or not np.array_equal(a, b):
+                    return False
+            elif a != b:
+                return False
+        return True
 
     __hash__ = None
 
