@@ -43,6 +43,7 @@ from .kinematics.inverse import LegKinematics, condition_number, jacobian, leg_k
 from .model.loads import ExternalLoad
 from .kinematics.motion import Motion, Sinusoid
 from .dynamics.forward import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
+from .dynamics.stiffness import stiffness_matrix
 
 from ._version import __version__
 
@@ -80,6 +81,7 @@ __all__ = [
     "ForwardDynamicsResult",
     "SimulationStatus",
     "TimedLoad",
+    "stiffness_matrix",
     "simulate_tracking",
     "PIDController",
     "ServoActuator",
