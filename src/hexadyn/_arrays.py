@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 
 from .errors import ModelError, ShapeError
 
-__all__ = ["as_array", "as_batch", "as_limits", "per_leg"]
+__all__ = ["as_array", "as_batch", "as_limits", "per_leg", "per_leg_pairs"]
 
 
 def _describe(shape) -> str:
@@ -103,4 +103,25 @@ def as_limits(limits: ArrayLike) -> np.ndarray:
         lo, hi = arr[i]
         if not (np.isfinite(lo) and np.isfinite(hi) and 0.0 < lo < hi):
             raise ModelError(f"leg_limits: leg {i + 1} needs 0 < min < max (finite, m), got ({float(lo)!r}, {float(hi)!r})")
+    return arr
+
+
+def per_leg_pairs(owner: str, name: str, value, unit: str, labels: tuple[str, str]) -> np.ndarray:
+    """A non-negative pair per leg as a read-only (6, 2) array: one number for all, one pair
+    ``labels`` for every leg, or one pair per leg (6, 2).  Errors name ``owner.name``."""
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ModelError(f"{owner}.{name}: expected {unit} as a number, a {labels} pair or (6, 2), got {value!r}") from None
+    if arr.ndim == 0:
+        arr = np.full((6, 2), float(arr))
+    elif arr.shape == (2,):
+        arr = np.tile(arr, (6, 1))
+    if arr.shape != (6, 2):
+        raise ModelError(f"{owner}.{name}: expected a number, a {labels} pair or (6, 2), got shape {arr.shape}")
+    bad = np.argwhere(~(np.isfinite(arr) & (arr >= 0.0)))
+    if bad.size:
+        i, j = (int(v) for v in bad[0])
+        raise ModelError(f"{owner}.{name}: leg {i + 1} {labels[j]} side is {float(arr[i, j])!r} {unit}; must be finite and >= 0")
+    arr.flags.writeable = False
     return arr

@@ -29,7 +29,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_limits
+from .._arrays import as_limits, per_leg_pairs
 from .._arrays import per_leg as _per_leg
 from ..errors import ModelError
 
@@ -138,7 +138,7 @@ class HydraulicCylinder(_PerLeg):
         if bad.size:
             i = int(bad[0])
             raise ModelError(f"HydraulicCylinder.rod: leg {i + 1} rod {float(self.rod[i])!r} m must be smaller than the bore {float(self.bore[i])!r} m")
-        object.__setattr__(self, "dead_volume", _dead_volumes(self.dead_volume))
+        object.__setattr__(self, "dead_volume", per_leg_pairs("HydraulicCylinder", "dead_volume", self.dead_volume, "m^3", ("cap", "rod")))
 
     @property
     def cap_area(self) -> np.ndarray:
@@ -212,27 +212,6 @@ class HydraulicCylinder(_PerLeg):
             raise ValueError(f"position: leg {leg + 1} piston position {float(x[tuple(bad)])!r} m is outside the stroke "
                              f"[0, {float(s[leg])!r}] m")
         return np.clip(x, 0.0, s), s
-
-
-def _dead_volumes(value) -> np.ndarray:
-    """Dead volumes as a read-only (6, 2) array of (cap, rod) [m^3]."""
-    try:
-        arr = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ModelError(f"HydraulicCylinder.dead_volume: expected m^3 as a number, a (cap, rod) pair or (6, 2), got {value!r}") from None
-    if arr.ndim == 0:
-        arr = np.full((6, 2), float(arr))
-    elif arr.shape == (2,):
-        arr = np.tile(arr, (6, 1))
-    if arr.shape != (6, 2):
-        raise ModelError(f"HydraulicCylinder.dead_volume: expected a number, a (cap, rod) pair or (6, 2), got shape {arr.shape}")
-    bad = np.argwhere(~(np.isfinite(arr) & (arr >= 0.0)))
-    if bad.size:
-        i, j = (int(v) for v in bad[0])
-        raise ModelError(f"HydraulicCylinder.dead_volume: leg {i + 1} {('cap', 'rod')[j]} side is {float(arr[i, j])!r} m^3; "
-                         "must be finite and >= 0")
-    arr.flags.writeable = False
-    return arr
 
 
 @dataclass(frozen=True, eq=False)
