@@ -44,6 +44,7 @@ from .model.loads import ExternalLoad
 from .kinematics.motion import Motion, Sinusoid
 from .dynamics.forward import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
 from .dynamics.stiffness import stiffness_matrix
+from .dynamics.modes import ModalResult, modes
 
 from ._version import __version__
 
@@ -82,6 +83,8 @@ __all__ = [
     "SimulationStatus",
     "TimedLoad",
     "stiffness_matrix",
+    "modes",
+    "ModalResult",
     "simulate_tracking",
     "PIDController",
     "ServoActuator",
