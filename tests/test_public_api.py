@@ -13,7 +13,7 @@ def test_top_level_names_are_pinned():
         "ForwardKinematicsError", "forward_dynamics", "ForwardDynamicsResult", "SimulationStatus", "TimedLoad",
         "simulate_tracking", "PIDController", "ServoActuator", "TrackingResult", "HexadynError", "ModelError", "MotionError", "ShapeError",
         "SingularPoseError", "UnreachablePoseError",
-        "stiffness_matrix", "modes", "ModalResult",
+        "stiffness_matrix", "modes", "ModalResult", "linearize", "LinearModel",
     ])
     for name in hexadyn.__all__:
         assert hasattr(hexadyn, name), name

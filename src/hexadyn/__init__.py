@@ -45,6 +45,7 @@ from .kinematics.motion import Motion, Sinusoid
 from .dynamics.forward import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
 from .dynamics.stiffness import stiffness_matrix
 from .dynamics.modes import ModalResult, modes
+from .dynamics.linear import LinearModel, linearize
 
 from ._version import __version__
 
@@ -85,6 +86,8 @@ __all__ = [
     "stiffness_matrix",
     "modes",
     "ModalResult",
+    "linearize",
+    "LinearModel",
     "simulate_tracking",
     "PIDController",
     "ServoActuator",
