@@ -1,7 +1,8 @@
 """Independent cross-checks of hexadyn's physics against other engines.
 
 :mod:`hexadyn.crosscheck.pinocchio_model` recomputes the platform wrench and the leg forces
-with Pinocchio's recursive Newton-Euler algorithm on a free-flyer model of the moving body.
+with Pinocchio's recursive Newton-Euler algorithm on a free-flyer model of the moving body;
+:mod:`hexadyn.crosscheck.pinocchio_modes` the closed chain's mass and stiffness matrices.
 Pinocchio is an optional dependency: ``pip install hexadyn[crosscheck]``.  It is imported
 only when a function of that module is called, so importing this package never needs it.
 """
@@ -22,6 +23,7 @@ from .pinocchio_legs import (
     closed_chain_dynamics,
     closed_chain_state,
 )
+from .pinocchio_modes import closed_chain_frequencies, closed_chain_mass_matrix, closed_chain_stiffness
 
 __all__ = [
     "build_model",
@@ -36,4 +38,7 @@ __all__ = [
     "build_closed_chain_model",
     "closed_chain_state",
     "closed_chain_dynamics",
+    "closed_chain_mass_matrix",
+    "closed_chain_stiffness",
+    "closed_chain_frequencies",
 ]
