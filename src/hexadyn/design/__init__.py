@@ -1,4 +1,5 @@
-"""Design support: feasibility, workspace, motion envelope, payload capacity, sizing, sweeps.
+"""Design support: feasibility, workspace, motion envelope, payload capacity, sizing, sweeps,
+stiffness and lowest natural frequency across the motion and the workspace.
 
 Every analysis takes a hexapod and the limits it must respect (stroke, joint angles, leg
 clearance, singularity, actuator ratings) and is batched over poses.  ``sweep`` runs an
@@ -10,5 +11,7 @@ May import: ``dynamics``, ``kinematics``, ``model``, the kernels, the boundary h
 
 from .analysis import *  # noqa: F401,F403
 from .analysis import VIOLATIONS, __all__ as _analysis_all
+from .stiffness import *  # noqa: F401,F403
+from .stiffness import __all__ as _stiffness_all
 
-__all__ = [*_analysis_all, "VIOLATIONS"]
+__all__ = [*_analysis_all, "VIOLATIONS", *_stiffness_all]

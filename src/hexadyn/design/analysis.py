@@ -31,6 +31,7 @@ from ..model.hexapod import Hexapod
 from ..model.rigid_body import RigidBody
 from ..kinematics.inverse import _cond2, jacobian
 from ..kinematics.motion import AXES, Motion, Sinusoid, axis_index
+from .stiffness import stiffness_violation
 
 __all__ = [
     "JointLimits",
@@ -665,7 +666,8 @@ class EnvelopeResult:
 
     ``table`` is a pandas DataFrame with columns ``axis``, ``frequency_Hz``, ``amplitude``
     (m or rad), ``amplitude_unit``, ``peak_velocity`` (m/s or rad/s), ``peak_acceleration``
-    (m/s^2 or rad/s^2) and ``binding`` (stroke, joint, clearance, singular, speed, force).
+    (m/s^2 or rad/s^2) and ``binding`` (stroke, joint, clearance, singular, frequency, stiffness,
+    speed, force).
     """
 
     table: object
@@ -686,6 +688,9 @@ def _envelope_violation(hexapod, limits, motion, joints, clearance, max_conditio
     if not feas.ok.all():
         code = int(feas.code[np.argmax(~feas.ok)])
         return {1: "stroke", 2: "stroke", 3: "joint", 4: "joint", 5: "clearance", 6: "singular"}[code]
+    binding = stiffness_violation(hexapod, limits, motion.pose, loads=loads, gravity=gravity)
+    if binding is not None:
+        return binding
     if limits is None or (limits.speed is None and limits.force is None):
         return None
     res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")

@@ -31,7 +31,7 @@ from ..model.loads import ExternalLoad
 from .inverse import STANDARD_GRAVITY, gravity_vector, task_space_dynamics
 from .stiffness import _stiffness_parts, leg_damping
 
-__all__ = ["ModalResult", "modes", "mass_matrix", "MOTION_NAMES", "SHAPE_COLUMNS"]
+__all__ = ["ModalResult", "modes", "mass_matrix", "natural_frequencies", "MOTION_NAMES", "SHAPE_COLUMNS"]
 
 #: Readable names of the six twist coordinates (rotations about the base axes x, y, z).
 MOTION_NAMES = ("x translation", "y translation", "z translation", "roll", "pitch", "yaw")
@@ -170,7 +170,7 @@ def modes(
     lam, phi = _solve_modes(K, M)
     omega = np.sqrt(np.where(lam > 0, lam, np.nan))
     zeta = np.einsum("nij,nik,nkj->nj", phi, C, phi) / (2.0 * omega)
-    labels = tuple(_labels(phi[n], M[n]) for n in range(q.shape[0]))
+    labels = _labels(phi, M)
     out = dict(pose=q, frequencies=omega / (2 * np.pi), damping_ratios=zeta, shapes=phi, eigenvalues=lam,
                mass_matrix=M, stiffness_matrix=K, damping_matrix=C)
     if single:
@@ -203,12 +203,21 @@ def _solve_modes(K: np.ndarray, M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return lam, phi
 
 
-def _labels(phi: np.ndarray, M: np.ndarray) -> tuple[str, ...]:
-    """Readable dominant motions of the mode shapes (columns of phi)."""
-    energy = phi**2 * np.diag(M)[:, None]
-    out = []
-    for j in range(6):
-        e = energy[:, j]
-        order = [i for i in np.argsort(-e) if e[i] >= 0.25 * e.max()]
-        out.append(" + ".join(MOTION_NAMES[i] for i in order))
-    return tuple(out)
+def _labels(phi: np.ndarray, M: np.ndarray) -> tuple[tuple[str, ...], ...]:
+    """Readable dominant motions of the mode shapes (columns of phi (N, 6, 6)), per pose."""
+    energy = phi**2 * np.diagonal(M, axis1=1, axis2=2)[:, :, None]
+    share = (energy / energy.max(axis=1, keepdims=True)).transpose(0, 2, 1).tolist()  # (N, mode, coord)
+    order = np.argsort(-energy, axis=1, kind="stable").transpose(0, 2, 1).tolist()
+    return tuple(tuple(" + ".join(MOTION_NAMES[i] for i in o if sh[i] >= 0.25) for o, sh in zip(orders, shares))
+                 for orders, shares in zip(order, share))
+
+
+def natural_frequencies(K: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """Undamped natural frequencies [Hz] (N, 6), ascending, of symmetric K and M (N, 6, 6).
+
+    Batched: ``M = L L^T`` (Cholesky), eigenvalues of ``L^-1 K L^-T``; NaN where negative.
+    """
+    Linv = np.linalg.inv(np.linalg.cholesky(M))
+    A = Linv @ K @ np.swapaxes(Linv, -1, -2)
+    lam = np.linalg.eigvalsh(0.5 * (A + np.swapaxes(A, -1, -2)))
+    return np.sqrt(np.where(lam > 0, lam, np.nan)) / (2 * np.pi)

@@ -271,6 +271,9 @@ class ActuatorLimits:
         Largest motor torque magnitude.
     motor_speed : float, [rad/s]
         Largest motor speed magnitude.
+    min_frequency, min_stiffness : float, [Hz], [N/m]
+        Lowest natural frequency and smallest (length-scaled) stiffness eigenvalue allowed at
+        any pose (:mod:`hexadyn.design.stiffness`; the legs need a stiffness).
     """
 
     stroke: tuple | None = None
@@ -280,6 +283,8 @@ class ActuatorLimits:
     flow: float | None = None
     torque: float | None = None
     motor_speed: float | None = None
+    min_frequency: float | None = None
+    min_stiffness: float | None = None
 
     def __post_init__(self):
         if self.stroke is not None:
