@@ -86,3 +86,18 @@ def test_limits_need_compliant_legs(tanaka):
     with pytest.raises(ModelError, match="ActuatorLimits.min_frequency"):
         ActuatorLimits(min_frequency=-1.0)
     assert design.stiffness_violation(tanaka, ActuatorLimits(force=10.0), tanaka.neutral_pose) is None
+
+
+def test_sweep_metrics_and_envelope_bind_on_min_frequency():
+    from hexadyn.design import sweep as sw
+
+    params = dict(base_radius=0.25, platform_radius=0.18, base_spacing=0.3, platform_spacing=0.35, neutral_height=0.3,
+                  stroke=0.12, leg_stiffness=3e5, metrics=("envelope",), envelope_axes=("z",), frequencies=(1.0,))
+    out = sw.symmetric_metrics(params)
+    hexapod, _, _, _ = sw.symmetric_hexapod(params)
+    assert out["lowest_frequency_Hz"] == pytest.approx(modes(hexapod, hexapod.neutral_pose).frequencies[0], rel=1e-12)
+    assert out["envelope_z_1Hz_binding"] == "stroke"
+    bound = dict(params, min_frequency=0.98 * out["lowest_frequency_Hz"])
+    limited = sw.symmetric_metrics(bound)
+    assert limited["envelope_z_1Hz_binding"] == "frequency"
+    assert 0 < limited["envelope_z_1Hz_m"] < out["envelope_z_1Hz_m"]

@@ -308,6 +308,9 @@ SYMMETRIC_PARAMETERS: dict[str, tuple[str, Any, str]] = {
     "platform_max_angle": ("angle", math.pi / 2, "largest platform joint angle from -z"),
     "clearance": ("length", 0.0, "leg diameter (capsules must not overlap)"),
     "max_condition": ("dimensionless", None, "largest scaled condition number"),
+    "leg_stiffness": ("stiffness", None, "axial stiffness of each leg (enables the stiffness metrics)"),
+    "min_frequency": ("frequency", None, "lowest natural frequency allowed (needs leg_stiffness)"),
+    "min_stiffness": ("stiffness", None, "smallest scaled stiffness eigenvalue allowed (needs leg_stiffness)"),
     "frequencies": ("frequency", (0.5, 2.0), "envelope frequencies (a list)"),
     "envelope_axes": ("name", ("x", "z", "yaw"), "envelope axes (a list)"),
     "workspace_samples": ("count", 2**16, "workspace volume samples"),
@@ -352,7 +355,12 @@ def symmetric_hexapod(params: Mapping[str, Any]):
         stroke = (p["min_length"], p["max_length"])
     else:
         raise ModelError("symmetric_metrics: needs stroke, or min_length and max_length")
-    limits = ActuatorLimits(stroke=stroke, force=p["force"], speed=p["speed"])
+    limits = ActuatorLimits(stroke=stroke, force=p["force"], speed=p["speed"], min_frequency=p["min_frequency"],
+                            min_stiffness=p["min_stiffness"])
+    if p["leg_stiffness"] is not None:
+        from ..model.actuators import Actuator
+
+        hexapod = hexapod.with_actuator(Actuator(stiffness=float(p["leg_stiffness"])))
     joints = JointLimits(base_max_angle=p["base_max_angle"], platform_max_angle=p["platform_max_angle"])
     return hexapod, limits, joints, p
 
@@ -374,9 +382,13 @@ def symmetric_metrics(params: Mapping[str, Any]) -> dict:
         ``workspace_error_m3``, ``travel_<axis>_min_<unit>`` / ``_max_<unit>`` for the six axes,
         ``inscribed_sphere_m``, ``condition_number`` (scaled, 2-norm, neutral pose),
         ``payload_capacity_kg`` (static, neutral pose; with ``force``), and per envelope axis
-        and frequency ``envelope_<axis>_<f>Hz_<unit>`` with ``..._binding``.
+        and frequency ``envelope_<axis>_<f>Hz_<unit>`` with ``..._binding``; with
+        ``leg_stiffness``, ``lowest_frequency_Hz`` and ``min_stiffness_N_per_m`` (neutral pose;
+        :mod:`hexadyn.design.stiffness`), and ``min_frequency`` / ``min_stiffness`` bind the
+        envelope.
     """
     from .. import design
+    from ..kinematics.motion import Motion
 
     hexapod, limits, joints, p = symmetric_hexapod(params)
     kw = dict(joints=joints, clearance=float(p["clearance"]),
@@ -398,6 +410,10 @@ def symmetric_metrics(params: Mapping[str, Any]) -> dict:
         out["inscribed_sphere_m"] = design.inscribed_sphere(hexapod, limits, points=2048, tol=1e-5, **kw) if ok else 0.0
     if "condition" in groups:
         out["condition_number"] = float(design.scaled_condition_number(hexapod, hexapod.neutral_pose))
+    if p["leg_stiffness"] is not None and ok:
+        worst = design.stiffness_along_motion(hexapod, Motion.at_rest(hexapod.neutral_pose)).minimum()
+        out["lowest_frequency_Hz"] = worst["lowest_frequency_Hz"]
+        out["min_stiffness_N_per_m"] = worst["min_stiffness_N_per_m"]
     if "capacity" in groups and limits.force is not None:
         out["payload_capacity_kg"] = design.payload_capacity(hexapod, limits).capacity
     if "envelope" in groups:
