@@ -24,6 +24,13 @@ the cylinder's weight and each piston adds ``min_mass g`` to its leg's force) an
 ``min_inertia`` [kg m^2]: :func:`effective_legs` returns that model, so hexadyn can be asked
 for exactly the same physics.
 
+Leg stiffness and damping: with compliant legs (:class:`~hexadyn.Actuator` ``stiffness``,
+a hydraulic ``bulk_modulus``, ``damping``) each slide joint gets MuJoCo's joint spring and
+damper, ``stiffness`` = the leg's stiffness at the neutral pose (a linear spring; the oil
+column's change with the piston position is not exported), ``damping`` = the leg's damping
+and ``springref`` = ``F_hold / k``: the spring alone holds the neutral pose statically
+(gravity, effective legs) at ``ctrl = 0``, so ``ctrl`` is the force added to the holding force.
+
 Solver: ``timestep`` 1 ms, ``implicitfast`` integrator, Newton solver (tolerance 1e-10, 100
 iterations), contacts disabled, gravity set explicitly (MuJoCo's default is 9.81, hexadyn's
 9.80665).  Equality constraints are soft in MuJoCo; ``solref = (2 timestep, 1)`` (the
@@ -141,6 +148,7 @@ def to_mjcf(
     body = hexapod.moving_body
     I = body.inertia
     limits = hexapod.leg_limits
+    springs = _leg_springs(hexapod, legs, g)
 
     x = ['<mujoco model=' + quoteattr(f"hexadyn {hexapod.name}") + '>',
          "  <!-- written by hexadyn.mjcf: SI units; leg i = actuator leg{i}, ctrl = leg force [N], "
@@ -183,6 +191,9 @@ def to_mjcf(
         rng = ""
         if limits is not None:
             rng = f' range="{limits[i, 0] - L0[i]:.12g} {limits[i, 1] - L0[i]:.12g}"'
+        if springs is not None:
+            k, c, ref = (float(v[i]) for v in springs)
+            rng += f' stiffness="{k:.12g}" springref="{ref:.12g}" damping="{c:.12g}"'
         x.append(f'        <joint name="leg{n}_slide" type="slide" axis="0 0 1"{rng}/>')
         x.append(f'        <geom type="capsule" fromto="0 0 {-0.55 * L0[i]:.6g} 0 0 0" size="{0.6 * r_leg:.6g}" rgba="0.75 0.75 0.78 1"/>')
         x.append(f'        <site name="leg{n}_A" pos="0 0 0"/>')
@@ -223,6 +234,19 @@ def to_mjcf(
     x.append("  </sensor>")
     x.append("</mujoco>")
     return "\n".join(x) + "\n"
+
+
+def _leg_springs(hexapod, legs, g):
+    """(k, c, springref) per leg (6,) each, or None for legs without stiffness."""
+    from ..dynamics.inverse import leg_forces
+    from ..dynamics.stiffness import leg_damping, leg_stiffness
+
+    act = hexapod.actuator
+    if act is None or not act.compliant:
+        return None
+    k = leg_stiffness(hexapod, hexapod.neutral_leg_lengths)
+    F = leg_forces(hexapod.with_legs(legs), hexapod.neutral_pose, gravity=g)
+    return k, leg_damping(hexapod), F / k
 
 
 def write_mjcf(path: str | PathLike, hexapod, **kwargs) -> None:
