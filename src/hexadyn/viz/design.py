@@ -18,7 +18,8 @@ __all__ = ["DesignPlot", "plot_workspace_slice", "plot_condition_map", "plot_env
            "plot_pareto", "BINDING_MARKERS"]
 
 #: Marker of each binding limit in the envelope chart.
-BINDING_MARKERS = {"stroke": "o", "joint": "s", "clearance": "D", "singular": "X", "speed": "^", "force": "v"}
+BINDING_MARKERS = {"stroke": "o", "joint": "s", "clearance": "D", "singular": "X", "frequency": "P", "stiffness": "*",
+                   "speed": "^", "force": "v"}
 
 _ANGULAR = ("roll", "pitch", "yaw")
 _AXIS_NAMES = {"x": "surge x", "y": "sway y", "z": "heave z", "roll": "roll", "pitch": "pitch", "yaw": "yaw"}
