@@ -156,3 +156,20 @@ def test_modes_need_leg_stiffness():
     hexapod = random_hexapod(rng).with_actuator(Actuator(damping=10.0))
     with pytest.raises(ModelError, match="modes need leg stiffness"):
         modes(hexapod, hexapod.neutral_pose)
+
+
+def test_follower_loads_give_the_general_eigenproblem():
+    from hexadyn import ExternalLoad
+
+    rng = np.random.default_rng(9)
+    hexapod = random_hexapod(rng).with_actuator(Actuator(stiffness=rng.uniform(2e3, 5e3, 6)))
+    loads = [ExternalLoad(force=[30.0, -20.0, -60.0], moment=[2.0, 1.0, -3.0], point=[0.05, 0.02, 0.1], frame="platform")]
+    res = modes(hexapod, hexapod.neutral_pose, loads=loads)
+    K, M = res.stiffness_matrix, res.mass_matrix
+    assert np.max(np.abs(K - K.T)) > 1e-6 * np.max(np.abs(K))
+    lam = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
+    np.testing.assert_allclose(res.eigenvalues, lam, rtol=1e-9)
+    # the shapes are the eigenvectors: K phi = lam M phi, mass-normalised
+    phi = res.shapes
+    np.testing.assert_allclose(K @ phi, M @ phi * res.eigenvalues, rtol=1e-7, atol=1e-7 * np.abs(K @ phi).max())
+    np.testing.assert_allclose(np.diag(phi.T @ M @ phi), 1.0, rtol=1e-12)

@@ -134,3 +134,15 @@ def test_hydraulic_legs_stiffness_follows_the_oil_column():
     k = 1 / (1 / k_strut + 1 / k_oil)
     K = stiffness_matrix(hexapod, hexapod.neutral_pose, geometric=False)
     assert K[2, 2] == pytest.approx(6 * k, rel=1e-7)
+
+
+def test_oil_column_follows_the_piston_along_a_heave():
+    cyl = HydraulicCylinder(bore=0.04, rod=0.02, bulk_modulus=1.2e9, dead_volume=(2e-5, 3e-5))
+    hexapod = vertical_springs(0, 0.3, 0.5, 40.0, 0.0, actuator=Actuator(hydraulic=cyl))
+    A_c, A_r = np.pi * 0.04**2 / 4, np.pi * (0.04**2 - 0.02**2) / 4
+    for dz in (-0.08, -0.03, 0.0, 0.05, 0.09):
+        pose = hexapod.neutral_pose + [0, 0, dz, 0, 0, 0]
+        x = 0.1 + dz  # piston travel from fully retracted (L - 0.4 m); nearly vertical legs
+        k = 1.2e9 * (A_c**2 / (2e-5 + A_c * x) + A_r**2 / (3e-5 + A_r * (0.2 - x)))
+        K = stiffness_matrix(hexapod, pose, geometric=False)
+        assert K[2, 2] == pytest.approx(6 * k, rel=1e-7)
