@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from hexadyn import Actuator, Motion, Sinusoid, design, modes, presets
-from hexadyn.viz.modes import mode_joint_displacements, plot_lowest_frequency, plot_mode_shapes
+from hexadyn.viz.modes import mode_joint_displacements, mode_shape_animation, plot_lowest_frequency, plot_mode_shapes
 
 
 @pytest.fixture
@@ -34,3 +34,19 @@ def test_lowest_frequency_figure(hexapod):
     h = plot_lowest_frequency(trace, limit=10.0)
     np.testing.assert_array_equal(h.lines[0].get_ydata(), trace.lowest_frequency)
     assert h.axes.get_ylabel() == "Frequency [Hz]"
+
+
+def test_mode_shape_animation(hexapod):
+    res = modes(hexapod, hexapod.neutral_pose)
+    fig = mode_shape_animation(hexapod, res, amplitude=0.01, phases=8)
+    assert len(fig.frames) == 6 * 9
+    buttons = fig.layout.updatemenus[0].buttons
+    assert [b.label for b in buttons] == [f"Mode {j + 1}: {f:.4g} Hz" for j, f in enumerate(res.frequencies)]
+    # a quarter period into mode 3 the platform joints sit at rest + the scaled shape (mm)
+    d = mode_joint_displacements(hexapod, res.pose, res.shapes[:, 2])
+    scale = 0.01 / np.max(np.linalg.norm(d, axis=1))
+    quarter = fig.frames[2 * 9 + 2].data[0]
+    rest = fig.data[1]
+    moved = np.column_stack([quarter.x[:6], quarter.y[:6], quarter.z[:6]]).astype(float)
+    at_rest = np.column_stack([rest.x[:6], rest.y[:6], rest.z[:6]]).astype(float)
+    np.testing.assert_allclose(moved - at_rest, scale * d * 1e3, atol=2e-3)

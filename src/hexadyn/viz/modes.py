@@ -12,7 +12,7 @@ import numpy as np
 from ..kinematics.rotation import rpy_matrix
 from .legs import PlotHandle, new_figure
 
-__all__ = ["mode_joint_displacements", "plot_mode_shapes", "plot_lowest_frequency"]
+__all__ = ["mode_joint_displacements", "plot_mode_shapes", "plot_lowest_frequency", "mode_shape_animation"]
 
 
 def mode_joint_displacements(hexapod, pose, shape) -> np.ndarray:
@@ -88,3 +88,58 @@ def plot_lowest_frequency(trace, *, ax=None, limit: float | None = None, title: 
     if title:
         ax.set_title(title)
     return PlotHandle(ax.figure, ax, lines, legend)
+
+
+def _wire(hexapod, pose, disp) -> dict:
+    """Platform ring and legs as one line trace (mm), gaps as None."""
+    R = rpy_matrix(np.asarray(pose)[3:])
+    A = (pose[:3] + hexapod.platform_joints @ R.T + disp) * 1e3
+    B = hexapod.base_joints * 1e3
+    pts = [*A, A[0], None]
+    for i in range(6):
+        pts += [B[i], A[i], None]
+    xyz = [[None if p is None else round(float(p[k]), 3) for p in pts] for k in range(3)]
+    return dict(x=xyz[0], y=xyz[1], z=xyz[2])
+
+
+def mode_shape_animation(hexapod, result, *, amplitude: float | None = None, phases: int = 16, title: str = ""):
+    """Animated mode shapes (plotly Figure): one button per mode plays one period of it.
+
+    The platform and legs move by ``sin(2 pi k / phases)`` times the mode shape, scaled so that
+    the largest platform-joint displacement is ``amplitude`` [m] (default 15 % of the size);
+    the hexapod at rest is drawn in grey.  Lengths in mm.
+    """
+    import plotly.graph_objects as go
+
+    if not result.single:
+        raise ValueError("result: mode_shape_animation animates the modes of one pose")
+    amplitude = 0.15 * hexapod.size if amplitude is None else float(amplitude)
+    B = hexapod.base_joints * 1e3
+    ring_b = np.vstack([B, B[:1]])
+    rest = _wire(hexapod, result.pose, np.zeros((6, 3)))
+    data = [go.Scatter3d(x=ring_b[:, 0], y=ring_b[:, 1], z=ring_b[:, 2], mode="lines", line=dict(color="#52606d", width=4),
+                         name="base", hoverinfo="skip"),
+            go.Scatter3d(**rest, mode="lines", line=dict(color="#bcccdc", width=3), name="at rest", hoverinfo="skip"),
+            go.Scatter3d(**rest, mode="lines", line=dict(color="#d62728", width=6), name="mode shape", hoverinfo="skip")]
+    frames, buttons = [], []
+    for j in range(6):
+        d = mode_joint_displacements(hexapod, result.pose, result.shapes[:, j])
+        scale = amplitude / max(float(np.max(np.linalg.norm(d, axis=1))), 1e-300)
+        names = []
+        for k in range(phases + 1):
+            name = f"mode{j + 1}_{k}"
+            names.append(name)
+            frames.append(go.Frame(name=name, data=[go.Scatter3d(**_wire(hexapod, result.pose,
+                                                                         np.sin(2 * np.pi * k / phases) * scale * d))],
+                                   traces=[2]))
+        f = result.frequencies[j]
+        label = f"Mode {j + 1}: {f:.4g} Hz" if np.isfinite(f) else f"Mode {j + 1}: unstable"
+        buttons.append(dict(label=label, method="animate",
+                            args=[names, dict(mode="immediate", frame=dict(duration=60, redraw=True),
+                                              transition=dict(duration=0))]))
+    fig = go.Figure(data=data, frames=frames)
+    fig.update_layout(title=title or None, height=560, margin=dict(l=0, r=0, t=40, b=0),
+                      updatemenus=[dict(type="buttons", direction="down", buttons=buttons, x=0.0, y=1.0,
+                                        xanchor="left", yanchor="top")],
+                      scene=dict(aspectmode="data", xaxis_title="x [mm]", yaxis_title="y [mm]", zaxis_title="z [mm]"))
+    return fig
