@@ -86,3 +86,9 @@ def test_validation_names_the_field():
     assert Actuator(stiffness=1e6) != Actuator(stiffness=2e6)
     assert Actuator(stiffness=1e6) != Actuator()
     assert HydraulicCylinder(bulk_modulus=1e9) == HydraulicCylinder(bulk_modulus=1e9)
+
+
+def test_piston_outside_a_short_stroke_names_the_field():
+    cyl = HydraulicCylinder(bulk_modulus=1e9, dead_volume=1e-5, stroke=0.05)
+    with pytest.raises(ModelError, match="Actuator.hydraulic.stroke: .*leg 1 piston position 0.07"):
+        Actuator(hydraulic=cyl).leg_stiffness(np.full(6, 0.47), (0.4, 0.6))

@@ -209,8 +209,8 @@ class HydraulicCylinder(_PerLeg):
         if not np.all(np.isfinite(x)) or np.any(x < -tol) or np.any(x > s + tol):
             bad = np.argwhere(~((x >= -tol) & (x <= s + tol)))[0]
             leg = int(bad[-1])
-            raise ValueError(f"position: leg {leg + 1} piston position {float(x[tuple(bad)])!r} m is outside the stroke "
-                             f"[0, {float(s[leg])!r}] m")
+            raise ValueError(f"position: leg {leg + 1} piston position {float(x[tuple(bad)]):.6g} m is outside the stroke "
+                             f"[0, {float(s[leg]):.6g}] m")
         return np.clip(x, 0.0, s), s
 
 
@@ -394,7 +394,10 @@ class Actuator:
                                  "hexapod leg_limits (or ActuatorLimits.stroke); the lower limit is fully retracted")
             rng = as_limits(rng)
             stroke = hyd.stroke if hyd.stroke is not None else rng[:, 1] - rng[:, 0]
-            compliance = compliance + 1.0 / hyd.stiffness(L - rng[:, 0], stroke)
+            try:
+                compliance = compliance + 1.0 / hyd.stiffness(L - rng[:, 0], stroke)
+            except ValueError as exc:
+                raise ModelError(f"Actuator.hydraulic.stroke: the leg length puts the piston outside its stroke ({exc})") from None
         if not self.compliant:
             return np.zeros(L.shape)
         return 1.0 / compliance
