@@ -29,25 +29,21 @@ across a singularity from the guess, so it is probably not the pose you mean).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from enum import IntEnum
 from functools import cached_property
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch
-from .._kernels import cond1 as _cond1
-from .._kernels import leg_row, rotation
+from .._kernels import _fk_batch
+from .._kernels import rpy_batch as _rpy_batch
 from ..errors import HexadynError, ShapeError
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
 
 __all__ = ["FKStatus", "ForwardKinematicsResult", "ForwardKinematicsError", "forward_kinematics"]
-
-_JIT = dict(cache=True, error_model="numpy", nogil=True)
 
 
 class FKStatus(IntEnum):
@@ -264,9 +260,9 @@ def forward_kinematics(
     cand = np.flatnonzero(((status == FKStatus.CONVERGED) | (status == FKStatus.BRANCH_CHANGED))
                           & ~(cond1 < max_condition / 6.0))
     if cand.size:
-        from .inverse import _cond2
+        from .inverse import cond2
 
-        c2 = _cond2(_jacobians(hexapod, pos[cand], R[cand]))
+        c2 = cond2(_jacobians(hexapod, pos[cand], R[cand]))
         status[cand[~(c2 <= max_condition)]] = FKStatus.SINGULAR
     pose = np.empty((n, 6))
     pose[:, :3] = pos
@@ -290,282 +286,3 @@ def _jacobians(hexapod: Hexapod, pos: np.ndarray, R: np.ndarray) -> np.ndarray:
     l = pos[:, None, :] + r - hexapod.base_joints
     u = l / np.linalg.norm(l, axis=2, keepdims=True)
     return np.concatenate([u, np.cross(r, u)], axis=2)
-
-
-# -- kernels -----------------------------------------------------------------------------
-
-
-@njit(**_JIT)
-def _rpy_batch(R, out):
-    """Roll, pitch, yaw of rotation matrices (N, 3, 3) -> out (N, 3); pitch by atan2 (accurate
-    near +-90 deg); at exact gimbal lock roll = 0 and the rotation goes to yaw."""
-    for n in range(R.shape[0]):
-        c = math.sqrt(R[n, 0, 0] ** 2 + R[n, 1, 0] ** 2)
-        theta = math.atan2(-R[n, 2, 0], c)
-        if c > 1e-12:
-            phi = math.atan2(R[n, 2, 1], R[n, 2, 2])
-            psi = math.atan2(R[n, 1, 0], R[n, 0, 0])
-        else:
-            phi = 0.0
-            psi = math.atan2(-R[n, 0, 1], R[n, 1, 1])
-        out[n, 0] = phi
-        out[n, 1] = theta
-        out[n, 2] = psi
-
-
-@njit(**_JIT)
-def _residual(p, R, a, b, target, f, J):
-    """Fill f (6,) = lengths - target and the twist Jacobian J (6, 6); return sum f^2."""
-    s = 0.0
-    J3 = J.reshape((1, 6, 6))
-    for i in range(6):
-        L = leg_row(p, R, a, b, i, J3, 0)[0]
-        f[i] = L - target[i]
-        s += f[i] * f[i]
-    return s
-
-
-@njit(**_JIT)
-def _solve6(J, rhs, x, A):
-    """Solve J x = rhs by Gaussian elimination with partial pivoting (A (6, 7) scratch).
-
-    Returns the sign of det J (+1 / -1), or 0 if a pivot is below 1e-13 of the largest entry.
-    """
-    big = 0.0
-    for i in range(6):
-        for j in range(6):
-            A[i, j] = J[i, j]
-            if abs(J[i, j]) > big:
-                big = abs(J[i, j])
-        A[i, 6] = rhs[i]
-    sign = 1
-    for k in range(6):
-        p = k
-        m = abs(A[k, k])
-        for i in range(k + 1, 6):
-            if abs(A[i, k]) > m:
-                m = abs(A[i, k])
-                p = i
-        if m <= 1e-13 * big or not math.isfinite(m):
-            return 0
-        if p != k:
-            sign = -sign
-            for j in range(7):
-                t = A[k, j]
-                A[k, j] = A[p, j]
-                A[p, j] = t
-        if A[k, k] < 0:
-            sign = -sign
-        inv = 1.0 / A[k, k]
-        for i in range(k + 1, 6):
-            fct = A[i, k] * inv
-            if fct != 0.0:
-                for j in range(k, 7):
-                    A[i, j] -= fct * A[k, j]
-    for i in range(5, -1, -1):
-        acc = A[i, 6]
-        for j in range(i + 1, 6):
-            acc -= A[i, j] * x[j]
-        x[i] = acc / A[i, i]
-    return sign
-
-
-@njit(**_JIT)
-def _rotate(dx, dy, dz, alpha, R, out):
-    """out = exp(alpha [d]x) @ R (Rodrigues)."""
-    wx, wy, wz = alpha * dx, alpha * dy, alpha * dz
-    th = math.sqrt(wx * wx + wy * wy + wz * wz)
-    if th < 1e-8:
-        s = 1.0 - th * th / 6.0
-        c = 0.5 - th * th / 24.0
-    else:
-        s = math.sin(th) / th
-        c = (1.0 - math.cos(th)) / (th * th)
-    E00 = 1.0 - c * (wy * wy + wz * wz)
-    E11 = 1.0 - c * (wx * wx + wz * wz)
-    E22 = 1.0 - c * (wx * wx + wy * wy)
-    E01 = -s * wz + c * wx * wy
-    E10 = s * wz + c * wx * wy
-    E02 = s * wy + c * wx * wz
-    E20 = -s * wy + c * wx * wz
-    E12 = -s * wx + c * wy * wz
-    E21 = s * wx + c * wy * wz
-    for j in range(3):
-        r0, r1, r2 = R[0, j], R[1, j], R[2, j]
-        out[0, j] = E00 * r0 + E01 * r1 + E02 * r2
-        out[1, j] = E10 * r0 + E11 * r1 + E12 * r2
-        out[2, j] = E20 * r0 + E21 * r1 + E22 * r2
-
-
-@njit(**_JIT)
-def _orthonormalise(R):
-    """Gram-Schmidt on the columns of R, in place (removes round-off drift)."""
-    n0 = math.sqrt(R[0, 0] ** 2 + R[1, 0] ** 2 + R[2, 0] ** 2)
-    for i in range(3):
-        R[i, 0] /= n0
-    d = R[0, 0] * R[0, 1] + R[1, 0] * R[1, 1] + R[2, 0] * R[2, 1]
-    for i in range(3):
-        R[i, 1] -= d * R[i, 0]
-    n1 = math.sqrt(R[0, 1] ** 2 + R[1, 1] ** 2 + R[2, 1] ** 2)
-    for i in range(3):
-        R[i, 1] /= n1
-    R[0, 2] = R[1, 0] * R[2, 1] - R[2, 0] * R[1, 1]
-    R[1, 2] = R[2, 0] * R[0, 1] - R[0, 0] * R[2, 1]
-    R[2, 2] = R[0, 0] * R[1, 1] - R[1, 0] * R[0, 1]
-
-
-@njit(**_JIT)
-def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, max_dr, near,
-              pos, Rout, status, iters, resid, cond1):
-    """Damped Newton per sample; see :func:`forward_kinematics`.  Status codes = FKStatus."""
-    p = np.empty(3)
-    R = np.empty((3, 3))
-    pt = np.empty(3)
-    Rt = np.empty((3, 3))
-    f = np.empty(6)
-    ft = np.empty(6)
-    J = np.empty((6, 6))
-    Jt = np.empty((6, 6))
-    rhs = np.empty(6)
-    dx = np.empty(6)
-    A = np.empty((6, 7))
-    M = np.empty((6, 12))
-    have_prev = False
-    prevp = np.empty(3)
-    prevR = np.empty((3, 3))
-    n_guess = guess.shape[0]
-    tol2 = tol * tol
-    for n in range(target.shape[0]):
-        if outside[n]:
-            status[n] = 5
-            iters[n] = 0
-            resid[n] = np.nan
-            cond1[n] = np.nan
-            for i in range(3):
-                pos[n, i] = np.nan
-                for j in range(3):
-                    Rout[n, i, j] = np.nan
-            continue
-        if sequential and have_prev:
-            for i in range(3):
-                p[i] = prevp[i]
-                for j in range(3):
-                    R[i, j] = prevR[i, j]
-            _orthonormalise(R)
-        else:
-            gi = n if n_guess > 1 else 0
-            for i in range(3):
-                p[i] = guess[gi, i]
-            rotation(guess[gi, 3], guess[gi, 4], guess[gi, 5], R)
-        tgt = target[n]
-        s = _residual(p, R, a, b, tgt, f, J)
-        for i in range(6):
-            rhs[i] = -f[i]
-        sign0 = _solve6(J, rhs, dx, A)
-        code = 1
-        k = 0
-        stall = 0
-        while True:
-            fmax = 0.0
-            for i in range(6):
-                if abs(f[i]) > fmax:
-                    fmax = abs(f[i])
-            if fmax <= tol:
-                code = 0
-                break
-            if k >= max_iter:
-                code = 1
-                break
-            for i in range(6):
-                rhs[i] = -f[i]
-            sg = _solve6(J, rhs, dx, A)
-            if sg == 0:
-                code = 2 if fmax <= near else 3
-                break
-            # limit the step
-            dp = math.sqrt(dx[0] ** 2 + dx[1] ** 2 + dx[2] ** 2)
-            dr = math.sqrt(dx[3] ** 2 + dx[4] ** 2 + dx[5] ** 2)
-            alpha = 1.0
-            if dp > max_dp:
-                alpha = max_dp / dp
-            if dr * alpha > max_dr:
-                alpha = max_dr / dr
-            accepted = False
-            for ls in range(30):
-                for i in range(3):
-                    pt[i] = p[i] + alpha * dx[i]
-                _rotate(dx[3], dx[4], dx[5], alpha, R, Rt)
-                st = _residual(pt, Rt, a, b, tgt, ft, Jt)
-                if st <= (1.0 - 1e-4 * alpha) * s or st <= tol2:
-                    accepted = True
-                    break
-                alpha *= 0.5
-            k += 1
-            if not accepted:
-                code = 2 if fmax <= near else 3
-                break
-            # stagnation far from a solution: the residual barely moves any more
-            if st > (1.0 - 1e-6) * s and fmax > near:
-                stall += 1
-                if stall >= 5:
-                    code = 3
-                    s = st
-                    for i in range(6):
-                        f[i] = ft[i]
-                        for j in range(6):
-                            J[i, j] = Jt[i, j]
-                    break
-            else:
-                stall = 0
-            s = st
-            for i in range(3):
-                p[i] = pt[i]
-                for j in range(3):
-                    R[i, j] = Rt[i, j]
-            for i in range(6):
-                f[i] = ft[i]
-                for j in range(6):
-                    J[i, j] = Jt[i, j]
-        fmax = 0.0
-        for i in range(6):
-            if abs(f[i]) > fmax:
-                fmax = abs(f[i])
-        c1 = _cond1(J, M)
-        if code == 1 and fmax > near:
-            # out of iterations far from a solution: at a stationary point of |f| (J^T f ~ 0,
-            # which needs a singular J) there is no pose with these lengths nearby
-            gn = 0.0
-            jn = 0.0
-            fn = 0.0
-            for j in range(6):
-                g = 0.0
-                for i in range(6):
-                    g += J[i, j] * f[i]
-                    jn += J[i, j] * J[i, j]
-                gn += g * g
-                fn += f[j] * f[j]
-            if math.sqrt(gn) <= 1e-6 * math.sqrt(jn * fn):
-                code = 3
-        if code == 0:
-            if not (c1 < 1e300):
-                code = 2
-            elif sign0 != 0:
-                for i in range(6):
-                    rhs[i] = 0.0
-                sg = _solve6(J, rhs, dx, A)
-                if sg != 0 and sg != sign0:
-                    code = 4
-        status[n] = code
-        iters[n] = k
-        resid[n] = fmax
-        cond1[n] = c1
-        for i in range(3):
-            pos[n, i] = p[i]
-            for j in range(3):
-                Rout[n, i, j] = R[i, j]
-        if code == 0 or code == 4:
-            have_prev = True
-            for i in range(3):
-                prevp[i] = p[i]
-                for j in range(3):
-                    prevR[i, j] = R[i, j]
