@@ -32,6 +32,7 @@ DIMENSIONS: dict[str, str] = {
     "damping": "N * s / m",
     "angular_speed": "rad / s",
     "stiffness": "N / m",
+    "volume": "m**3",
     "integral_gain": "N / (m * s)",
     "dimensionless": "",
 }

@@ -111,7 +111,45 @@ def _add_parts(hexapod, spec: ConfigSpec, where, lines):
             raise _wrap(where, lines, "legs", _strip_owner(exc, "LegModel")) from None
     if spec.actuator is not None:
         hexapod = hexapod.with_actuator(_build_actuator(spec.actuator, where, lines))
+    if spec.stiffness is not None:
+        hexapod = hexapod.with_actuator(_add_stiffness(hexapod.actuator, spec.stiffness, where, lines))
     return hexapod
+
+
+def _add_stiffness(act, s, where, lines):
+    """The actuator with the ``[stiffness]`` table's compliance, damping and modal limits."""
+    from ...model.actuators import Actuator, ActuatorLimits
+
+    act = Actuator() if act is None else act
+    changes: dict[str, Any] = {}
+    hyd_keys = {"bulk_modulus": "bulk_modulus", "dead_volume": "dead_volume", "cylinder_stroke": "stroke"}
+    hyd = {field: getattr(s, key) for key, field in hyd_keys.items() if getattr(s, key) is not None}
+    if hyd:
+        if act.hydraulic is None:
+            key = next(k for k in hyd_keys if getattr(s, k) is not None)
+            raise ConfigError(_located(where, f"stiffness.{key}", lines, "the oil column needs an [actuator.hydraulic] table"))
+        try:
+            changes["hydraulic"] = dataclasses.replace(act.hydraulic, **hyd)
+        except HexadynError as exc:
+            raise _wrap(where, lines, "stiffness", _config_key(_strip_owner(exc, "HydraulicCylinder"))) from None
+    for key, field in (("leg_stiffness", "stiffness"), ("leg_damping", "damping")):
+        if getattr(s, key) is not None:
+            changes[field] = getattr(s, key)
+    modal = {k: getattr(s, k) for k in ("min_frequency", "min_stiffness") if getattr(s, k) is not None}
+    try:
+        if modal:
+            changes["limits"] = dataclasses.replace(act.limits or ActuatorLimits(), **modal)
+        return dataclasses.replace(act, **changes)
+    except HexadynError as exc:
+        raise _wrap(where, lines, "stiffness", _config_key(_strip_owner(_strip_owner(exc, "Actuator"), "ActuatorLimits"))) from None
+
+
+def _config_key(msg: str) -> str:
+    """'stiffness: leg 3 ...' -> 'leg_stiffness: leg 3 ...': the library's field as the [stiffness] key."""
+    for field, key in (("stiffness", "leg_stiffness"), ("damping", "leg_damping"), ("stroke", "cylinder_stroke")):
+        if msg.startswith(field + ":"):
+            return key + msg[len(field):]
+    return msg
 
 
 def _build_actuator(a: ActuatorSpec, where, lines):
@@ -136,8 +174,8 @@ def _build_design(d: DesignSpec, hexapod, where, lines) -> DesignSettings:
     from ...model.actuators import ActuatorLimits
 
     rated = hexapod.actuator.limits if hexapod.actuator is not None and hexapod.actuator.limits is not None else None
-    values = {k: getattr(d, k) if getattr(d, k) is not None else (getattr(rated, k) if rated is not None else None)
-              for k in ("stroke", "speed", "force")}
+    values = {k: getattr(d, k, None) if getattr(d, k, None) is not None else (getattr(rated, k) if rated is not None else None)
+              for k in ("stroke", "speed", "force", "min_frequency", "min_stiffness")}
     try:
         limits = ActuatorLimits(**values)
     except HexadynError as exc:

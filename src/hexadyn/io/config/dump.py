@@ -31,7 +31,7 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
         "units": {"length": "m", "angle": "rad", "mass": "kg", "inertia": "kg*m^2", "time": "s",
                   "frequency": "Hz", "force": "N", "moment": "N*m", "acceleration": "m/s^2",
                   "speed": "m/s", "pressure": "Pa", "flow": "m^3/s", "damping": "N*s/m",
-                  "angular_speed": "rad/s"},
+                  "angular_speed": "rad/s", "volume": "m^3"},
     }
     hx: dict[str, Any] = {"name": h.name, "neutral_pose": floats(h.neutral_pose),
                           "base_joints": floats(h.base_joints), "platform_joints": floats(h.platform_joints)}
@@ -49,6 +49,9 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
         doc["legs"] = {"name": h.legs.name, **{f: floats(getattr(h.legs, f)) for f in _FIELDS}}
     if h.actuator is not None:
         doc["actuator"] = _dump_actuator(h.actuator, floats)
+        stiffness = _dump_stiffness(h.actuator, floats)
+        if stiffness:
+            doc["stiffness"] = stiffness
     if gravity is not None:
         doc["gravity"] = floats(gravity)
     if motion is not None:
@@ -72,7 +75,29 @@ def _dump_actuator(act, floats) -> dict:
     for key in ("friction", "hydraulic", "electric"):
         part = getattr(act, key)
         if part is not None:
-            out[key] = {f.name: floats(getattr(part, f.name)) for f in dataclasses.fields(part)}
+            out[key] = {f.name: floats(getattr(part, f.name)) for f in dataclasses.fields(part) if f.name not in _OIL}
     if act.limits is not None:
-        out["limits"] = {k: (floats(v) if k == "stroke" else v) for k, v in dataclasses.asdict(act.limits).items() if v is not None}
+        out["limits"] = {k: (floats(v) if k == "stroke" else v) for k, v in dataclasses.asdict(act.limits).items()
+                         if v is not None and k not in _MODAL}
+    return out
+
+
+_OIL = {"bulk_modulus": "bulk_modulus", "dead_volume": "dead_volume", "stroke": "cylinder_stroke"}
+_MODAL = ("min_frequency", "min_stiffness")
+
+
+def _dump_stiffness(act, floats) -> dict:
+    """The ``[stiffness]`` table of an Actuator: strut, oil column, damping, modal limits (SI)."""
+    out: dict[str, Any] = {}
+    if act.stiffness is not None:
+        out["leg_stiffness"] = floats(act.stiffness)
+    if act.damping is not None:
+        out["leg_damping"] = floats(act.damping)
+    if act.hydraulic is not None:
+        for field, key in _OIL.items():
+            value = getattr(act.hydraulic, field)
+            if value is not None and not (field == "dead_volume" and not np.any(value)):
+                out[key] = floats(value)
+    if act.limits is not None:
+        out.update({k: getattr(act.limits, k) for k in _MODAL if getattr(act.limits, k) is not None})
     return out

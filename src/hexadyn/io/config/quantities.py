@@ -32,6 +32,7 @@ _EXAMPLES = {
     "damping": "'50 N*s/m'",
     "angular_speed": "'3000 rpm'",
     "stiffness": "'2e4 N/m'",
+    "volume": "'20 cm^3'",
     "integral_gain": "'1000 N/(m*s)'",
     "dimensionless": "1e6",
 }
@@ -138,6 +139,17 @@ def _limits(value: Any, info: ValidationInfo):
     raise ValueError(f"expected [min, max] for every leg, or 6 rows [min, max], got {_show(value)}")
 
 
+def _dead_volume(value: Any, info: ValidationInfo):
+    """One volume for both chambers of every leg, a [cap, rod] pair, or 6 such pairs."""
+    if isinstance(value, list) and len(value) == 2 and not any(isinstance(v, list) for v in value):
+        return _vec(("volume",) * 2, "cap, rod").func(value, info)
+    if isinstance(value, list) and len(value) == 6:
+        return _mat(6, 2, "volume", "(cap, rod) per leg").func(value, info)
+    if isinstance(value, list):
+        raise ValueError(f"expected one volume, [cap, rod], or 6 rows [cap, rod], got {_show(value)}")
+    return _quantity(value, "volume", _units(info))
+
+
 def _as_list(value: Any) -> Any:
     return [value] if isinstance(value, dict) else value
 
@@ -165,6 +177,8 @@ Pressure = Annotated[float, _q("pressure")]
 Flow = Annotated[float, _q("flow")]
 Torque = Annotated[float, _q("moment")]
 AngularSpeed = Annotated[float, _q("angular_speed")]
+Stiffness = Annotated[float, _q("stiffness")]
+DeadVolume = Annotated[Any, BeforeValidator(_dead_volume)]
 PerLeg = Any  # a float or a tuple of six floats, validated by _per_leg
 
 

@@ -15,7 +15,8 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, model_validator
 from ...units import unit_factor
 from .quantities import (
     Angle, AngularSpeed, Flow, Force, Frequency, Gravity, Inertia, Joints, Length, Limits, Mass, Number, Pose6,
-    Pressure, Speed, Time, Torque, Vec3Force, Vec3Length, Vec3Moment, _as_list, _leg, _sim_forces, _vec,
+    Pressure, Speed, Stiffness, Time, Torque, Vec3Force, Vec3Length, Vec3Moment, DeadVolume, _as_list, _leg,
+    _sim_forces, _vec,
 )
 
 __all__ = ["SCHEMA_VERSION", "ConfigSpec"]
@@ -47,6 +48,7 @@ class UnitsSpec(_Section):
     angular_speed: str | None = None
     stiffness: str | None = None
     integral_gain: str | None = None
+    volume: str | None = None
 
     @model_validator(mode="after")
     def _known(self):
@@ -154,6 +156,24 @@ class ActuatorSpec(_Section):
         if self.hydraulic is not None and self.electric is not None:
             raise ValueError("give [actuator.hydraulic] or [actuator.electric], not both")
         return self
+
+
+class StiffnessSpec(_Section):
+    """Leg compliance and damping, and the modal design limits (``hexadyn modes``, the envelope).
+
+    ``leg_stiffness`` and ``leg_damping`` are the strut's (Actuator.stiffness, .damping);
+    ``bulk_modulus``, ``dead_volume`` and ``cylinder_stroke`` give the oil column of
+    ``[actuator.hydraulic]`` (in series with the strut).
+    """
+
+    leg_stiffness: _leg("stiffness") | None = None
+    leg_damping: _leg("damping") | None = None
+    bulk_modulus: _leg("pressure") | None = None
+    dead_volume: DeadVolume | None = None
+    cylinder_stroke: _leg("length") | None = None
+    geometric: bool = True
+    min_frequency: Frequency | None = None
+    min_stiffness: Stiffness | None = None
 
 
 class LinearTerm(_Section):
@@ -358,6 +378,7 @@ class ConfigSpec(_Section):
     payload: Annotated[list[PayloadSpec], BeforeValidator(_as_list)] = []
     legs: LegsSpec | None = None
     actuator: ActuatorSpec | None = None
+    stiffness: StiffnessSpec | None = None
     gravity: Gravity | None = None
     motion: MotionSpec | None = None
     load: Annotated[list[LoadSpec], BeforeValidator(_as_list)] = []
