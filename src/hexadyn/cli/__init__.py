@@ -54,7 +54,7 @@ def _click_exceptions():
 def main(argv: list[str] | None = None) -> None:
     """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
     from ..errors import HexadynError
-    from . import design_commands, report_commands, simulate_commands  # noqa: F401 (register their commands)
+    from . import design_commands, modes_commands, report_commands, simulate_commands  # noqa: F401 (register their commands)
     from .commands import app
 
     import typer
