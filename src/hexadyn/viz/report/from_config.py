@@ -44,7 +44,7 @@ def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
     section = ReportSection(title=f"{cfg.hexapod.name}: {cfg.path.name if cfg.path else 'config'}", result=plotted,
                             axes=axes, description=f"Motion: {cfg.describe_motion()}.")
     html_text = build_report(cfg.hexapod, [section], gravity=cfg.gravity, loads=cfg.loads,
-                             max_condition=cfg.max_condition, assumptions=notes, **kwargs)
+                             max_condition=cfg.max_condition, assumptions=notes, modal=_modal(cfg), **kwargs)
     if plotted is not result:  # the summary must use every sample: rebuild its table
         limits = dict(force_limit=kwargs.get("force_limit"),
                       speed_limit=_speed_limit(cfg.hexapod, kwargs.get("speed_limit")))
@@ -54,6 +54,22 @@ def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
             raise RuntimeError("report_from_config: the summary table of the plotted samples was not found")
         html_text = html_text.replace(part, full, 1)
     return html_text
+
+
+def _modal(cfg):
+    """(modes at the neutral pose, lowest frequency along the motion, limit) with compliant legs, else None."""
+    act = cfg.hexapod.actuator
+    if act is None or not act.compliant:
+        return None
+    from ...design.stiffness import stiffness_along_motion
+    from ...dynamics.modes import modes
+
+    h = cfg.hexapod
+    geometric = cfg.spec.stiffness.geometric if cfg.spec.stiffness is not None else True
+    constant = tuple(ld for ld in cfg.loads if ld.samples == 1)
+    res = modes(h, h.neutral_pose, geometric=geometric, loads=constant, gravity=cfg.gravity, max_condition=cfg.max_condition)
+    trace = stiffness_along_motion(h, cfg.motion, loads=cfg.loads, gravity=cfg.gravity)
+    return res, trace, cfg.design.limits.min_frequency
 
 
 class _Decimated:

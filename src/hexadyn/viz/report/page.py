@@ -198,6 +198,7 @@ def build_report(
     max_frames: int = 150,
     plotlyjs: Literal["gzip", "plain"] = "gzip",
     generated: str | None = None,
+    modal=None,
 ) -> str:
     """The report as one self-contained HTML string (no network needed to view it).
 
@@ -223,6 +224,9 @@ def build_report(
         the plain minified bundle (4.8 MB; any browser).
     generated : str, optional
         Date line in the header (default: today, UTC).
+    modal : tuple, optional
+        ``(ModalResult, StiffnessTrace or None, min_frequency or None)``: adds the modal section
+        (frequency table, animated mode shapes, lowest frequency along the motion).
 
     Returns
     -------
@@ -241,6 +245,13 @@ def build_report(
         nav.append(f'<a href="#section-{k}">{html.escape(s.title)}</a>')
         part, part_figs = _section_html(k, s, hexapod, force_limit=force_limit, speed_limit=speed_limit,
                                         max_frames=int(max_frames))
+        body += part
+        figs += part_figs
+    if modal is not None:
+        from .modal import modal_html
+
+        nav.append('<a href="#modes">Modes</a>')
+        part, part_figs = modal_html(hexapod, modal[0], modal[1], limit=modal[2], fig_json=_fig_json)
         body += part
         figs += part_figs
     nav.append("</nav>")
