@@ -180,9 +180,18 @@ def linearize(
             in_names += [f"base_{i + 1}_m" for i in range(6)]
     B = np.hstack(B_blocks)
     S = np.hstack(shift)  # (6, m)
-    n_in = B.shape[1]
     shifted = "base_motion" in ins and np.any(c > 0)
     state_names = _XI + tuple(n.replace("_", "_shifted_", 1) if shifted else n for n in _RATE)
+    C, D, out_names = _outputs(outs, ins, q, J, k, c, S)
+    return LinearModel(A=A, B=B, C=C, D=D, state_names=state_names,
+                       input_names=tuple(in_names), output_names=out_names, pose=q, holding_forces=F_hold,
+                       leg_stiffness=k, leg_damping=c)
+
+
+def _outputs(outs, ins, q, J, k, c, S):
+    """C (p, 12), D (p, m) and the names of the outputs; ``S`` maps the inputs to the velocity
+    shift (``xi' = x2 + S u``)."""
+    n_in = S.shape[1]
     # rows of y as maps of (xi, xi', dF, s)
     sel_F = np.zeros((6, n_in))
     sel_s = np.zeros((6, n_in))
@@ -203,12 +212,10 @@ def linearize(
             Cx, Cv, Du = np.zeros((6, 6)), J, np.zeros((6, n_in))
         else:  # leg_forces: -k (J xi - s) - c J xi' + dF (no s' term: checked above)
             Cx, Cv, Du = -k[:, None] * J, -c[:, None] * J, sel_F + k[:, None] * sel_s
-        # xi' = x2 + S u: the velocity part's feed-through, and the c s' term of the force
+        # xi' = x2 + S u: the velocity part's feed-through
         D_row = Du + Cv @ S
         Cs.append(np.hstack([Cx, Cv]))
         Ds.append(D_row)
         out_names += list(_POSE if name == "pose" else _RATE if name == "twist" else
                           [_LEG[name].format(i + 1) for i in range(6)])
-    return LinearModel(A=A, B=B, C=np.vstack(Cs), D=np.vstack(Ds), state_names=state_names,
-                       input_names=tuple(in_names), output_names=tuple(out_names), pose=q, holding_forces=F_hold,
-                       leg_stiffness=k, leg_damping=c)
+    return np.vstack(Cs), np.vstack(Ds), tuple(out_names)
