@@ -209,7 +209,7 @@ def test_to_statespace_error_without_python_control(monkeypatch):
 
 
 def test_to_statespace():
-    control = pytest.importorskip("control")
+    import control  # in the test extra: a missing python-control fails here, it is not skipped
     rng = np.random.default_rng(47)
     hexapod = random_hexapod(rng)
     lin = linearize(hexapod, hexapod.neutral_pose)
