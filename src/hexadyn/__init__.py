@@ -46,6 +46,9 @@ from .kinematics.inverse import LegKinematics, condition_number, jacobian, leg_k
 from .model.loads import ExternalLoad
 from .kinematics.motion import Motion, Sinusoid
 from .dynamics.forward import ForwardDynamicsResult, SimulationStatus, TimedLoad, forward_dynamics
+from .dynamics.stiffness import stiffness_matrix
+from .dynamics.modes import ModalResult, modes
+from .dynamics.linear import LinearModel, linearize
 
 from ._version import __version__
 
@@ -86,6 +89,11 @@ __all__ = [
     "ForwardDynamicsResult",
     "SimulationStatus",
     "TimedLoad",
+    "stiffness_matrix",
+    "modes",
+    "ModalResult",
+    "linearize",
+    "LinearModel",
     "simulate_tracking",
     "PIDController",
     "ServoActuator",

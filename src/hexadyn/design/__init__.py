@@ -10,7 +10,9 @@ May import: ``dynamics``, ``kinematics``, ``model``, the kernels, the boundary h
 Modules, by analysis: ``feasibility`` (the limits, :func:`feasible`, the scaled condition
 number, :func:`check_motion`), ``workspace`` (volumes, travel ranges, inscribed shapes),
 ``envelope`` (the motion-platform chart), ``capacity`` (payload capacity, actuator sizing),
-``bisection`` (the one search behind "the largest value the limits allow") and ``sweep``.
+``bisection`` (the one search behind "the largest value the limits allow"), ``stiffness``
+(lowest natural frequency and smallest stiffness across a motion and workspace slices) and
+``sweep``.
 """
 
 from .capacity import CapacityResult, SizingResult, payload_capacity, size_actuators
@@ -24,6 +26,14 @@ from .feasibility import (
     feasible,
     nearest_singularity,
     scaled_condition_number,
+)
+from .stiffness import (
+    StiffnessMap,
+    StiffnessTrace,
+    stiffness_along_motion,
+    stiffness_eigenvalues,
+    stiffness_map,
+    stiffness_violation,
 )
 from .workspace import (
     WorkspaceResult,
@@ -55,4 +65,10 @@ __all__ = [
     "SizingResult",
     "size_actuators",
     "VIOLATIONS",
+    "stiffness_eigenvalues",
+    "StiffnessTrace",
+    "stiffness_along_motion",
+    "StiffnessMap",
+    "stiffness_map",
+    "stiffness_violation",
 ]

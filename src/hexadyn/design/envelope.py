@@ -20,6 +20,7 @@ from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
 from .bisection import bisect_limit
 from .feasibility import JointLimits, feasible
+from .stiffness import stiffness_violation
 from .workspace import travel_ranges
 
 __all__ = ["EnvelopeResult", "motion_envelope"]
@@ -31,7 +32,8 @@ class EnvelopeResult:
 
     ``table`` is a pandas DataFrame with columns ``axis``, ``frequency_Hz``, ``amplitude``
     (m or rad), ``amplitude_unit``, ``peak_velocity`` (m/s or rad/s), ``peak_acceleration``
-    (m/s^2 or rad/s^2) and ``binding`` (stroke, joint, clearance, singular, speed, force).
+    (m/s^2 or rad/s^2) and ``binding`` (stroke, joint, clearance, singular, frequency, stiffness,
+    speed, force).
     """
 
     table: object
@@ -48,7 +50,8 @@ def _sinusoid_motion(hexapod, axis, amplitude, frequency, samples):
 
 
 def _envelope_violation(hexapod, limits, motion, geometric: dict, loads, gravity) -> str | None:
-    """The limit ``motion`` breaks (stroke, joint, clearance, singular, speed, force), or None.
+    """The limit ``motion`` breaks (stroke, joint, clearance, singular, frequency, stiffness,
+    speed, force), or None.
 
     ``geometric`` holds the keywords of :func:`feasible` (joints, clearance, max_condition).
     """
@@ -56,6 +59,9 @@ def _envelope_violation(hexapod, limits, motion, geometric: dict, loads, gravity
     if not feas.ok.all():
         code = int(feas.code[np.argmax(~feas.ok)])
         return {1: "stroke", 2: "stroke", 3: "joint", 4: "joint", 5: "clearance", 6: "singular"}[code]
+    binding = stiffness_violation(hexapod, limits, motion.pose, loads=loads, gravity=gravity)
+    if binding is not None:
+        return binding
     if limits is None or (limits.speed is None and limits.force is None):
         return None
     res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
