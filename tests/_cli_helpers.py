@@ -17,7 +17,8 @@ def hexadyn_exe() -> str:
     return exe
 
 
-def run_hexadyn(*args, cwd=None, timeout=120) -> subprocess.CompletedProcess:
+def run_hexadyn(*args, cwd=None, timeout=900) -> subprocess.CompletedProcess:
+    # a hang guard, not a speed check: generous, since shared machines can be 10x slower
     env = dict(os.environ, COLUMNS="200", NO_COLOR="1")
     env.pop("MPLBACKEND", None)
     return subprocess.run([hexadyn_exe(), *map(str, args)], cwd=cwd, capture_output=True, text=True,
