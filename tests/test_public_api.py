@@ -12,7 +12,7 @@ def test_top_level_names_are_pinned():
         "condition_number", "forward_kinematics", "FKStatus", "ForwardKinematicsResult",
         "ForwardKinematicsError", "forward_dynamics", "ForwardDynamicsResult", "SimulationStatus", "TimedLoad",
         "simulate_tracking", "PIDController", "ServoActuator", "TrackingResult", "HexadynError", "ModelError", "MotionError", "ShapeError",
-        "SingularPoseError", "UnreachablePoseError",
+        "SingularPoseError", "UnreachablePoseError", "SamplingWarning",
     ])
     for name in hexadyn.__all__:
         assert hasattr(hexadyn, name), name

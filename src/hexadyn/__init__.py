@@ -34,6 +34,7 @@ from .errors import (
     ShapeError,
     SingularPoseError,
     UnreachablePoseError,
+    SamplingWarning,
 )
 from .kinematics.forward import FKStatus, ForwardKinematicsError, ForwardKinematicsResult, forward_kinematics
 from .model.hexapod import Hexapod
@@ -90,4 +91,5 @@ __all__ = [
     "ShapeError",
     "SingularPoseError",
     "UnreachablePoseError",
+    "SamplingWarning",
 ]

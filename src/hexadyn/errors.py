@@ -17,6 +17,7 @@ __all__ = [
     "MotionError",
     "SingularPoseError",
     "UnreachablePoseError",
+    "SamplingWarning",
 ]
 
 
@@ -46,12 +47,17 @@ class SingularPoseError(HexadynError, ArithmeticError):
     condition : tuple of float
         2-norm condition number of the leg Jacobian at those samples (``inf`` if exactly
         singular).
+    interval : tuple of float or None
+        For a singular pose crossed between samples: the time interval ``(t_a, t_b)`` [s]
+        that contains it (then ``samples`` are the samples around it and ``condition`` the
+        condition number found in the interval); None otherwise.
     """
 
-    def __init__(self, message: str, samples=(), condition=()):
+    def __init__(self, message: str, samples=(), condition=(), interval=None):
         super().__init__(message)
         self.samples = tuple(int(s) for s in samples)
         self.condition = tuple(float(c) for c in condition)
+        self.interval = None if interval is None else (float(interval[0]), float(interval[1]))
 
 
 class UnreachablePoseError(HexadynError, ValueError):
@@ -75,3 +81,9 @@ class UnreachablePoseError(HexadynError, ValueError):
         self.leg = int(leg)
         self.length = float(length)
         self.limits = (float(limits[0]), float(limits[1]))
+
+
+class SamplingWarning(UserWarning):
+    """A motion's sample grid is too coarse to show it (fewer than about 20 samples per period
+    of its fastest component): the time series miss its peaks.  Reported peaks, RMS values
+    and singularity checks are still those of the motion in continuous time."""

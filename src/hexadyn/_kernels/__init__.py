@@ -15,7 +15,8 @@ Modules, bottom first:
   lengths and kinematics of a batch;
 * ``dynamics``: inverse dynamics of a batch (platform Newton-Euler, legs' inertia);
 * ``forward``: the forward-kinematics Newton kernel;
-* ``feasibility``: feasibility of poses and the scaled condition number (design).
+* ``feasibility``: feasibility of poses and the scaled condition number (design);
+* ``singular``: det J and the condition number of a batch (the singularity-crossing guard).
 
 May import: numpy, numba, and each other; nothing else of hexadyn (not even ``errors``).
 """
@@ -23,6 +24,7 @@ May import: numpy, numba, and each other; nothing else of hexadyn (not even ``er
 from .dynamics import _leg_dynamics, inverse_dynamics_batch
 from .feasibility import _segment_distance, feasibility_batch, scaled_cond1_batch
 from .forward import _fk_batch
+from .singular import det_batch, det_cond_batch
 from .geometry import (
     _load_sample,
     _legs,
@@ -46,6 +48,8 @@ __all__ = [
     "feasibility_batch",
     "gauss_jordan",
     "inverse_dynamics_batch",
+    "det_batch",
+    "det_cond_batch",
     "kinematics_batch",
     "leg_row",
     "lengths_batch",

@@ -17,7 +17,7 @@ the base.  The wrench and the forces are split into inertial, gravity and extern
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from os import PathLike
 from typing import Literal
@@ -33,6 +33,8 @@ from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
 from ..kinematics.motion import POSE_COLUMNS, Motion
+from ..kinematics.sampling import warn_if_undersampled
+from ..kinematics.singular import find_crossing, check_crossings
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -114,6 +116,9 @@ class InverseDynamicsResult:
     max_condition: float
     leg_terms: np.ndarray | None = None
     actuator: Actuator | None = None
+    #: The same analysis at any time of a continuous motion (an :class:`Analysis`), or None
+    #: for a motion given by its samples only; summaries use it for continuous-time peaks.
+    analysis: "Analysis | None" = field(default=None, repr=False)
 
     # -- views -----------------------------------------------------------------------------
     @property
@@ -254,7 +259,16 @@ def inverse_dynamics(
     UnreachablePoseError
         If the hexapod has leg limits and a sample needs a length outside them.
     SingularPoseError
-        See ``on_singular``.
+        See ``on_singular``.  A continuous motion (:meth:`Motion.sinusoidal`,
+        :meth:`Motion.from_samples`) is also checked between its samples: a singular pose it
+        passes between two samples raises too, naming the interval (with ``"nan"``, the two
+        samples around it are flagged instead).
+
+    Warns
+    -----
+    SamplingWarning
+        If the motion is analytic and its grid has fewer than 20 samples per period of its
+        fastest component (the forces are still those at the samples asked for).
 
     Examples
     --------
@@ -272,11 +286,27 @@ def inverse_dynamics(
         raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}; see Motion.at_rest for poses")
     if on_singular not in ("raise", "nan"):
         raise ValueError(f"on_singular: expected 'raise' or 'nan', got {on_singular!r}")
+    warn_if_undersampled(motion)
+    return _inverse_dynamics(hexapod, motion, loads, gravity, max_condition, on_singular, guard=True)
+
+
+def _inverse_dynamics(hexapod, motion, loads, gravity, max_condition, on_singular, guard):
+    """:func:`inverse_dynamics` without the checks of its arguments; ``guard`` runs the
+    singularity-crossing guard (:mod:`hexadyn.kinematics.singular`) after the samples' check."""
     g = gravity_vector(gravity)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
-    L, Ld, Ldd, J, wrench, parts, forces, singular, leg_q = _solve(
+    L, Ld, Ldd, J, wrench, parts, forces, singular, leg_q, cond1 = _solve(
         hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time
     )
+    if guard and motion.is_continuous:
+        if on_singular == "raise":
+            check_crossings(hexapod, motion, max_condition, screen=(J, cond1))
+        elif (hit := find_crossing(hexapod, motion, max_condition, screen=(J, cond1))) is not None:
+            i = min(max(int(np.searchsorted(motion.time, hit[0], side="right")) - 1, 0), len(motion) - 2)
+            j = max(min(int(np.searchsorted(motion.time, hit[1], side="left")), len(motion) - 1), i + 1)
+            singular[[i, j]] = True
+            forces[[i, j]] = np.nan
+            parts[:, [i, j]] = np.nan
     kin = LegKinematics(q, L, Ld, Ldd, J, hexapod.neutral_leg_lengths)
     return InverseDynamicsResult(
         time=motion.time,
@@ -292,7 +322,59 @@ def inverse_dynamics(
         max_condition=float(max_condition),
         leg_terms=leg_q,
         actuator=hexapod.actuator,
+        analysis=Analysis(hexapod, motion, tuple(loads), g, float(max_condition)) if motion.is_continuous else None,
     )
+
+
+class Analysis:
+    """An inverse-dynamics analysis of a continuous motion, evaluable at any time of its span.
+
+    ``analysis(times)`` is the :class:`InverseDynamicsResult` at those times (strictly
+    increasing, within the motion's span): the motion from :meth:`Motion.at`, loads given per
+    sample interpolated linearly between the motion's samples, singular poses NaN.
+
+    Parameters
+    ----------
+    hexapod : Hexapod
+    motion : Motion
+        A continuous motion (``motion.is_continuous``).
+    loads : tuple of ExternalLoad
+    gravity : ndarray, shape (3,), [m/s^2]
+    max_condition : float
+    """
+
+    def __init__(self, hexapod, motion: Motion, loads: tuple, gravity: np.ndarray, max_condition: float):
+        self.hexapod = hexapod
+        self.motion = motion
+        self.loads = loads
+        self.gravity = gravity
+        self.max_condition = max_condition
+
+    @property
+    def span(self) -> tuple[float, float]:
+        """First and last time of the motion [s]."""
+        return float(self.motion.time[0]), float(self.motion.time[-1])
+
+    def __call__(self, times) -> InverseDynamicsResult:
+        m = self.motion.at(times)
+        return _inverse_dynamics(self.hexapod, m, self._loads_at(m.time), self.gravity, self.max_condition, "nan",
+                                 guard=False)
+
+    def _loads_at(self, t):
+        out = []
+        mt = self.motion.time
+        for ld in self.loads:
+            if ld.samples == 1:
+                out.append(ld)
+                continue
+
+            def interp(arr):
+                if arr.shape[0] == 1:
+                    return arr
+                return np.column_stack([np.interp(t, mt, arr[:, k]) for k in range(arr.shape[1])])
+
+            out.append(ExternalLoad(interp(ld.force), interp(ld.moment), ld.point, ld.frame, ld.name))
+        return out
 
 
 def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time):
@@ -302,6 +384,9 @@ def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time):
 
 def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condition, on_singular, time):
     """Run the kernel on validated arrays, then the reachability and singularity checks.
+
+    Returns L, Ld, Ldd, J, wrench, parts, forces, singular, leg terms (or None) and the
+    1-norm condition numbers of J^T (N,).
 
     ``euler`` selects the input form (see ``_kernels._load_sample``); ``packed_loads`` is
     :func:`~hexadyn.model.loads.stack_loads` output.
@@ -331,7 +416,7 @@ def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condit
         singular[bad] = True
         forces[bad] = np.nan
         parts[:, bad] = np.nan
-    return L, Ld, Ldd, J, wrench, parts, forces, singular, (leg_q if has_legs else None)
+    return L, Ld, Ldd, J, wrench, parts, forces, singular, (leg_q if has_legs else None), cond1
 
 
 def task_space_dynamics(
@@ -393,7 +478,7 @@ def task_space_dynamics(
     if lf.shape[1] > 1:  # per-sample loads apply to the bias samples only
         lf = np.concatenate([lf, np.zeros((lf.shape[0], 6 * n, 3))], axis=1)
         lm = np.concatenate([lm, np.zeros((lm.shape[0], 6 * n, 3))], axis=1)
-    _, _, _, J, _, parts, forces, _, _ = _solve_kernel(
+    _, _, _, J, _, parts, forces, _, _, _ = _solve_kernel(
         hexapod, pose7, tw7, twa7, False, (lf, lm, lp, lplat), g, max_condition, "raise", None
     )
     Jn = J[:n]

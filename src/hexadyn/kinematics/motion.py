@@ -8,7 +8,7 @@ velocities (:mod:`hexadyn.kinematics.rotation` converts).
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from os import PathLike
 
 import numpy as np
@@ -101,6 +101,9 @@ class Motion:
     pose: np.ndarray
     pose_rate: np.ndarray
     pose_accel: np.ndarray
+    #: How to evaluate the motion at any time of its span (set by :meth:`sinusoidal` and
+    #: :meth:`from_samples`); None for a motion given only by its samples.
+    definition: object = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         try:
@@ -143,7 +146,43 @@ class Motion:
         """The samples selected by a slice, an index array or a boolean mask, as a Motion."""
         if isinstance(index, (int, np.integer)):
             index = slice(index, index + 1 if index != -1 else None)
-        return Motion(self.time[index], self.pose[index], self.pose_rate[index], self.pose_accel[index])
+        return Motion(self.time[index], self.pose[index], self.pose_rate[index], self.pose_accel[index],
+                      definition=self.definition)
+
+    # -- continuous time -------------------------------------------------------------------
+    @property
+    def is_continuous(self) -> bool:
+        """True if the motion is defined between its samples (:meth:`at` works)."""
+        return self.definition is not None
+
+    @property
+    def max_frequency(self) -> float | None:
+        """Highest frequency [Hz] of an analytic motion (its fastest sinusoid, or the fade-in's
+        ``1 / (2 fade_in)`` if faster); None for a spline or a motion given by samples only."""
+        return getattr(self.definition, "max_frequency", None)
+
+    def at(self, time: ArrayLike) -> "Motion":
+        """The same motion evaluated at other times (strictly increasing, within its span).
+
+        Analytic motions (:meth:`sinusoidal`) are evaluated exactly, sampled ones
+        (:meth:`from_samples`) on the spline that defines them.
+
+        Raises
+        ------
+        MotionError
+            If the motion has no definition between samples (built from arrays, or
+            :meth:`at_rest`), or a time lies outside ``[time[0], time[-1]]``.
+        """
+        if self.definition is None:
+            raise MotionError("Motion.at: this motion is given by its samples only (no analytic or spline definition)")
+        t = np.asarray(time, dtype=float).reshape(-1)
+        t0, t1 = float(self.time[0]), float(self.time[-1])
+        tol = 1e-9 * max(1.0, abs(t0), abs(t1))
+        if t.size and (t.min() < t0 - tol or t.max() > t1 + tol or not np.all(np.isfinite(t))):
+            raise MotionError(f"Motion.at: times must lie in the motion's span [{t0:.6g}, {t1:.6g}] s, "
+                              f"got {t.min():.6g} .. {t.max():.6g} s")
+        q, qd, qdd = self.definition.evaluate(np.clip(t, t0, t1))
+        return Motion(t, q, qd, qdd, definition=self.definition)
 
     # -- constructors ----------------------------------------------------------------------
     @classmethod
@@ -199,32 +238,17 @@ class Motion:
         fade_in = float(fade_in)
         if not np.isfinite(fade_in) or fade_in < 0:
             raise MotionError(f"fade_in: must be >= 0 s, got {fade_in!r}")
-        n = t.size
-        y = np.zeros((n, 6))
-        yd = np.zeros((n, 6))
-        ydd = np.zeros((n, 6))
-        offset = np.zeros(6)
-        for axis, terms in components.items():
+        terms = []
+        for axis, axis_terms in components.items():
             j = axis_index(axis)
-            if isinstance(terms, Sinusoid):
-                terms = (terms,)
-            for term in terms:
+            if isinstance(axis_terms, Sinusoid):
+                axis_terms = (axis_terms,)
+            for term in axis_terms:
                 if not isinstance(term, Sinusoid):
                     raise MotionError(f"components[{axis!r}]: expected Sinusoid terms, got {term!r}")
-                w = 2.0 * np.pi * term.frequency
-                arg = w * t + term.phase
-                y[:, j] += term.amplitude * np.sin(arg)
-                yd[:, j] += term.amplitude * w * np.cos(arg)
-                ydd[:, j] -= term.amplitude * w * w * np.sin(arg)
-                offset[j] += term.offset
-        if fade_in > 0:
-            s = np.clip(t / fade_in, 0.0, 1.0)[:, None]
-            inside = (t < fade_in)[:, None]
-            g = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
-            gd = np.where(inside, 30.0 * s**2 * (1.0 - s) ** 2 / fade_in, 0.0)
-            gdd = np.where(inside, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / fade_in**2, 0.0)
-            y, yd, ydd = g * y, gd * y + g * yd, gdd * y + 2.0 * gd * yd + g * ydd
-        return cls(t, base + offset + y, yd, ydd)
+                terms.append((j, term))
+        definition = _Sinusoids(base, tuple(terms), fade_in)
+        return cls(t, *definition.evaluate(t), definition=definition)
 
     @classmethod
     def from_samples(
@@ -280,18 +304,13 @@ class Motion:
                 raise MotionError(f"method={method!r} needs at least {k + 1} samples, got {t.size}")
             if smoothing is not None:
                 raise MotionError(f"smoothing is only used with method='smoothing', not {method!r}")
-            spline = make_interp_spline(t, q, k=k, axis=0)
-            return cls(t, spline(t), spline.derivative(1)(t), spline.derivative(2)(t))
+            definition = _Splines((make_interp_spline(t, q, k=k, axis=0),))
+            return cls(t, *definition.evaluate(t), definition=definition)
         if method == "smoothing":
             if t.size < 5:
                 raise MotionError(f"method='smoothing' needs at least 5 samples, got {t.size}")
-            out = np.empty((3, t.size, 6))
-            for j in range(6):
-                spline = make_smoothing_spline(t, q[:, j], lam=smoothing)
-                out[0, :, j] = spline(t)
-                out[1, :, j] = spline.derivative(1)(t)
-                out[2, :, j] = spline.derivative(2)(t)
-            return cls(t, out[0], out[1], out[2])
+            definition = _Splines(tuple(make_smoothing_spline(t, q[:, j], lam=smoothing) for j in range(6)))
+            return cls(t, *definition.evaluate(t), definition=definition)
         raise MotionError(f"method: expected 'quintic', 'cubic' or 'smoothing', got {method!r}")
 
     @classmethod
@@ -342,3 +361,62 @@ def _time_grid(duration, sample_rate, time) -> np.ndarray:
         raise MotionError(f"sample_rate: must be > 0 Hz, got {sample_rate!r}")
     n = int(round(duration * sample_rate)) + 1
     return np.arange(n) / sample_rate
+
+
+class _Sinusoids:
+    """Analytic definition of :meth:`Motion.sinusoidal`: base pose + faded sums of sinusoids."""
+
+    def __init__(self, base: np.ndarray, terms: tuple, fade_in: float):
+        self.base = base
+        self.terms = terms  # ((axis index, Sinusoid), ...)
+        self.fade_in = fade_in
+        f = max((term.frequency for _, term in terms if term.amplitude != 0.0), default=0.0)
+        if fade_in > 0 and f > 0:
+            f = max(f, 0.5 / fade_in)
+        #: Highest frequency [Hz] in the motion (0 for a constant pose).
+        self.max_frequency = float(f)
+
+    def evaluate(self, t: np.ndarray):
+        """Pose, pose rate and pose acceleration (N, 6) at times t (N,) [s]."""
+        n = t.size
+        y = np.zeros((n, 6))
+        yd = np.zeros((n, 6))
+        ydd = np.zeros((n, 6))
+        offset = np.zeros(6)
+        for j, term in self.terms:
+            w = 2.0 * np.pi * term.frequency
+            arg = w * t + term.phase
+            y[:, j] += term.amplitude * np.sin(arg)
+            yd[:, j] += term.amplitude * w * np.cos(arg)
+            ydd[:, j] -= term.amplitude * w * w * np.sin(arg)
+            offset[j] += term.offset
+        fade_in = self.fade_in
+        if fade_in > 0:
+            s = np.clip(t / fade_in, 0.0, 1.0)[:, None]
+            inside = (t < fade_in)[:, None]
+            g = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
+            gd = np.where(inside, 30.0 * s**2 * (1.0 - s) ** 2 / fade_in, 0.0)
+            gdd = np.where(inside, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / fade_in**2, 0.0)
+            y, yd, ydd = g * y, gd * y + g * yd, gdd * y + 2.0 * gd * yd + g * ydd
+        return self.base + offset + y, yd, ydd
+
+
+class _Splines:
+    """Spline definition of :meth:`Motion.from_samples`: one (N, 6) spline or six (N,) ones."""
+
+    max_frequency = None
+
+    def __init__(self, splines: tuple):
+        self.splines = splines
+
+    def evaluate(self, t: np.ndarray):
+        """Pose, pose rate and pose acceleration (N, 6) at times t (N,) [s]."""
+        if len(self.splines) == 1:
+            sp = self.splines[0]
+            return sp(t), sp.derivative(1)(t), sp.derivative(2)(t)
+        out = np.empty((3, t.size, 6))
+        for j, sp in enumerate(self.splines):
+            out[0, :, j] = sp(t)
+            out[1, :, j] = sp.derivative(1)(t)
+            out[2, :, j] = sp.derivative(2)(t)
+        return out[0], out[1], out[2]
