@@ -227,9 +227,13 @@ def test_sizing_over_a_duty_cycle(tanaka):
     r1 = inverse_dynamics(tanaka, cycle[0])
     r2 = inverse_dynamics(tanaka.with_payload(RigidBody.point_mass(3.0)), cycle[1][0])
     F = np.concatenate([r1.leg_forces, r2.leg_forces])
+    # RMS in continuous time: the time average over the whole cycle (trapezoid rule)
+    energy = sum(np.trapezoid(r.leg_forces ** 2, r.time, axis=0) for r in (r1, r2))
+    rms = np.sqrt(energy / (r1.time[-1] - r1.time[0] + r2.time[-1] - r2.time[0]))
     for i, leg in enumerate(res.legs):
-        assert leg["peak_force_N"] == pytest.approx(np.abs(F[:, i]).max())
-        assert leg["rms_force_N"] == pytest.approx(np.sqrt((F[:, i] ** 2).mean()))
+        assert leg["peak_force_N"] >= np.abs(F[:, i]).max()
+        assert leg["peak_force_N"] == pytest.approx(np.abs(F[:, i]).max(), rel=1e-4)  # 200 samples per second
+        assert leg["rms_force_N"] == pytest.approx(rms[i])
     checks = res.checks
     force_rows = checks[checks.quantity == "force"]
     assert (force_rows.passes == (force_rows.required <= 30.0)).all()

@@ -41,7 +41,7 @@ def samples_per_period(motion: Motion) -> float | None:
 def resolves(motion: Motion) -> bool:
     """True unless the motion is analytic and its grid has fewer than RESOLVED samples per period."""
     s = samples_per_period(motion)
-    return s is None or s >= RESOLVED
+    return s is None or s >= RESOLVED * (1.0 - 1e-9)
 
 
 def scan_times(motion: Motion) -> np.ndarray | None:
@@ -62,9 +62,9 @@ def warn_if_undersampled(motion: Motion, stacklevel: int = 3) -> str | None:
 
     Returns the message (None if the grid is fine).
     """
-    s = samples_per_period(motion)
-    if s is None or s >= RESOLVED:
+    if resolves(motion):
         return None
+    s = samples_per_period(motion)
     f = motion.max_frequency
     message = (f"the motion's sample grid has {s:.3g} samples per period of its fastest component "
                f"({f:.6g} Hz), fewer than {RESOLVED:.0f}: the samples do not show the motion. Peaks, RMS "

@@ -339,9 +339,14 @@ class ActuatorSummary:
         self.has = {"flow": False, "hydraulic_power": False, "electrical_power": False}
         self.limits: ActuatorLimits | None = None
 
-    def add(self, result: ActuatorResult) -> None:
-        """Fold in the next chunk of samples."""
-        self.n += result.force.shape[0]
+    def add(self, result: ActuatorResult, weights: np.ndarray | None = None) -> None:
+        """Fold in the next chunk of samples.
+
+        ``weights`` (N,): each sample's weight in the RMS values (default 1; a time step in s
+        for a time average; 0 folds a sample into the peaks only).
+        """
+        w = np.ones(result.force.shape[0]) if weights is None else np.asarray(weights, dtype=float)
+        self.n += float(w.sum())
         self.limits = result.limits
         for key, attr, factor, stat in self._SERIES:
             data = getattr(result, attr)
@@ -355,7 +360,7 @@ class ActuatorSummary:
         for attr in self._RMS:
             data = getattr(result, attr)
             if data is not None:
-                self.sum_sq[attr] = self.sum_sq.get(attr, np.zeros(6)) + (data * data).sum(axis=0)
+                self.sum_sq[attr] = self.sum_sq.get(attr, np.zeros(6)) + (w[:, None] * data * data).sum(axis=0)
         for attr in self.totals:
             data = getattr(result, attr)
             if data is not None:
@@ -372,7 +377,7 @@ class ActuatorSummary:
                 leg[f"peak_{key}"] = float(value[i])
             for attr, key in self._RMS.items():
                 if attr in self.sum_sq:
-                    leg[key] = float(np.sqrt(self.sum_sq[attr][i] / max(self.n, 1)))
+                    leg[key] = float(np.sqrt(self.sum_sq[attr][i] / (self.n if self.n > 0 else 1.0)))
             margins = {}
             for name, (limit_attr, key, to_si) in self._MARGINS.items():
                 limit = getattr(lim, limit_attr)
