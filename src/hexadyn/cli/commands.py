@@ -124,13 +124,23 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
     """Yield inverse-dynamics results over consecutive chunks of the motion.
 
     A singular or unreachable sample is reported as if the whole motion had been run at once
-    (same sample index and time), prefixed with the config file.
+    (same sample index and time), prefixed with the config file; so is a singular pose
+    crossed between samples (the guard runs on each chunk and the sample before it).  A grid
+    too coarse for the motion gets one warning line on stderr.
     """
+    import numpy as np
+
     from .. import ExternalLoad, inverse_dynamics
+    from ..dynamics.inverse import _inverse_dynamics
     from ..errors import SingularPoseError, UnreachablePoseError
+    from ..kinematics.sampling import undersampling_message
+    from ..kinematics.singular import check_crossings
 
     motion = cfg.motion
     n = motion.n_samples
+    if (message := undersampling_message(motion)) is not None:
+        typer.echo(f"hexadyn: warning: {config}: motion: {message}", err=True)
+    previous = None  # Jacobian and condition number of the last sample of the previous chunk
     for start in range(0, n, chunk):
         stop = min(start + chunk, n)
         loads = [
@@ -139,8 +149,15 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
             for ld in cfg.loads
         ]
         try:
-            yield inverse_dynamics(cfg.hexapod, motion[start:stop], loads=loads, gravity=cfg.gravity,
-                                   max_condition=cfg.max_condition)
+            res = _inverse_dynamics(cfg.hexapod, motion[start:stop], loads, cfg.gravity, cfg.max_condition,
+                                    "raise", guard=False)
+            if motion.is_continuous:
+                J, c = res.jacobian, res.condition_number
+                if previous is not None:
+                    J, c = np.concatenate([previous[0], J]), np.concatenate([previous[1], c])
+                check_crossings(cfg.hexapod, motion[max(start - 1, 0):stop], cfg.max_condition, screen=(J, c))
+                previous = (J[-1:], c[-1:])
+            yield res
         except (SingularPoseError, UnreachablePoseError) as exc:
             if start:
                 try:
@@ -151,6 +168,17 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
             raise _in_config(config, "motion", exc) from None
         except HexadynError as exc:
             raise _in_config(config, "load" if cfg.loads else "motion", exc) from None
+
+
+def _summary(cfg):
+    """A :class:`~hexadyn.dynamics.summary.LegSummary` of the whole motion (continuous time)."""
+    from ..dynamics.inverse import Analysis, gravity_vector
+    from ..dynamics.summary import LegSummary
+
+    motion = cfg.motion
+    if not motion.is_continuous:
+        return LegSummary()
+    return LegSummary(Analysis(cfg.hexapod, motion, tuple(cfg.loads), gravity_vector(cfg.gravity), float(cfg.max_condition)))
 
 
 # -- commands ----------------------------------------------------------------------------
@@ -203,13 +231,12 @@ def _check_one(config: Path) -> None:
     cfg = _load(config)
     lines = [_describe(cfg)]
     if cfg.motion is not None:
-        from ..dynamics.summary import LegSummary
-
-        summary = LegSummary()
+        summary = _summary(cfg)
         for res in _analyse_chunks(cfg, config, CHUNK):
             summary.add(res)
         d = summary.as_dict()
-        lines.append("over the motion (every sample reachable and non-singular):")
+        lines.append("over the motion (every sample reachable and non-singular"
+                     + ("; peaks in continuous time, between samples too):" if d["continuous_time"] else "):"))
         lines.append("  leg  min length [mm]  max length [mm]  stroke [mm]  peak speed [mm/s]  peak force [N]")
         for leg in d["legs"]:
             lines.append(f"  {leg['leg']:>3}  {leg['min_length_m'] * 1e3:15.3f}  {leg['max_length_m'] * 1e3:15.3f}  "
@@ -323,7 +350,6 @@ def run_cmd(
 
     from .._version import __version__
     from .._files import atomic_path, write_text
-    from ..dynamics.summary import LegSummary
 
     formats = _formats(fmt) if plots else []
     _check_out(out, force)
@@ -333,7 +359,7 @@ def run_cmd(
     n = cfg.motion.n_samples
     stride = max(1, n // 20_000)
     keep: dict[str, list] = {"time": [], "leg_lengths": [], "leg_velocities": [], "leg_forces": [], "leg_stretch": []}
-    summary = LegSummary()
+    summary = _summary(cfg)
     started = _time.perf_counter()
     with output_folder(out, force) as tmp, progress_bar(n + (len(formats) * 3 if plots else 0) * max(n // 30, 1), "analysing") as advance:
         with atomic_path(tmp / "legs.csv") as csv_tmp, open(csv_tmp, "w", newline="", encoding="utf-8") as fh:

@@ -19,7 +19,7 @@ import numpy as np
 from ..errors import SamplingWarning
 from .motion import Motion
 
-__all__ = ["RESOLVED", "SCAN_DENSITY", "samples_per_period", "resolves", "scan_times", "warn_if_undersampled"]
+__all__ = ["RESOLVED", "SCAN_DENSITY", "samples_per_period", "resolves", "scan_times", "undersampling_message", "warn_if_undersampled"]
 
 #: Fewest samples per period of the fastest component for a grid to show a motion.
 RESOLVED = 20.0
@@ -57,18 +57,24 @@ def scan_times(motion: Motion) -> np.ndarray | None:
     return np.linspace(t0, t1, n)
 
 
+def undersampling_message(motion: Motion) -> str | None:
+    """What is wrong with a grid too coarse for its analytic motion, or None if it is fine."""
+    if resolves(motion):
+        return None
+    s = samples_per_period(motion)
+    f = motion.max_frequency
+    return (f"the motion's sample grid has {s:.3g} samples per period of its fastest component "
+            f"({f:.6g} Hz), fewer than {RESOLVED:.0f}: the samples do not show the motion. Peaks, RMS "
+            f"and singularity checks are computed in continuous time; raise the sample rate to "
+            f"at least {RESOLVED * f:.6g} Hz to see it in the time series")
+
+
 def warn_if_undersampled(motion: Motion, stacklevel: int = 3) -> str | None:
     """Warn (:class:`~hexadyn.errors.SamplingWarning`) if the grid cannot show the motion.
 
     Returns the message (None if the grid is fine).
     """
-    if resolves(motion):
-        return None
-    s = samples_per_period(motion)
-    f = motion.max_frequency
-    message = (f"the motion's sample grid has {s:.3g} samples per period of its fastest component "
-               f"({f:.6g} Hz), fewer than {RESOLVED:.0f}: the samples do not show the motion. Peaks, RMS "
-               f"and singularity checks are computed in continuous time; raise the sample rate to "
-               f"at least {RESOLVED * f:.6g} Hz to see it in the time series")
-    warnings.warn(message, SamplingWarning, stacklevel=stacklevel)
+    message = undersampling_message(motion)
+    if message is not None:
+        warnings.warn(message, SamplingWarning, stacklevel=stacklevel)
     return message
