@@ -16,8 +16,9 @@ from numpy.typing import ArrayLike
 
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..kinematics.motion import AXES, Motion, Sinusoid, axis_index
+from ..kinematics.singular import find_crossing
 from ..model.actuators import ActuatorLimits
-from ..model.hexapod import Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod
 from .bisection import bisect_limit
 from .feasibility import JointLimits, feasible
 from .workspace import travel_ranges
@@ -56,6 +57,8 @@ def _envelope_violation(hexapod, limits, motion, geometric: dict, loads, gravity
     if not feas.ok.all():
         code = int(feas.code[np.argmax(~feas.ok)])
         return {1: "stroke", 2: "stroke", 3: "joint", 4: "joint", 5: "clearance", 6: "singular"}[code]
+    if find_crossing(hexapod, motion, MAX_CONDITION) is not None:  # a singular pose between samples
+        return "singular"
     if limits is None or (limits.speed is None and limits.force is None):
         return None
     res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")

@@ -26,12 +26,14 @@ from numpy.typing import ArrayLike
 from .. import _kernels
 from .._arrays import as_batch
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
+from ..dynamics.summary import LegSummary
 from ..errors import ModelError
 from ..kinematics.inverse import cond2, jacobian, leg_lengths, leg_vectors
 from ..kinematics.motion import Motion
 from ..kinematics.rotation import rpy_matrix
+from ..kinematics.singular import find_crossing
 from ..model.actuators import ActuatorLimits
-from ..model.hexapod import Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
 
 __all__ = [
@@ -252,18 +254,33 @@ def check_motion(
     """Does a motion respect stroke, joint, clearance, singularity, speed and force limits?
 
     Returns the first violating sample (earliest in time; at equal times the geometric
-    limits first), its leg, the limit, the value and the bound.
+    limits first), its leg, the limit, the value and the bound.  A continuous motion is
+    checked between its samples too: a singular pose crossed between two samples (det J
+    changes sign, or the unscaled condition number passes ``MAX_CONDITION``) is a
+    "singular" violation at the sample before it, and the speed and force ratings are
+    checked against the continuous-time peaks (:class:`~hexadyn.dynamics.summary.LegSummary`).
     """
     feas = feasible(hexapod, motion.pose, limits, joints=joints, clearance=clearance, max_condition=max_condition)
     # the ratings are checked only before the first geometric violation: a rating broken
     # there is earlier, so it wins; otherwise the geometric violation is the first
     upto = len(motion) if feas.ok.all() else int(np.argmax(~feas.ok))
-    rating = _first_rating_violation(hexapod, motion, limits, upto, loads, gravity)
+    crossing = find_crossing(hexapod, motion, MAX_CONDITION) if motion.is_continuous else None
+    cross_at = None
+    if crossing is not None:
+        cross_at = min(max(int(np.searchsorted(motion.time, crossing[0], side="right")) - 1, 0), len(motion) - 1)
+        if cross_at >= upto:
+            cross_at = None
+    rating = _first_rating_violation(hexapod, motion, limits, upto if cross_at is None else cross_at + 1, loads, gravity)
     if rating is not None:
         n, i, name, value, bound, unit = rating
         t = float(motion.time[n])
         msg = f"sample {n} (t = {t:.6g} s): leg {i + 1} {name} {value:.6g} {unit} exceeds the rating {bound:.6g} {unit}"
         return MotionCheck(False, n, t, i + 1, name, value, bound, msg)
+    if cross_at is not None:
+        a, b, c = crossing
+        msg = (f"sample {cross_at} (t = {motion.time[cross_at]:.6g} s): the motion passes a singular pose between "
+               f"t = {a:.9g} and {b:.9g} s (condition number {c:.3g})")
+        return MotionCheck(False, cross_at, float(a), None, "singular", float(c), float(MAX_CONDITION), msg)
     if upto < len(motion):
         return _geometric_violation(hexapod, motion, limits, feas, upto)
     return MotionCheck(True)
@@ -291,7 +308,31 @@ def _first_rating_violation(hexapod, motion, limits, upto, loads, gravity):
             n, i = np.argwhere(bad)[0]
             if first is None or n < first[0]:
                 first = (int(n), int(i), name, float(value[n, i]), float(bound), unit)
+    if first is None and res.analysis is not None and not res.singular.any():
+        first = _between_samples(res, checks)
     return first
+
+
+def _between_samples(res, checks):
+    """A rating broken between samples only (continuous-time peak over it), or None.
+
+    Named at the sample nearest the peak (for the force: at the peak's time).
+    """
+    d = LegSummary()
+    d.add(res)
+    s = d.as_dict()
+    act = {leg["leg"]: leg for leg in s.get("actuators", {}).get("legs", [])}
+    for name, value, bound, unit in checks:
+        for leg in s["legs"]:
+            i = leg["leg"] - 1
+            peak = leg["peak_speed_m_per_s"] if name == "speed" else act.get(i + 1, {}).get("peak_actuator_force_N", leg["peak_force_N"])
+            if peak > bound:
+                if name == "force" and i + 1 not in act:
+                    n = int(np.argmin(np.abs(res.time - leg["peak_force_time_s"])))
+                else:
+                    n = int(np.argmax(value[:, i]))
+                return (n, i, name, float(peak), float(bound), unit)
+    return None
 
 
 def _geometric_violation(hexapod, motion, limits, feas: Feasibility, n: int) -> MotionCheck:
