@@ -55,7 +55,7 @@ def _leg_cells(i: int, leg: dict, L: np.ndarray, lim, fl, sl) -> list[str]:
         cells.append(_cell("no limits"))
     else:
         lo, hi = lim[i]
-        margin = float(min(L[:, i].min() - lo, hi - L[:, i].max()))
+        margin = float(min(leg["min_length_m"] - lo, hi - leg["max_length_m"]))
         cells.append(_cell(f"{margin * 1e3:.2f}", margin, float(hi - lo)))
     cells.append(_cell(f"{leg['peak_speed_m_per_s'] * 1e3:.2f}"))
     if sl is None:
@@ -116,7 +116,9 @@ def summary_table(hexapod, result, *, force_limit=None, speed_limit=None, extra:
         + "</tr></thead><tbody>" + "\n".join(rows) + "</tbody></table>"
         + f'<p class="note">{d and len(result.time)} samples, t = {cond["time_span_s"][0]:.6g} .. '
         f'{cond["time_span_s"][1]:.6g} s; worst condition number of the leg Jacobian '
-        f'{cond["worst_condition_number"]:.4g} (t = {cond["worst_condition_time_s"]:.4g} s).</p>'
+        f'{cond["worst_condition_number"]:.4g} (t = {cond["worst_condition_time_s"]:.4g} s)'
+        + ("; extremes, peaks and RMS values are the motion's in continuous time (refined between samples)"
+           if cond.get("continuous_time") else "") + ".</p>"
     )
 
 
