@@ -279,7 +279,7 @@ def check_motion(
     if cross_at is not None:
         a, b, c = crossing
         msg = (f"sample {cross_at} (t = {motion.time[cross_at]:.6g} s): the motion passes a singular pose between "
-               f"t = {a:.9g} and {b:.9g} s (condition number {c:.3g})")
+               f"t = {a:.12g} and {b:.12g} s (condition number {c:.3g})")
         return MotionCheck(False, cross_at, float(a), None, "singular", float(c), float(MAX_CONDITION), msg)
     if upto < len(motion):
         return _geometric_violation(hexapod, motion, limits, feas, upto)

@@ -58,7 +58,9 @@ def _channels(result) -> np.ndarray:
 
 
 def _trapezoid_weights(t: np.ndarray) -> np.ndarray:
-    """Trapezoid-rule weights [s] of samples t (N,)."""
+    """Trapezoid-rule weights [s] of samples t (N,); a single sample weighs 1."""
+    if t.size == 1:
+        return np.ones(1)
     w = np.zeros(t.size)
     if t.size > 1:
         d = np.diff(t)

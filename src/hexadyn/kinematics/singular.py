@@ -117,7 +117,7 @@ def _screen(hexapod, motion: Motion, t: np.ndarray, q: np.ndarray, max_condition
                     found.append((t[i], t[i + 1], float(c2[j])))
     if not found:
         return None
-    return min(found, key=lambda f: f[0])
+    return min(found, key=lambda f: f[1])  # the earliest end: a bisected crossing before its sample interval
 
 
 def find_crossing(hexapod, motion: Motion, max_condition: float, *, screen=None) -> tuple[float, float, float] | None:
@@ -160,7 +160,7 @@ def check_crossings(hexapod, motion: Motion, max_condition: float, *, screen=Non
     j = max(j, i + 1)
     raise SingularPoseError(
         f"between samples {i} and {j} (t = {t[i]:.6g} .. {t[j]:.6g} s) the motion passes a singular pose "
-        f"of the leg Jacobian, at t = {a:.9g} .. {b:.9g} s (condition number {c:.3g} > {max_condition:.3g}); "
+        f"of the leg Jacobian, at t = {a:.12g} .. {b:.12g} s (condition number {c:.3g} > {max_condition:.3g}); "
         "no sample lands on it, but leg forces near it are meaningless; avoid the pose, or raise max_condition",
         samples=(i, j), condition=(c,), interval=(a, b),
     )
