@@ -255,6 +255,9 @@ def test_random_symmetric_geometries():
     assert max(worst.values()) < RTOL
 
 
+# 40 Hz is 13 samples per period of the 3 Hz yaw: hexadyn says so (SamplingWarning); the
+# forces at those samples are what is cross-checked here
+@pytest.mark.filterwarnings("ignore::hexadyn.errors.SamplingWarning")
 def test_sinusoidal_motion_heavy_legs():
     """A paper-like sinusoid, legs heavier than the platform, counterweighted cylinders."""
     hexapod = presets.tanaka2015().with_legs(

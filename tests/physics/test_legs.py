@@ -34,6 +34,9 @@ def test_massless_leg_model_is_the_default_exactly(tanaka, rng):
     np.testing.assert_array_equal(inverse_dynamics(zero, m).leg_forces, inverse_dynamics(tanaka, m).leg_forces)
 
 
+# 21 samples in 2 s are under 20 per period of the 1.7 Hz heave: hexadyn says so
+# (SamplingWarning); the forces at those samples are what is compared here
+@pytest.mark.filterwarnings("ignore::hexadyn.errors.SamplingWarning")
 def test_mass_at_the_base_joint_changes_nothing_dynamic(tanaka, rng):
     # a cylinder whose mass sits at B_i (no inertia, no piston) never moves its centre of mass
     heavy = tanaka.with_legs(LegModel(cylinder_mass=5.0, cylinder_com=0.0))
