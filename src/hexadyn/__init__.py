@@ -37,6 +37,7 @@ from .errors import (
     ShapeError,
     SingularPoseError,
     UnreachablePoseError,
+    SamplingWarning,
 )
 from .kinematics.forward import FKStatus, ForwardKinematicsError, ForwardKinematicsResult, forward_kinematics
 from .model.hexapod import Hexapod
@@ -104,4 +105,5 @@ __all__ = [
     "ShapeError",
     "SingularPoseError",
     "UnreachablePoseError",
+    "SamplingWarning",
 ]

@@ -18,7 +18,8 @@ Modules, bottom first:
   one pose per SIMD lane; generated straight-line lane kernels, see ``_lanes_gen``) and its
   one-pose form for FeedForward; imported by its users, not here;
 * ``forward``: the forward-kinematics Newton kernel;
-* ``feasibility``: feasibility of poses and the scaled condition number (design).
+* ``feasibility``: feasibility of poses and the scaled condition number (design);
+* ``singular``: det J and the condition number of a batch (the singularity-crossing guard).
 
 May import: numpy, numba, and each other; nothing else of hexadyn (not even ``errors``).
 The names above are re-exported lazily: a kernel module (and numba) loads when one of its
@@ -36,6 +37,8 @@ _WHERE = {
     "feasibility_batch": "feasibility",
     "scaled_cond1_batch": "feasibility",
     "_fk_batch": "forward",
+    "det_batch": "singular",
+    "det_cond_batch": "singular",
     "_load_sample": "geometry",
     "_legs": "geometry",
     "body_rates": "geometry",
@@ -76,6 +79,8 @@ __all__ = [
     "feasibility_batch",
     "gauss_jordan",
     "inverse_dynamics_batch",
+    "det_batch",
+    "det_cond_batch",
     "kinematics_batch",
     "leg_row",
     "lengths_batch",
