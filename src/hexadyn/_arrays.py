@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .errors import ModelError, ShapeError
+from .errors import ModelError, ShapeError, _plain
 
 __all__ = ["as_array", "as_batch", "as_limits", "per_leg"]
 
@@ -23,7 +23,7 @@ def as_array(value: ArrayLike, shape: tuple[int, ...], name: str) -> np.ndarray:
     try:
         arr = np.array(value, dtype=np.float64, copy=True)
     except (TypeError, ValueError) as exc:
-        raise ShapeError(f"{name}: expected numbers of shape {_describe(shape)}, got {value!r}") from exc
+        raise ShapeError(f"{name}: expected numbers of shape {_describe(shape)}, got {_plain(value)}") from exc
     if arr.shape != tuple(shape):
         raise ShapeError(f"{name}: expected shape {_describe(shape)}, got {arr.shape}")
     _check_finite(arr, name)
@@ -41,7 +41,7 @@ def as_batch(value: ArrayLike, row_shape: tuple[int, ...], name: str) -> tuple[n
     except (TypeError, ValueError) as exc:
         raise ShapeError(
             f"{name}: expected numbers of shape {_describe(row_shape)} or "
-            f"{_describe((None, *row_shape))}, got {value!r}"
+            f"{_describe((None, *row_shape))}, got {_plain(value)}"
         ) from exc
     single = arr.shape == tuple(row_shape)
     _check_finite(arr, name)
@@ -70,7 +70,7 @@ def per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=F
     try:
         arr = np.array(value, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ModelError(f"{owner}.{name}: expected a number in {unit} or one per leg, got {value!r}") from None
+        raise ModelError(f"{owner}.{name}: expected a number in {unit} or one per leg, got {_plain(value)}") from None
     if arr.ndim == 0:
         arr = np.full(6, float(arr))
     if arr.shape != (6,):
@@ -79,11 +79,11 @@ def per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=F
         if not np.isfinite(x):
             raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)}; must be finite")
         if positive and x <= 0:
-            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be > 0")
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {_plain(x)} {unit}; must be > 0")
         if nonneg and x < 0:
-            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r} {unit}; must be >= 0")
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {_plain(x)} {unit}; must be >= 0")
         if at_most is not None and x > at_most:
-            raise ModelError(f"{owner}.{name}: leg {i + 1} is {float(x)!r}; must be <= {at_most}")
+            raise ModelError(f"{owner}.{name}: leg {i + 1} is {_plain(x)}; must be <= {at_most}")
     arr.flags.writeable = False
     return arr
 
@@ -93,7 +93,7 @@ def as_limits(limits: ArrayLike) -> np.ndarray:
     try:
         arr = np.asarray(limits, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ModelError(f"leg_limits: expected (min, max) in m, or one such row per leg, got {limits!r}") from None
+        raise ModelError(f"leg_limits: expected (min, max) in m, or one such row per leg, got {_plain(limits)}") from None
     if arr.shape == (2,):
         arr = np.tile(arr, (6, 1))
     if arr.shape != (6, 2):
@@ -102,5 +102,5 @@ def as_limits(limits: ArrayLike) -> np.ndarray:
     for i in range(6):
         lo, hi = arr[i]
         if not (np.isfinite(lo) and np.isfinite(hi) and 0.0 < lo < hi):
-            raise ModelError(f"leg_limits: leg {i + 1} needs 0 < min < max (finite, m), got ({float(lo)!r}, {float(hi)!r})")
+            raise ModelError(f"leg_limits: leg {i + 1} needs 0 < min < max (finite, m), got ({_plain(lo)}, {_plain(hi)})")
     return arr

@@ -75,3 +75,24 @@ class UnreachablePoseError(HexadynError, ValueError):
         self.leg = int(leg)
         self.length = float(length)
         self.limits = (float(limits[0]), float(limits[1]))
+
+
+def _plain(value) -> str:
+    """A value as a message shows it: numbers plainly (``0.1``, not ``np.float64(0.1)``),
+    arrays and sequences as lists of plain numbers, anything else by its ``repr``."""
+    import numbers
+
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return repr(value)
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        return repr(float(value))
+    if hasattr(value, "tolist") and not isinstance(value, numbers.Number):
+        value = value.tolist()
+        if not isinstance(value, (list, tuple)):
+            return _plain(value)
+    if isinstance(value, (list, tuple)):
+        inner = ", ".join(_plain(v) for v in value)
+        return f"[{inner}]" if isinstance(value, list) else f"({inner}{',' if len(value) == 1 else ''})"
+    return repr(value)

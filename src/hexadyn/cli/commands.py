@@ -168,12 +168,14 @@ def presets_cmd():
 @app.command("check")
 def check_cmd(
     ctx: typer.Context,
-    configs: Annotated[list[Path], typer.Argument(metavar="CONFIG...", help="Config file(s) (TOML).", show_default=False)],
+    configs: Annotated[list[Path], typer.Argument(metavar="FILE...", help="Config, sweep (TOML) or CSV file(s).", show_default=False)],
 ):
-    """Validate each CONFIG and print what it describes, or every problem found (exit 2).
+    """Validate each FILE and print what it describes, or every problem found (exit 2).
 
-    The motion is run through the inverse dynamics too, so unreachable or singular poses are
-    reported (with leg, sample and time).  Problems go to stderr, one line each.
+    A FILE is a config, a sweep file (a [sweep] table) or a CSV file (sampled poses, a load
+    history or leg forces).  A config's motion is run through the inverse dynamics too, so
+    unreachable or singular poses are reported (with leg, sample and time).  Problems go to
+    stderr, one line each.
     """
     from ..io.config import ConfigError
 
@@ -200,6 +202,12 @@ def check_cmd(
 
 
 def _check_one(config: Path) -> None:
+    from .check_files import describe_csv, describe_sweep, file_kind
+
+    kind = file_kind(config)
+    if kind != "config":
+        typer.echo(describe_csv(config) if kind == "csv" else describe_sweep(config))
+        return
     cfg = _load(config)
     lines = [_describe(cfg)]
     if cfg.motion is not None:

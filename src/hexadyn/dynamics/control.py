@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike
 
 from .inverse import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
 from .._arrays import per_leg
-from ..errors import ModelError
+from ..errors import ModelError, _plain
 from ..model.hexapod import Hexapod
 from ..kinematics.inverse import leg_kinematics
 from ..model.loads import ExternalLoad
@@ -99,7 +99,7 @@ class ServoActuator:
         if self.bandwidth is not None:
             bw = float(self.bandwidth)
             if not (np.isfinite(bw) and bw > 0):
-                raise ModelError(f"ServoActuator.bandwidth: must be > 0 Hz, got {self.bandwidth!r}")
+                raise ModelError(f"ServoActuator.bandwidth: must be > 0 Hz, got {_plain(self.bandwidth)}")
             object.__setattr__(self, "bandwidth", bw)
 
     @property
@@ -305,7 +305,7 @@ def _check_tracking(motion, substeps, length_noise, velocity_noise) -> int:
         raise ValueError(f"substeps: must be >= 1, got {substeps}")
     for name, v in (("length_noise", length_noise), ("velocity_noise", velocity_noise)):
         if not (np.isfinite(v) and v >= 0):
-            raise ValueError(f"{name}: must be >= 0, got {v!r}")
+            raise ValueError(f"{name}: must be >= 0, got {_plain(v)}")
     return substeps
 
 

@@ -67,7 +67,7 @@ from ._platform_kernels import (
 )
 from .inverse import STANDARD_GRAVITY, gravity_vector
 from .._arrays import as_array
-from ..errors import ModelError
+from ..errors import ModelError, _plain
 from .._kernels import rpy_batch as _rpy_batch
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
@@ -116,7 +116,7 @@ class TimedLoad:
             raise ModelError("TimedLoad.load: force and moment must be constant (3,) in a simulation")
         start, stop = float(self.start), float(self.stop)
         if not stop > start:
-            raise ModelError(f"TimedLoad: stop ({stop!r} s) must come after start ({start!r} s)")
+            raise ModelError(f"TimedLoad: stop ({_plain(stop)} s) must come after start ({_plain(start)} s)")
         object.__setattr__(self, "start", start)
         object.__setattr__(self, "stop", stop)
 
@@ -291,7 +291,7 @@ class _FunctionForces:
         state = PlatformState(y[:3].copy(), m.R.copy(), y[7:].copy(), m.L.copy(), m.Ld.copy())
         F = np.asarray(self.fn(t, state), dtype=float)
         if F.shape != (6,) or not np.all(np.isfinite(F)):
-            raise ValueError(f"leg_forces(t={t:.6g}, state) must return 6 finite forces [N], got {F!r}")
+            raise ValueError(f"leg_forces(t={t:.6g}, state) must return 6 finite forces [N], got {_plain(F)}")
         return F
 
     def rhs(self, model: _Model, active: np.ndarray):
@@ -527,7 +527,7 @@ def forward_dynamics(
     """
     t0, t1 = (float(v) for v in t_span)
     if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
-        raise ValueError(f"t_span: expected (t0, t1) with t1 > t0, got {t_span!r}")
+        raise ValueError(f"t_span: expected (t0, t1) with t1 > t0, got {_plain(t_span)}")
     g = gravity_vector(gravity)
     timed = _timed(loads)
     model = _Model(hexapod, timed, g)

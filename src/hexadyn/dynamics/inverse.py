@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike
 
 from .. import _kernels
 from .._arrays import as_array, as_batch
-from ..errors import HexadynError, ModelError
+from ..errors import HexadynError, ModelError, _plain
 from ..model.actuators import Actuator, ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
@@ -56,9 +56,9 @@ def gravity_vector(gravity: float | ArrayLike) -> np.ndarray:
         try:
             g = float(gravity)
         except (TypeError, ValueError):
-            raise ModelError(f"gravity: expected a number in m/s^2 or a (3,) vector, got {gravity!r}") from None
+            raise ModelError(f"gravity: expected a number in m/s^2 or a (3,) vector, got {_plain(gravity)}") from None
         if not np.isfinite(g):
-            raise ModelError(f"gravity: must be finite, got {gravity!r}")
+            raise ModelError(f"gravity: must be finite, got {_plain(gravity)}")
         return np.array([0.0, 0.0, -g])
     try:
         return as_array(gravity, (3,), "gravity")

@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike
 from .._arrays import as_array, as_batch
 from .._kernels import _fk_batch
 from .._kernels import rpy_batch as _rpy_batch
-from ..errors import HexadynError, ShapeError
+from ..errors import HexadynError, ShapeError, _plain
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
 
@@ -229,7 +229,7 @@ def forward_kinematics(
     n = lengths.shape[0]
     if np.any(lengths <= 0):
         k, i = np.argwhere(lengths <= 0)[0]
-        raise ShapeError(f"leg_lengths: sample {k}, leg {i + 1}: must be > 0 m, got {lengths[k, i]!r}")
+        raise ShapeError(f"leg_lengths: sample {k}, leg {i + 1}: must be > 0 m, got {_plain(lengths[k, i])}")
     if guess is None:
         g = hexapod.neutral_pose[None].copy()
     else:
@@ -239,9 +239,9 @@ def forward_kinematics(
     tol = float(tol)
     max_iter = int(max_iter)
     if not (np.isfinite(tol) and tol > 0):
-        raise ValueError(f"tol: must be a positive number of m, got {tol!r}")
+        raise ValueError(f"tol: must be a positive number of m, got {_plain(tol)}")
     if max_iter < 1:
-        raise ValueError(f"max_iter: must be >= 1, got {max_iter!r}")
+        raise ValueError(f"max_iter: must be >= 1, got {_plain(max_iter)}")
     size = hexapod.size
     pos = np.empty((n, 3))
     R = np.empty((n, 3, 3))

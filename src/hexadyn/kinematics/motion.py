@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch
-from ..errors import HexadynError, MotionError
+from ..errors import HexadynError, MotionError, _plain
 
 __all__ = ["Motion", "Sinusoid", "AXES", "AXIS_ALIASES", "POSE_COLUMNS", "POSE_UNITS"]
 
@@ -63,12 +63,12 @@ class Sinusoid:
             try:
                 value = float(value)
             except (TypeError, ValueError):
-                raise MotionError(f"Sinusoid.{name}: expected a number, got {value!r}") from None
+                raise MotionError(f"Sinusoid.{name}: expected a number, got {_plain(value)}") from None
             if not np.isfinite(value):
-                raise MotionError(f"Sinusoid.{name}: must be finite, got {value!r}")
+                raise MotionError(f"Sinusoid.{name}: must be finite, got {_plain(value)}")
             object.__setattr__(self, name, value)
         if self.frequency < 0:
-            raise MotionError(f"Sinusoid.frequency: must be >= 0 Hz, got {self.frequency!r}")
+            raise MotionError(f"Sinusoid.frequency: must be >= 0 Hz, got {_plain(self.frequency)}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,8 +121,8 @@ class Motion:
             if np.any(dt <= 0):
                 i = int(np.argmax(dt <= 0)) + 1
                 raise MotionError(
-                    f"time: must be strictly increasing; sample {i} (t = {time[i]!r} s) "
-                    f"does not come after sample {i - 1} (t = {time[i - 1]!r} s)"
+                    f"time: must be strictly increasing; sample {i} (t = {_plain(time[i])} s) "
+                    f"does not come after sample {i - 1} (t = {_plain(time[i - 1])} s)"
                 )
         for arr in (time, pose, rate, accel):
             arr.flags.writeable = False
@@ -198,7 +198,7 @@ class Motion:
         t = _time_grid(duration, sample_rate, time)
         fade_in = float(fade_in)
         if not np.isfinite(fade_in) or fade_in < 0:
-            raise MotionError(f"fade_in: must be >= 0 s, got {fade_in!r}")
+            raise MotionError(f"fade_in: must be >= 0 s, got {_plain(fade_in)}")
         n = t.size
         y = np.zeros((n, 6))
         yd = np.zeros((n, 6))
@@ -272,7 +272,7 @@ class Motion:
             raise MotionError(str(exc)) from None
         if t.size > 1 and np.any(np.diff(t) <= 0):
             i = int(np.argmax(np.diff(t) <= 0)) + 1
-            raise MotionError(f"time: must be strictly increasing; sample {i} (t = {t[i]!r} s) does not come after sample {i - 1}")
+            raise MotionError(f"time: must be strictly increasing; sample {i} (t = {_plain(t[i])} s) does not come after sample {i - 1}")
         q[:, 3:] = np.unwrap(q[:, 3:], axis=0)
         if method in ("quintic", "cubic"):
             k = 5 if method == "quintic" else 3
@@ -337,8 +337,8 @@ def _time_grid(duration, sample_rate, time) -> np.ndarray:
     duration = float(duration)
     sample_rate = float(sample_rate)
     if not (np.isfinite(duration) and duration > 0):
-        raise MotionError(f"duration: must be > 0 s, got {duration!r}")
+        raise MotionError(f"duration: must be > 0 s, got {_plain(duration)}")
     if not (np.isfinite(sample_rate) and sample_rate > 0):
-        raise MotionError(f"sample_rate: must be > 0 Hz, got {sample_rate!r}")
+        raise MotionError(f"sample_rate: must be > 0 Hz, got {_plain(sample_rate)}")
     n = int(round(duration * sample_rate)) + 1
     return np.arange(n) / sample_rate

@@ -31,7 +31,7 @@ from numpy.typing import ArrayLike
 
 from .._arrays import as_limits
 from .._arrays import per_leg as _per_leg
-from ..errors import ModelError
+from ..errors import ModelError, _plain
 
 __all__ = [
     "Friction",
@@ -113,7 +113,7 @@ class HydraulicCylinder(_PerLeg):
         bad = np.flatnonzero(self.rod >= self.bore)
         if bad.size:
             i = int(bad[0])
-            raise ModelError(f"HydraulicCylinder.rod: leg {i + 1} rod {float(self.rod[i])!r} m must be smaller than the bore {float(self.bore[i])!r} m")
+            raise ModelError(f"HydraulicCylinder.rod: leg {i + 1} rod {_plain(self.rod[i])} m must be smaller than the bore {_plain(self.bore[i])} m")
 
     @property
     def cap_area(self) -> np.ndarray:
@@ -207,9 +207,9 @@ class ActuatorLimits:
             try:
                 value = float(value)
             except (TypeError, ValueError):
-                raise ModelError(f"ActuatorLimits.{f.name}: expected a number, got {value!r}") from None
+                raise ModelError(f"ActuatorLimits.{f.name}: expected a number, got {_plain(value)}") from None
             if not (np.isfinite(value) and value > 0):
-                raise ModelError(f"ActuatorLimits.{f.name}: must be a positive finite number, got {value!r}")
+                raise ModelError(f"ActuatorLimits.{f.name}: must be a positive finite number, got {_plain(value)}")
             object.__setattr__(self, f.name, value)
 
 

@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array
-from ..errors import HexadynError, ModelError
+from ..errors import HexadynError, ModelError, _plain
 
 __all__ = ["RigidBody"]
 
@@ -47,9 +47,9 @@ class RigidBody:
         try:
             mass = float(self.mass)
         except (TypeError, ValueError):
-            raise ModelError(f"mass: expected a number in kg, got {self.mass!r}") from None
+            raise ModelError(f"mass: expected a number in kg, got {_plain(self.mass)}") from None
         if not np.isfinite(mass) or mass <= 0.0:
-            raise ModelError(f"mass: must be a positive finite number of kg, got {self.mass!r}")
+            raise ModelError(f"mass: must be a positive finite number of kg, got {_plain(self.mass)}")
         try:
             com = as_array(self.com, (3,), "com")
             inertia = as_array(self.inertia, (3, 3), "inertia")

@@ -12,7 +12,7 @@ from typing import Annotated, Any
 
 from pydantic import BeforeValidator, ValidationInfo
 
-from ...units import to_si
+from ...units import _a, to_si
 from .errors import _show
 
 #: An example of each dimension, for messages.
@@ -45,7 +45,7 @@ def _units(info: ValidationInfo) -> dict[str, str]:
 def _quantity(value: Any, dim: str, units: dict[str, str]) -> float:
     """A number (in ``units[dim]``, else SI) or a string with a unit, as a finite SI float."""
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-        raise ValueError(f"expected a {dim} (a number or a string such as {_EXAMPLES[dim]}), got {_show(value)}")
+        raise ValueError(f"expected {_a(dim)} (a number or a string such as {_EXAMPLES[dim]}), got {_show(value)}")
     if isinstance(value, str):
         try:
             value = float(value)

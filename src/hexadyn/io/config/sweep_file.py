@@ -16,7 +16,7 @@ from os import PathLike
 from pathlib import Path
 
 from ...design.sweep import _GEOMETRY, BACKENDS, EVALUATORS, expand
-from ...units import to_si
+from ...units import _a, to_si
 from .errors import ConfigError, _located
 from .schema import SCHEMA_VERSION
 
@@ -189,7 +189,7 @@ def _convert(v, dim: str):
     if isinstance(v, list):
         return tuple(_convert(x, dim) for x in v)
     if isinstance(v, bool) or not isinstance(v, (int, float, str)):
-        raise ValueError(f"expected a {dim} (a number or a string with a unit), got {v!r}")
+        raise ValueError(f"expected {_a(dim)} (a number or a string with a unit), got {v!r}")
     if dim == "dimensionless":
         if isinstance(v, str):
             raise ValueError(f"expected a plain number, got {v!r}")
