@@ -20,7 +20,7 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
     equal to ``hexapod``.  ``motion`` (a dict in the ``[motion]`` schema), constant ``loads``
     (ExternalLoad) and ``gravity`` (a (3,) vector [m/s^2]) are added if given.
     """
-    import tomli_w
+    from ..toml_writer import dumps
 
     def floats(a):
         return np.asarray(a, dtype=float).tolist()
@@ -63,7 +63,7 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
         doc["load"] = out
     if max_condition is not None:
         doc["analysis"] = {"max_condition": float(max_condition)}
-    return "# hexadyn config (schema_version 1), written by hexadyn.io.config.dump_config; SI units\n" + tomli_w.dumps(doc)
+    return "# hexadyn config (schema_version 1), written by hexadyn.io.config.dump_config; SI units\n" + dumps(doc)
 
 
 def _dump_actuator(act, floats) -> dict:
