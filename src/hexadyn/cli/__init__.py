@@ -9,6 +9,7 @@ status 2; ``--debug`` shows the traceback instead.  Commands live in
 
 from __future__ import annotations
 
+import os
 import sys
 
 __all__ = ["main", "EXIT_USAGE"]
@@ -51,8 +52,19 @@ def _click_exceptions():
     return tuple(errors), tuple(aborts)
 
 
+def _file_backend() -> None:
+    """Draw with matplotlib's non-interactive Agg backend: the commands only save files.
+
+    Only where the user set no backend (``MPLBACKEND``) and matplotlib is not yet imported;
+    the library itself never picks a backend.
+    """
+    if "MPLBACKEND" not in os.environ and "matplotlib" not in sys.modules:
+        os.environ["MPLBACKEND"] = "Agg"
+
+
 def main(argv: list[str] | None = None) -> None:
     """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
+    _file_backend()
     from ..errors import HexadynError
     from . import design_commands, report_commands, simulate_commands  # noqa: F401 (register their commands)
     from .commands import app

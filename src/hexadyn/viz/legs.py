@@ -1,4 +1,4 @@
-"""Figures of leg results (matplotlib, imported only here; the Agg backend unless one is set).
+"""Figures of leg results (matplotlib, imported only here; the backend is the user's choice).
 
 Every function takes the data to draw and an optional ``ax``, draws one panel with labelled
 axes (units in brackets) and a legend "Cylinder 1" .. "Cylinder 6", and returns a
@@ -8,7 +8,6 @@ without re-plotting.  Data arrive in SI; the plots show mm, deg, N.
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from typing import Any
 
@@ -17,12 +16,7 @@ import numpy as np
 __all__ = ["PlotHandle", "plot_legs", "plot_leg_time_series", "new_figure", "save_figure",
            "LEG_STYLES", "QUANTITIES", "AXIS_LABELS"]
 
-if "MPLBACKEND" not in os.environ:
-    import matplotlib
-
-    matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
 #: One (colour, line style) per leg: overlapping legs (1, 3, 5 under yaw) stay visible.
 LEG_STYLES = (
