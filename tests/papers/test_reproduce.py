@@ -40,7 +40,7 @@ def test_images_are_valid(out, fig):
     root = ET.parse(out / f"{fig}.svg").getroot()
     assert root.tag.endswith("svg")
     text = (out / f"{fig}.svg").read_text()
-    for label in ("Cylinder 1", "Cylinder 6", "Cylinder force [N]"):
+    for label in ("Cylinders 1", "(coincide", "Cylinder force [N]"):  # legs that coincide share an entry
         assert label in text
     assert ("Surge x [mm]" in text) or ("Yaw" in text)
 

@@ -3,7 +3,7 @@
 Like :mod:`hexadyn.viz.legs`, every function takes the data and an optional ``ax``, draws one
 panel with units in every axis label, and returns a handle (:class:`DesignPlot`) holding the
 figure, axes and artists.  matplotlib is imported only when a function is called (through
-:mod:`hexadyn.viz.legs`, which picks the Agg backend unless one is set).  Data arrive in SI;
+:mod:`hexadyn.viz.legs`).  Log axes are labelled with plain numbers (1, 2, 5, 10, ...).  Data arrive in SI;
 the plots show mm, deg.
 """
 
@@ -100,6 +100,10 @@ def plot_condition_map(hexapod, workspace, *, axis: str = "z", value: float | No
     norm = LogNorm(vmin=max(finite.min(), 1.0), vmax=max(finite.max(), finite.min() * 1.01)) if finite.size else None
     mesh = ax.pcolormesh(u * 1e3, v * 1e3, np.ma.masked_invalid(cond), shading="auto", cmap="viridis", norm=norm)
     cb = ax.figure.colorbar(mesh, ax=ax, label="Scaled condition number [-]")
+    if norm is not None:
+        from .legs import plain_log_axis
+
+        plain_log_axis(cb.ax.yaxis)
     ax.set_xlabel(f"{'xyz'[iu]} [mm]")
     ax.set_ylabel(f"{'xyz'[iv]} [mm]")
     ax.set_aspect("equal", adjustable="box")
@@ -144,12 +148,12 @@ def plot_envelope(envelope, *, quantity: str = "amplitude", kind: str = "transla
             if sel.any():
                 artists.append(ax.plot(f[sel], y[sel], linestyle="none", marker=marker, color=line.get_color(),
                                        markersize=6)[0])
-    from matplotlib.ticker import NullFormatter, ScalarFormatter
+    from .legs import legend_outside, plain_log_axis
 
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.xaxis.set_major_formatter(ScalarFormatter())
-    ax.xaxis.set_minor_formatter(NullFormatter())
+    plain_log_axis(ax.xaxis)
+    plain_log_axis(ax.yaxis)
     ax.set_xlabel("Frequency [Hz]")
     ax.set_ylabel(f"{label} [{unit}]")
     ax.grid(True, which="both", alpha=0.3)
@@ -162,7 +166,7 @@ def plot_envelope(envelope, *, quantity: str = "amplitude", kind: str = "transla
         seen = [b for b in BINDING_MARKERS if b in set(table.binding)]
         handles = [ln for ln in artists if ln.get_label() and not ln.get_label().startswith("_")]
         handles += [Line2D([], [], linestyle="none", marker=BINDING_MARKERS[b], color="0.3", label=f"limit: {b}") for b in seen]
-        leg = ax.legend(handles=handles, loc="best", fontsize="small")
+        leg = legend_outside(ax, handles=handles, labels=[h.get_label() for h in handles])
     return DesignPlot(ax.figure, ax, artists, legend=leg)
 
 
@@ -209,7 +213,9 @@ def plot_pareto(table, x: str, y: str, *, mask=None, xlabel: str | None = None, 
     ax.grid(True, alpha=0.3)
     if title:
         ax.set_title(title)
-    leg = ax.legend(loc="best", fontsize="small")
+    from .legs import legend_outside
+
+    leg = legend_outside(ax)
     return DesignPlot(ax.figure, ax, artists, legend=leg)
 
 

@@ -1,7 +1,8 @@
 """Figures of leg results (matplotlib, imported only here; the backend is the user's choice).
 
 Every function takes the data to draw and an optional ``ax``, draws one panel with labelled
-axes (units in brackets) and a legend "Cylinder 1" .. "Cylinder 6", and returns a
+axes (units in brackets) and a legend "Cylinder 1" .. "Cylinder 6" beside the axes (never over
+the data; coinciding curves share one entry, "Cylinders 1 and 6 (coincide)"), and returns a
 :class:`PlotHandle` holding the figure, axes, lines and legend, so callers can restyle
 without re-plotting.  Data arrive in SI; the plots show mm, deg, N.
 """
@@ -13,10 +14,11 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["PlotHandle", "plot_legs", "plot_leg_time_series", "new_figure", "save_figure",
-           "LEG_STYLES", "QUANTITIES", "AXIS_LABELS"]
+__all__ = ["PlotHandle", "plot_legs", "plot_leg_time_series", "new_figure", "save_figure", "coinciding_legs",
+           "leg_legend", "legend_outside", "plain_log_axis", "LEG_STYLES", "QUANTITIES", "AXIS_LABELS"]
 
 import matplotlib.pyplot as plt
+from matplotlib.ticker import Locator, MaxNLocator
 
 #: One (colour, line style) per leg: overlapping legs (1, 3, 5 under yaw) stay visible.
 LEG_STYLES = (
@@ -104,8 +106,105 @@ def plot_legs(abscissa: np.ndarray, values: np.ndarray, *, quantity: str, agains
     ax.grid(True, alpha=0.3)
     if title:
         ax.set_title(title)
-    leg = ax.legend(loc="best", fontsize="small", ncols=2) if legend else None
+    leg = leg_legend(ax, lines, values) if legend else None
     return PlotHandle(ax.figure, ax, lines, leg)
+
+
+def coinciding_legs(values: np.ndarray, *, rtol: float = 2e-3) -> list[tuple[list[int], float]]:
+    """Groups of legs (0-based, in order) whose curves coincide in a plot, with how closely.
+
+    Two legs coincide when their values (N, 6) differ nowhere by more than ``rtol`` times the
+    span of ``values`` (the plotted range; 0.2 % is below a line width), e.g. legs paired by
+    the platform's symmetry under surge, or nearly so under yaw when the joint coordinates
+    are rounded.  Returns ``(legs, largest difference / span)`` per group.
+    """
+    values = np.asarray(values, dtype=float)
+    finite = values[np.isfinite(values)]
+    span = float(finite.max() - finite.min()) if finite.size else 0.0
+    groups: list[tuple[list[int], float]] = []
+    for i in range(values.shape[1]):
+        for k, (g, worst) in enumerate(groups):
+            a, b = values[:, i], values[:, g[0]]
+            same_nan = np.isnan(a) == np.isnan(b)
+            diff = np.abs(a - b)[~np.isnan(a) & ~np.isnan(b)]
+            d = float(diff.max()) if diff.size else 0.0
+            if same_nan.all() and d <= rtol * span:
+                groups[k] = (g + [i], max(worst, d / span if span > 0 else 0.0))
+                break
+        else:
+            groups.append(([i], 0.0))
+    return groups
+
+
+def _group_label(group: list[int], worst: float) -> str:
+    names = [str(i + 1) for i in group]
+    if len(names) == 1:
+        return f"Cylinder {names[0]}"
+    how = "coincide" if worst <= 1e-9 else f"coincide to {_round_up(worst * 100)}%"
+    return f"Cylinders {', '.join(names[:-1])} and {names[-1]} ({how})"
+
+
+def _round_up(x: float) -> str:
+    """``x`` rounded up to one significant digit, as text (0.0743 -> '0.08')."""
+    e = int(np.floor(np.log10(x)))
+    return f"{np.ceil(x / 10.0 ** e) * 10.0 ** e:.{max(0, -e)}f}"
+
+
+def legend_outside(ax, handles=None, labels=None, **kwargs):
+    """A legend to the right of ``ax``, outside it, so it never covers data."""
+    options = {"loc": "upper left", "bbox_to_anchor": (1.02, 1.0), "borderaxespad": 0.0, "fontsize": "small"}
+    options.update(kwargs)
+    if handles is None:
+        return ax.legend(**options)
+    return ax.legend(handles, labels, **options)
+
+
+def leg_legend(ax, lines: list, values: np.ndarray, **kwargs):
+    """The legend of six leg curves ``lines`` drawn from ``values`` (N, 6), outside ``ax``:
+    one entry per group of coinciding curves ("Cylinders 1 and 6 (coincide)"), whose curves
+    take the style of the group's first leg."""
+    groups = coinciding_legs(values)
+    for g, _ in groups:  # a group is drawn in its first leg's style, as its legend entry shows
+        for i in g[1:]:
+            lines[i].set_color(lines[g[0]].get_color())
+            lines[i].set_linestyle(lines[g[0]].get_linestyle())
+    return legend_outside(ax, [lines[g[0]] for g, _ in groups], [_group_label(g, w) for g, w in groups], **kwargs)
+
+
+def _plain_number(x: float, _pos=None) -> str:
+    return f"{x:.6g}"
+
+
+class _PlainLogLocator(Locator):
+    """Ticks of a log axis at 1, 2, 5 x 10^k; where fewer than 3 of those fall in view (a
+    narrow range), evenly spaced round numbers instead (1.7 to 2.4 gets 1.8, 2, 2.2, 2.4)."""
+
+    def __call__(self):
+        lo, hi = self.axis.get_view_interval()
+        return self.tick_values(lo, hi)
+
+    def tick_values(self, vmin, vmax):
+        lo, hi = sorted((float(vmin), float(vmax)))
+        if not (hi > 0 and np.isfinite(hi)):
+            return np.array([])
+        lo = max(lo, hi * 1e-12)
+        k = np.arange(np.floor(np.log10(lo)) - 1, np.ceil(np.log10(hi)) + 2)
+        ticks = np.sort(np.concatenate([m * 10.0 ** k for m in (1.0, 2.0, 5.0)]))
+        inside = ticks[(ticks >= lo * (1 - 1e-9)) & (ticks <= hi * (1 + 1e-9))]
+        if inside.size >= 3:
+            return inside
+        even = MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]).tick_values(lo, hi)
+        return even[(even > 0) & (even >= lo * (1 - 1e-9)) & (even <= hi * (1 + 1e-9))]
+
+
+def plain_log_axis(axis) -> None:
+    """Label a log-scaled matplotlib ``axis`` (``ax.xaxis``, ``ax.yaxis``, a colorbar's) with
+    plain numbers: 0.1, 0.2, 0.5, 1, 2, 5, 10, ... (no "6x10^1"); minor ticks unlabelled."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    axis.set_major_locator(_PlainLogLocator())
+    axis.set_major_formatter(FuncFormatter(_plain_number))
+    axis.set_minor_formatter(NullFormatter())
 
 
 def plot_leg_time_series(result, quantity: str, *, ax=None, title: str | None = None) -> PlotHandle:

@@ -1,8 +1,8 @@
 """Figures of simulations: a forward-dynamics run, a tracking run (matplotlib).
 
 Like :mod:`hexadyn.viz.legs`, every function takes the result and optional ``axes``, draws
-labelled panels (units in brackets, legends "Cylinder 1" .. "Cylinder 6") and returns a
-:class:`~hexadyn.viz.legs.PlotHandle`.  matplotlib is imported only when a function is called.
+labelled panels (units in brackets, legends "Cylinder 1" .. "Cylinder 6" beside the panels,
+coinciding curves named as such) and returns a :class:`~hexadyn.viz.legs.PlotHandle`.  matplotlib is imported only when a function is called.
 Data arrive in SI; the plots show mm, deg, N.
 """
 
@@ -19,7 +19,7 @@ __all__ = ["plot_forward_dynamics", "plot_tracking"]
 
 def plot_forward_dynamics(result: ForwardDynamicsResult, *, axes=None, title: str | None = None):
     """Pose (mm, deg) and leg forces (N) against time, two panels; returns a PlotHandle."""
-    from .legs import LEG_STYLES, PlotHandle, new_figure
+    from .legs import LEG_STYLES, PlotHandle, leg_legend, legend_outside, new_figure
 
     if axes is None:
         fig, ax = new_figure(2, 1, height=3.2)
@@ -34,7 +34,7 @@ def plot_forward_dynamics(result: ForwardDynamicsResult, *, axes=None, title: st
         lines.append(line)
     ax0.set_ylabel("pose change [mm, deg]")
     ax0.grid(True, alpha=0.3)
-    ax0.legend(fontsize="small", ncols=3)
+    legend_outside(ax0)
     for i in range(6):
         color, style = LEG_STYLES[i]
         (line,) = ax1.plot(result.time, result.leg_forces[:, i], color=color, linestyle=style, label=f"Cylinder {i + 1}")
@@ -42,7 +42,7 @@ def plot_forward_dynamics(result: ForwardDynamicsResult, *, axes=None, title: st
     ax1.set_xlabel("Time t [s]")
     ax1.set_ylabel("Cylinder force [N]")
     ax1.grid(True, alpha=0.3)
-    leg = ax1.legend(fontsize="small", ncols=3)
+    leg = leg_legend(ax1, lines[6:], result.leg_forces)
     if title:
         ax0.set_title(title)
     return PlotHandle(ax0.figure, axes, lines, leg)
@@ -50,7 +50,7 @@ def plot_forward_dynamics(result: ForwardDynamicsResult, *, axes=None, title: st
 
 def plot_tracking(result: TrackingResult, *, axes=None, title: str | None = None):
     """Three panels: pose error (mm, deg), leg length error (mm), actuator forces (N)."""
-    from .legs import LEG_STYLES, PlotHandle, new_figure
+    from .legs import LEG_STYLES, PlotHandle, leg_legend, legend_outside, new_figure
 
     if axes is None:
         _, ax = new_figure(3, 1, height=3.0)
@@ -62,23 +62,36 @@ def plot_tracking(result: TrackingResult, *, axes=None, title: str | None = None
         (line,) = axes[0].plot(result.time, e[:, j] * f, label=f"{a} [{unit}]")
         lines.append(line)
     axes[0].set_ylabel("Pose error [mm, deg]")
-    axes[0].legend(fontsize="small", ncols=3)
+    legend_outside(axes[0])
+    length_lines = []
     for i in range(6):
         color, style = LEG_STYLES[i]
         (line,) = axes[1].plot(result.time, result.length_error[:, i] * 1e3, color=color, linestyle=style,
                                label=f"Cylinder {i + 1}")
         lines.append(line)
+        length_lines.append(line)
         (line,) = axes[2].plot(result.time, result.leg_forces[:, i], color=color, linestyle=style)
         lines.append(line)
     axes[1].set_ylabel("Length error [mm]")
-    axes[1].legend(fontsize="small", ncols=3)
+    leg = leg_legend(axes[1], length_lines, result.length_error)
     axes[2].set_ylabel("Cylinder force [N]")
     axes[2].set_xlabel("Time t [s]")
     if result.actuator.force_limit is not None:
-        for s in (1, -1):
-            axes[2].axhline(s * result.actuator.force_limit.max(), color="k", linewidth=0.8, linestyle=":")
+        _limit_lines(axes[2], float(result.actuator.force_limit.max()), "N")
     for ax in axes:
         ax.grid(True, alpha=0.3)
     if title:
         axes[0].set_title(title)
-    return PlotHandle(axes[0].figure, axes, lines, axes[1].get_legend())
+    return PlotHandle(axes[0].figure, axes, lines, leg)
+
+
+def _limit_lines(ax, limit: float, unit: str) -> None:
+    """Dotted lines at +-``limit`` that do not change the data's range; a note above the
+    panel gives the limit, and says so when the lines fall outside the plotted range."""
+    lo, hi = ax.get_ylim()  # autoscaled to the data drawn so far
+    label = f"limit \u00b1{limit:.6g} {unit}"
+    for s in (1, -1):
+        ax.axhline(s * limit, color="k", linewidth=0.8, linestyle=":", label=label if s == 1 else None)
+    ax.set_ylim(lo, hi)
+    shown = lo <= limit <= hi or lo <= -limit <= hi
+    ax.set_title(f"dotted: {label}" + ("" if shown else " (outside the plotted range)"), loc="right", fontsize="small")
