@@ -128,3 +128,14 @@ def test_bad_input_names_the_key(runs, name):
     for fragment in BAD[name][3]:
         assert fragment in lines[0]
     assert not (root / name / "out").exists()
+
+
+@pytest.mark.parametrize("name, folder", [("workspace", "ws"), ("envelope", "env"), ("sweep", "sw")])
+def test_design_commands_end_with_the_files_they_wrote(runs, name, folder):
+    root, res = runs
+    r = res[name]
+    assert r.returncode == 0, r.stderr
+    names = sorted(p.name for p in (root / folder).iterdir())
+    last = r.stdout.rstrip().splitlines()[-1]
+    assert last.startswith(f"wrote {len(names)} file") and last.endswith(": " + ", ".join(names)), last
+    assert str(root / folder) in last

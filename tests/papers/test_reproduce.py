@@ -21,6 +21,8 @@ def out(tmp_path_factory):
     assert res.returncode == 0, res.stderr
     assert res.stderr == ""
     assert "peak force" in res.stdout
+    names = sorted(p.name for p in folder.iterdir())
+    assert res.stdout.rstrip().splitlines()[-1].endswith(": " + ", ".join(names))  # ends with the files written
     return folder
 
 

@@ -62,6 +62,18 @@ def _file_backend() -> None:
         os.environ["MPLBACKEND"] = "Agg"
 
 
+def _whole_short_help(command) -> None:
+    """Give every subcommand its whole first paragraph as the line ``--help`` lists.
+
+    Click cuts a command's description in the list to the terminal width ("..."); a
+    ``short_help`` set explicitly is wrapped instead of cut.
+    """
+    for sub in getattr(command, "commands", {}).values():
+        if not sub.short_help and sub.help:
+            sub.short_help = _one_line(sub.help.strip().split("\n\n")[0])
+        _whole_short_help(sub)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
     _file_backend()
@@ -75,6 +87,7 @@ def main(argv: list[str] | None = None) -> None:
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args
     command = typer.main.get_command(app)
+    _whole_short_help(command)
     try:
         rc = command.main(args=args, prog_name="hexadyn", standalone_mode=False)
     except click_errors as exc:

@@ -110,6 +110,19 @@ def _publish_modes(folder: Path) -> None:
     folder.chmod(0o777 & ~umask())
 
 
+def written_line(out: Path, names, started: float | None = None) -> str:
+    """The last line of a command that wrote files: how many, where, how long, which."""
+    import time
+
+    names = sorted(names)
+    took = f" in {time.perf_counter() - started:.2f} s" if started is not None else ""
+    return f"wrote {len(names)} file{'s' if len(names) != 1 else ''} to {out}{took}: {', '.join(names)}"
+
+
+def _names(folder: Path) -> list[str]:
+    return sorted(p.name for p in Path(folder).iterdir())
+
+
 def _load(config: Path):
     from ..io.config import load_config
 
@@ -377,11 +390,11 @@ def run_cmd(
                 for ext in formats:
                     save_figure(handle.figure, tmp / f"{stem}.{ext}", close=ext == formats[-1])
                     advance(max(n // 30, 1), description="plotting")
-    written = sorted(p.name for p in Path(out).iterdir())
-    typer.echo(f"wrote {len(written)} files to {out} in {_time.perf_counter() - started:.2f} s: {', '.join(written)}")
+        written = _names(tmp)
     worst = max(info["legs"], key=lambda leg: leg["peak_force_N"])
     typer.echo(f"peak force {worst['peak_force_N']:.6g} N (leg {worst['leg']}); worst condition number "
                f"{info['worst_condition_number']:.4g}")
+    typer.echo(written_line(out, written, started))
 
 
 def _formats(fmt: str) -> list[str]:
@@ -446,9 +459,11 @@ def reproduce_cmd(
             write_text(tmp / "report.html", rep.report_for_reproduce(results, hexapod, gravity=g,
                                                                      samples_per_period=samples_per_period))
         advance()
-    typer.echo(f"wrote Figs. 5-7 of Tanaka et al. (2015) to {out} in {_time.perf_counter() - started:.2f} s")
+        written = _names(tmp)
+    typer.echo("Figs. 5-7 of Tanaka et al. (2015):")
     for case in rep.CASES:
         typer.echo(f"  {case.label:<10} {case.title.lstrip('(ab) '):<28} peak force {rep.peak_forces(results[case.key]).max():8.2f} N")
+    typer.echo(written_line(out, written, started))
 
 
 @config_app.command("dump")

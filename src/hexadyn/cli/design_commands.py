@@ -9,7 +9,7 @@ from typing import Annotated, Optional
 import typer
 
 from ..errors import HexadynError
-from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, app, output_folder
+from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, _names, app, output_folder, written_line
 
 
 # -- design: workspace, envelope, sweep ---------------------------------------------------
@@ -72,13 +72,14 @@ def workspace_cmd(
             save_figure(dp.plot_workspace_slice(ws, axis="z").figure, tmp / "workspace_slice_z.png")
             save_figure(dp.plot_workspace_slice(ws, axis="y").figure, tmp / "workspace_slice_y.png")
             save_figure(dp.plot_condition_map(h, ws, axis="z").figure, tmp / "condition_map_z.png")
+        written = _names(tmp)
     typer.echo(f"workspace of {h.name}: {ws.volume * 1e6:.6g} cm^3 +- {ws.standard_error * 1e6:.2g} "
                f"({ws.relative_error:.2%}, {ws.samples} samples); inscribed sphere radius {sphere * 1e3:.4g} mm; "
                f"neutral scaled condition number {cond:.4g}")
     for a, (lo, hi) in ranges.items():
         f, u = (1e3, "mm") if unit[a] == "m" else (float(np.degrees(1.0)), "deg")
         typer.echo(f"  {a:<6} {lo * f:+10.4g} .. {hi * f:+10.4g} {u}")
-    typer.echo(f"wrote {out}")
+    typer.echo(written_line(out, written))
 
 
 @app.command("envelope")
@@ -110,11 +111,12 @@ def envelope_cmd(
             from ..viz.legs import save_figure
 
             save_figure(dp.envelope_figure(env, title=f"Motion envelope of {h.name}").figure, tmp / "envelope.png")
+        written = _names(tmp)
     typer.echo(f"motion envelope of {h.name} (largest amplitude; binding limit):")
     for row in t.itertuples():
         f, u = (1e3, "mm") if row.amplitude_unit == "m" else (57.29577951308232, "deg")
         typer.echo(f"  {row.axis:<6} {row.frequency_Hz:8.4g} Hz  {row.amplitude * f:10.4g} {u:<3}  {row.binding}")
-    typer.echo(f"wrote {out}")
+    typer.echo(written_line(out, written))
 
 
 @app.command("sweep")
@@ -189,7 +191,7 @@ def sweep_cmd(
     if failed:
         first = table[table.error.notna()].iloc[0]
         typer.echo(f"  first failure (row {first.name}): {first.error}")
-    typer.echo(f"wrote {', '.join(written)} to {out}")
+    typer.echo(written_line(out, written))
 
 
 # -- simulation: tracking control and forward dynamics -------------------------------------

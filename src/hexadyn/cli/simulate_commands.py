@@ -10,7 +10,7 @@ import typer
 
 from .._progress import progress_bar
 from ..errors import HexadynError
-from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, app, output_folder
+from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, _names, app, output_folder, written_line
 
 
 @app.command("simulate")
@@ -60,9 +60,9 @@ def simulate_cmd(
                     save_figure(plot_forward_dynamics(result, title=title).figure,
                                 tmp / ("motion.png" if s.kind == "tracking" else "forward.png"))
             advance()
-    written = sorted(p.name for p in Path(out).iterdir())
+            written = _names(tmp)
     typer.echo(line)
-    typer.echo(f"wrote {len(written)} files to {out} in {_time.perf_counter() - started:.2f} s: {', '.join(written)}")
+    typer.echo(written_line(out, written, started))
 
 
 def _sim_error(config: Path, exc: Exception) -> CliError:
