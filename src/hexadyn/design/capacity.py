@@ -23,12 +23,14 @@ from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
 from ..model.rigid_body import RigidBody
 from .feasibility import stroke_bounds
+from . import _display
+from ..model._display import Displayed
 
 __all__ = ["CapacityResult", "payload_capacity", "SizingResult", "size_actuators"]
 
 
-@dataclass(frozen=True, eq=False)
-class CapacityResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class CapacityResult(Displayed):
     """Largest payload mass per sample and overall, and where it binds.
 
     Attributes
@@ -49,6 +51,9 @@ class CapacityResult:
     leg: np.ndarray
     capacity: float
     sample: int
+
+    def _summary(self):
+        return _display.capacity_summary(self)
 
 
 def payload_capacity(
@@ -87,8 +92,8 @@ def _actuator_force(hexapod, motion, loads, gravity):
     return res.actuation.force if res.actuation is not None else res.leg_forces
 
 
-@dataclass(frozen=True, eq=False)
-class SizingResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class SizingResult(Displayed):
     """Per-leg requirements over a duty cycle, and a pass/fail table against the ratings.
 
     ``legs`` is the per-leg summary (min/max length, stroke used, peak speed, peak and RMS
@@ -100,6 +105,9 @@ class SizingResult:
     legs: list
     actuators: dict | None
     checks: object
+
+    def _summary(self):
+        return _display.sizing_summary(self)
 
     @property
     def passes(self) -> bool:

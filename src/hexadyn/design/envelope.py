@@ -21,12 +21,14 @@ from ..model.hexapod import Hexapod
 from .bisection import bisect_limit
 from .feasibility import JointLimits, feasible
 from .workspace import travel_ranges
+from . import _display
+from ..model._display import Displayed
 
 __all__ = ["EnvelopeResult", "motion_envelope"]
 
 
-@dataclass(frozen=True, eq=False)
-class EnvelopeResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class EnvelopeResult(Displayed):
     """Largest sinusoidal amplitude per axis and frequency, and the limit that binds.
 
     ``table`` is a pandas DataFrame with columns ``axis``, ``frequency_Hz``, ``amplitude``
@@ -35,6 +37,9 @@ class EnvelopeResult:
     """
 
     table: object
+
+    def _summary(self):
+        return _display.envelope_summary(self)
 
     def amplitude(self, axis: str, frequency: float) -> float:
         t = self.table

@@ -27,6 +27,8 @@ from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
 from .bisection import bisect_limit, failing
 from .feasibility import JointLimits, feasible, stroke_bounds
+from . import _display
+from ..model._display import Displayed
 
 __all__ = [
     "WorkspaceResult",
@@ -61,8 +63,8 @@ def _position_box(hexapod: Hexapod, orientation: np.ndarray, lmax: np.ndarray) -
     return lo, hi
 
 
-@dataclass(frozen=True, eq=False)
-class WorkspaceResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class WorkspaceResult(Displayed):
     """Constant-orientation workspace: volume with its standard error, and a point sample.
 
     Attributes
@@ -85,6 +87,12 @@ class WorkspaceResult:
     orientation: np.ndarray
     samples: int
     _check: object = field(repr=False, default=None)
+
+    def _summary(self):
+        return _display.workspace_summary(self)
+
+    def _xarray(self):
+        return _display.workspace_xarray(self)
 
     @property
     def relative_error(self) -> float:

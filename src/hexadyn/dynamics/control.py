@@ -44,6 +44,8 @@ from ..kinematics.motion import AXES, POSE_COLUMNS, Motion
 from ._forward_setup import _initial_state, _Model
 from ._platform_kernels import _legs_state, _rk4_period
 from .forward import TimedLoad, _package, _timed
+from . import _display
+from ..model._display import Displayed
 
 __all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "tracking_study"]
 
@@ -108,8 +110,8 @@ class ServoActuator:
         return 0.0 if self.bandwidth is None else 1.0 / (2.0 * np.pi * self.bandwidth)
 
 
-@dataclass(frozen=True, eq=False)
-class TrackingResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class TrackingResult(Displayed):
     """A simulated tracking run, N samples (the control instants).
 
     Attributes
@@ -135,6 +137,15 @@ class TrackingResult:
     simulation: object
     controller: PIDController
     actuator: ServoActuator
+
+    def _summary(self):
+        return _display.tracking_summary(self)
+
+    def _leg_table(self):
+        return _display.tracking_legs(self)
+
+    def _xarray(self):
+        return _display.tracking_xarray(self)
 
     @cached_property
     def pose_error(self) -> np.ndarray:

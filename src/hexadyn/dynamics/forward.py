@@ -72,6 +72,8 @@ from .._kernels import rpy_batch as _rpy_batch
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import POSE_COLUMNS
+from . import _display
+from ..model._display import Displayed
 
 __all__ = [
     "SimulationStatus",
@@ -170,8 +172,8 @@ class PlatformState:
 # -- result ------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, eq=False)
-class ForwardDynamicsResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class ForwardDynamicsResult(Displayed):
     """A simulated platform motion, N output samples.
 
     Attributes
@@ -213,6 +215,15 @@ class ForwardDynamicsResult:
     method: str
     rtol: float
     atol: float
+
+    def _summary(self):
+        return _display.forward_summary(self)
+
+    def _leg_table(self):
+        return _display.forward_legs(self)
+
+    def _xarray(self):
+        return _display.forward_xarray(self)
 
     def __len__(self) -> int:
         return self.time.shape[0]

@@ -33,6 +33,8 @@ from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
 from ..kinematics.motion import POSE_COLUMNS, Motion
+from . import _display
+from ..model._display import Displayed
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -66,8 +68,8 @@ def gravity_vector(gravity: float | ArrayLike) -> np.ndarray:
         raise ModelError(str(exc)) from None
 
 
-@dataclass(frozen=True, eq=False)
-class InverseDynamicsResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class InverseDynamicsResult(Displayed):
     """Leg forces and where they come from, for N time samples.
 
     Attributes
@@ -120,6 +122,15 @@ class InverseDynamicsResult:
     def leg_lengths(self) -> np.ndarray:
         """Leg lengths (N, 6) [m]."""
         return self.kinematics.lengths
+
+    def _summary(self):
+        return _display.inverse_summary(self)
+
+    def _leg_table(self):
+        return _display.inverse_legs(self)
+
+    def _xarray(self):
+        return _display.inverse_xarray(self)
 
     @property
     def leg_stretch(self) -> np.ndarray:

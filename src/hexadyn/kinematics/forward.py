@@ -42,6 +42,8 @@ from .._kernels import rpy_batch as _rpy_batch
 from ..errors import HexadynError, ShapeError, _plain
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
+from . import _display
+from ..model._display import Displayed
 
 __all__ = ["FKStatus", "ForwardKinematicsResult", "ForwardKinematicsError", "forward_kinematics"]
 
@@ -84,8 +86,8 @@ class ForwardKinematicsError(HexadynError, ArithmeticError):
         self.status = tuple(FKStatus(int(s)) for s in status)
 
 
-@dataclass(frozen=True, eq=False)
-class ForwardKinematicsResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class ForwardKinematicsResult(Displayed):
     """Poses solved from leg lengths, N samples (or one, if a single length set was given).
 
     Attributes
@@ -118,6 +120,12 @@ class ForwardKinematicsResult:
     leg_lengths: np.ndarray
     condition_estimate: np.ndarray
     hexapod: Hexapod
+
+    def _summary(self):
+        return _display.fk_summary(self)
+
+    def _xarray(self):
+        return _display.fk_xarray(self, FKStatus)
 
     @property
     def converged(self) -> np.ndarray | bool:

@@ -30,6 +30,8 @@ from ..errors import HexadynError, MotionError, SingularPoseError, UnreachablePo
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import Motion
 from .rotation import euler_rate_matrix, rpy_matrix
+from . import _display
+from ..model._display import Displayed
 
 __all__ = [
     "LegKinematics",
@@ -116,8 +118,8 @@ def kinematics_arrays(hexapod, q, qd=None, qdd=None):
     return L, Ld, Ldd, J
 
 
-@dataclass(frozen=True, eq=False)
-class LegKinematics:
+@dataclass(frozen=True, eq=False, repr=False)
+class LegKinematics(Displayed):
     """Leg kinematics of N poses (all arrays batch-first).
 
     Attributes
@@ -141,6 +143,15 @@ class LegKinematics:
     accelerations: np.ndarray
     jacobian: np.ndarray
     neutral_lengths: np.ndarray
+
+    def _summary(self):
+        return _display.leg_kinematics_summary(self)
+
+    def _leg_table(self):
+        return _display.leg_kinematics_legs(self)
+
+    def _xarray(self):
+        return _display.leg_kinematics_xarray(self)
 
     @cached_property
     def stretch(self) -> np.ndarray:

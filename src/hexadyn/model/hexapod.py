@@ -266,6 +266,12 @@ class Hexapod:
 
     __hash__ = None
 
+    def _repr_html_(self) -> str:
+        """A table of the joints and masses and a top view, for notebooks."""
+        from ._display import hexapod_html
+
+        return hexapod_html(self)
+
     def __repr__(self) -> str:
         body = self.moving_body
         return (
