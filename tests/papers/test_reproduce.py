@@ -21,6 +21,8 @@ def out(tmp_path_factory):
     assert res.returncode == 0, res.stderr
     assert res.stderr == ""
     assert "peak force" in res.stdout
+    names = sorted(p.name for p in folder.iterdir())
+    assert res.stdout.rstrip().splitlines()[-1].endswith(": " + ", ".join(names))  # ends with the files written
     return folder
 
 
@@ -40,7 +42,7 @@ def test_images_are_valid(out, fig):
     root = ET.parse(out / f"{fig}.svg").getroot()
     assert root.tag.endswith("svg")
     text = (out / f"{fig}.svg").read_text()
-    for label in ("Cylinder 1", "Cylinder 6", "Cylinder force [N]"):
+    for label in ("Cylinders 1", "(coincide", "Cylinder force [N]"):  # legs that coincide share an entry
         assert label in text
     assert ("Surge x [mm]" in text) or ("Yaw" in text)
 

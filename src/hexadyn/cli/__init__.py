@@ -9,6 +9,7 @@ status 2; ``--debug`` shows the traceback instead.  Commands live in
 
 from __future__ import annotations
 
+import os
 import sys
 
 __all__ = ["main", "EXIT_USAGE"]
@@ -51,8 +52,31 @@ def _click_exceptions():
     return tuple(errors), tuple(aborts)
 
 
+def _file_backend() -> None:
+    """Draw with matplotlib's non-interactive Agg backend: the commands only save files.
+
+    Only where the user set no backend (``MPLBACKEND``) and matplotlib is not yet imported;
+    the library itself never picks a backend.
+    """
+    if "MPLBACKEND" not in os.environ and "matplotlib" not in sys.modules:
+        os.environ["MPLBACKEND"] = "Agg"
+
+
+def _whole_short_help(command) -> None:
+    """Give every subcommand its whole first paragraph as the line ``--help`` lists.
+
+    Click cuts a command's description in the list to the terminal width ("..."); a
+    ``short_help`` set explicitly is wrapped instead of cut.
+    """
+    for sub in getattr(command, "commands", {}).values():
+        if not sub.short_help and sub.help:
+            sub.short_help = _one_line(sub.help.strip().split("\n\n")[0])
+        _whole_short_help(sub)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
+    _file_backend()
     from ..errors import HexadynError
     from . import design_commands, modes_commands, report_commands, simulate_commands  # noqa: F401 (register their commands)
     from .commands import app
@@ -63,6 +87,7 @@ def main(argv: list[str] | None = None) -> None:
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args
     command = typer.main.get_command(app)
+    _whole_short_help(command)
     try:
         rc = command.main(args=args, prog_name="hexadyn", standalone_mode=False)
     except click_errors as exc:

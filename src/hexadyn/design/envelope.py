@@ -23,12 +23,14 @@ from .bisection import bisect_limit
 from .feasibility import JointLimits, feasible
 from .stiffness import stiffness_violation
 from .workspace import travel_ranges
+from . import _display
+from ..model._display import Displayed
 
 __all__ = ["EnvelopeResult", "motion_envelope"]
 
 
-@dataclass(frozen=True, eq=False)
-class EnvelopeResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class EnvelopeResult(Displayed):
     """Largest sinusoidal amplitude per axis and frequency, and the limit that binds.
 
     ``table`` is a pandas DataFrame with columns ``axis``, ``frequency_Hz``, ``amplitude``
@@ -38,6 +40,9 @@ class EnvelopeResult:
     """
 
     table: object
+
+    def _summary(self):
+        return _display.envelope_summary(self)
 
     def amplitude(self, axis: str, frequency: float) -> float:
         t = self.table

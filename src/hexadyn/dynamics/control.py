@@ -36,13 +36,15 @@ from numpy.typing import ArrayLike
 
 from .inverse import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
 from .._arrays import per_leg
-from ..errors import ModelError
+from ..errors import ModelError, _plain
 from ..model.hexapod import Hexapod
 from ..kinematics.inverse import leg_kinematics
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import AXES, POSE_COLUMNS, Motion
 from ._forward_setup import _initial_state, _Model
 from .forward import TimedLoad, _package, _timed
+from . import _display
+from ..model._display import Displayed
 
 __all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "tracking_study"]
 
@@ -98,7 +100,7 @@ class ServoActuator:
         if self.bandwidth is not None:
             bw = float(self.bandwidth)
             if not (np.isfinite(bw) and bw > 0):
-                raise ModelError(f"ServoActuator.bandwidth: must be > 0 Hz, got {self.bandwidth!r}")
+                raise ModelError(f"ServoActuator.bandwidth: must be > 0 Hz, got {_plain(self.bandwidth)}")
             object.__setattr__(self, "bandwidth", bw)
 
     @property
@@ -107,8 +109,8 @@ class ServoActuator:
         return 0.0 if self.bandwidth is None else 1.0 / (2.0 * np.pi * self.bandwidth)
 
 
-@dataclass(frozen=True, eq=False)
-class TrackingResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class TrackingResult(Displayed):
     """A simulated tracking run, N samples (the control instants).
 
     Attributes
@@ -134,6 +136,15 @@ class TrackingResult:
     simulation: object
     controller: PIDController
     actuator: ServoActuator
+
+    def _summary(self):
+        return _display.tracking_summary(self)
+
+    def _leg_table(self):
+        return _display.tracking_legs(self)
+
+    def _xarray(self):
+        return _display.tracking_xarray(self)
 
     @cached_property
     def pose_error(self) -> np.ndarray:
@@ -306,7 +317,7 @@ def _check_tracking(motion, substeps, length_noise, velocity_noise) -> int:
         raise ValueError(f"substeps: must be >= 1, got {substeps}")
     for name, v in (("length_noise", length_noise), ("velocity_noise", velocity_noise)):
         if not (np.isfinite(v) and v >= 0):
-            raise ValueError(f"{name}: must be >= 0, got {v!r}")
+            raise ValueError(f"{name}: must be >= 0, got {_plain(v)}")
     return substeps
 
 

@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike
 
 from .. import _kernels
 from .._arrays import as_array, as_batch
-from ..errors import HexadynError, ModelError
+from ..errors import HexadynError, ModelError, _plain
 from ..model.actuators import Actuator, ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
@@ -36,6 +36,8 @@ from .fast import LegForceResult, check_outputs, solve_lean
 from ..kinematics.motion import POSE_COLUMNS, Motion
 from ..kinematics.sampling import warn_if_undersampled
 from ..kinematics.singular import find_crossing, check_crossings
+from . import _display
+from ..model._display import Displayed
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -60,9 +62,9 @@ def gravity_vector(gravity: float | ArrayLike) -> np.ndarray:
         try:
             g = float(gravity)
         except (TypeError, ValueError):
-            raise ModelError(f"gravity: expected a number in m/s^2 or a (3,) vector, got {gravity!r}") from None
+            raise ModelError(f"gravity: expected a number in m/s^2 or a (3,) vector, got {_plain(gravity)}") from None
         if not np.isfinite(g):
-            raise ModelError(f"gravity: must be finite, got {gravity!r}")
+            raise ModelError(f"gravity: must be finite, got {_plain(gravity)}")
         return np.array([0.0, 0.0, -g])
     try:
         return as_array(gravity, (3,), "gravity")
@@ -70,8 +72,8 @@ def gravity_vector(gravity: float | ArrayLike) -> np.ndarray:
         raise ModelError(str(exc)) from None
 
 
-@dataclass(frozen=True, eq=False)
-class InverseDynamicsResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class InverseDynamicsResult(Displayed):
     """Leg forces and where they come from, for N time samples.
 
     Attributes
@@ -127,6 +129,15 @@ class InverseDynamicsResult:
     def leg_lengths(self) -> np.ndarray:
         """Leg lengths (N, 6) [m]."""
         return self.kinematics.lengths
+
+    def _summary(self):
+        return _display.inverse_summary(self)
+
+    def _leg_table(self):
+        return _display.inverse_legs(self)
+
+    def _xarray(self):
+        return _display.inverse_xarray(self)
 
     @property
     def leg_stretch(self) -> np.ndarray:

@@ -38,9 +38,11 @@ from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch
 from .. import _kernels
-from ..errors import HexadynError, ShapeError
+from ..errors import HexadynError, ShapeError, _plain
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
+from . import _display
+from ..model._display import Displayed
 
 __all__ = ["FKStatus", "ForwardKinematicsResult", "ForwardKinematicsError", "forward_kinematics"]
 
@@ -83,8 +85,8 @@ class ForwardKinematicsError(HexadynError, ArithmeticError):
         self.status = tuple(FKStatus(int(s)) for s in status)
 
 
-@dataclass(frozen=True, eq=False)
-class ForwardKinematicsResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class ForwardKinematicsResult(Displayed):
     """Poses solved from leg lengths, N samples (or one, if a single length set was given).
 
     Attributes
@@ -117,6 +119,12 @@ class ForwardKinematicsResult:
     leg_lengths: np.ndarray
     condition_estimate: np.ndarray
     hexapod: Hexapod
+
+    def _summary(self):
+        return _display.fk_summary(self)
+
+    def _xarray(self):
+        return _display.fk_xarray(self, FKStatus)
 
     @property
     def converged(self) -> np.ndarray | bool:
@@ -228,7 +236,7 @@ def forward_kinematics(
     n = lengths.shape[0]
     if np.any(lengths <= 0):
         k, i = np.argwhere(lengths <= 0)[0]
-        raise ShapeError(f"leg_lengths: sample {k}, leg {i + 1}: must be > 0 m, got {lengths[k, i]!r}")
+        raise ShapeError(f"leg_lengths: sample {k}, leg {i + 1}: must be > 0 m, got {_plain(lengths[k, i])}")
     if guess is None:
         g = hexapod.neutral_pose[None].copy()
     else:
@@ -238,9 +246,9 @@ def forward_kinematics(
     tol = float(tol)
     max_iter = int(max_iter)
     if not (np.isfinite(tol) and tol > 0):
-        raise ValueError(f"tol: must be a positive number of m, got {tol!r}")
+        raise ValueError(f"tol: must be a positive number of m, got {_plain(tol)}")
     if max_iter < 1:
-        raise ValueError(f"max_iter: must be >= 1, got {max_iter!r}")
+        raise ValueError(f"max_iter: must be >= 1, got {_plain(max_iter)}")
     size = hexapod.size
     pos = np.empty((n, 3))
     R = np.empty((n, 3, 3))
