@@ -17,12 +17,29 @@ def test_python_examples_run():
     assert namespace["forces"].shape == (401, 6)
 
 
+def quick_start() -> tuple[str, str]:
+    """The README's two quick-start commands, as written."""
+    block = re.search(r"## Quick start\n.*?```bash\n(.*?)```", README, flags=re.S).group(1)
+    first = re.search(r"^# 1\. .*\n(.+)$", block, flags=re.M).group(1).strip()
+    second = re.search(r"^# 2\. .*\n(.+)$", block, flags=re.M).group(1).strip()
+    commands = [line for line in block.splitlines() if line.strip() and not line.lstrip().startswith("#")]
+    assert commands == [first, second], f"the quick start is two commands: {commands}"
+    return first, second
+
+
+def test_quick_start_is_two_commands_that_make_a_venv_and_install_the_cli():
+    first, second = quick_start()
+    assert first.startswith("python3 -m venv .venv && . .venv/bin/activate && ")
+    assert 'pip install ".[cli]"' in first and "hexadyn reproduce tanaka2015" in first
+    setup, _, test_command = second.rpartition(" && ")
+    assert setup == "python3 tools/setup_test_env.py" and test_command == "python3 -m pytest"
+    assert (ROOT / "tools" / "setup_test_env.py").is_file()
+
+
 def test_ci_runs_the_readme_test_command():
-    quick = re.search(r"# 2\. .*\n(.*)\n", README).group(1)
-    test_command = quick.split("&&")[-1].strip()
-    assert test_command == "python3 -m pytest"
+    _, second = quick_start()
     ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
-    assert test_command in ci.splitlines()
+    assert second in [line.strip() for line in ci.splitlines()], f".ci/run does not run {second!r}"
 
 
 def test_every_command_in_the_readme_table_exists():

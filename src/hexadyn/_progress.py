@@ -31,7 +31,15 @@ def progress_bar(total: float, description: str, *, show: bool | None = None, co
     if show is False or total == 0:
         yield _no_progress
         return
-    from rich.console import Console
+    try:
+        from rich.console import Console
+    except ModuleNotFoundError:  # rich comes with hexadyn[cli]: without it, no bar unless asked for
+        if show:
+            from .errors import optional_import
+
+            optional_import("rich", "a progress bar")  # raises MissingExtraError naming the extra
+        yield _no_progress
+        return
 
     console = Console(stderr=True)
     if show is None and not console.is_terminal:

@@ -17,6 +17,11 @@ __all__ = [
     "MotionError",
     "SingularPoseError",
     "UnreachablePoseError",
+    "MissingExtraError",
+    "EXTRAS",
+    "missing_extra_message",
+    "optional_import",
+    "package_missing",
 ]
 
 
@@ -75,3 +80,78 @@ class UnreachablePoseError(HexadynError, ValueError):
         self.leg = int(leg)
         self.length = float(length)
         self.limits = (float(limits[0]), float(limits[1]))
+
+
+#: Optional packages (top-level import names) and the extra that brings each:
+#: ``pip install "hexadyn[EXTRA]"``.  The core needs only numpy, scipy and numba.
+EXTRAS: dict[str, str] = {
+    "pandas": "data",
+    "pint": "data",
+    "matplotlib": "plot",
+    "typer": "cli",
+    "click": "cli",
+    "rich": "cli",
+    "pydantic": "cli",
+    "tomli_w": "cli",
+    "plotly": "report",
+    "pinocchio": "crosscheck",
+    "mujoco": "mujoco",
+    "dask": "dask",
+    "distributed": "dask",
+    "pyarrow": "parquet",
+}
+
+
+class MissingExtraError(HexadynError, ImportError):
+    """An optional feature needs a package that is not installed; the message names the
+    extra that brings it (``pip install "hexadyn[cli]"``)."""
+
+
+def missing_extra_message(module: str, feature: str | None = None, extra: str | None = None) -> str:
+    """One line: what needs ``module`` and the pip command that installs its extra
+    (``extra``, default the one :data:`EXTRAS` names for it)."""
+    top = module.split(".")[0]
+    extra = extra or EXTRAS.get(top, "all")
+    what = f"{feature} needs" if feature else "this needs"
+    return f"{what} {top}, which is not installed: pip install \"hexadyn[{extra}]\""
+
+
+def package_missing(name: str) -> bool:
+    """True if the top-level package ``name`` cannot be imported at all (not installed, or
+    blocked with ``sys.modules[name] = None``)."""
+    import importlib.util
+    import sys
+
+    top = name.split(".")[0]
+    if top in sys.modules:
+        return sys.modules[top] is None
+    try:
+        return importlib.util.find_spec(top) is None
+    except (ImportError, ValueError):
+        return True
+
+
+def optional_import(module: str, feature: str):
+    """Import an optional dependency, or raise :class:`MissingExtraError` naming its extra.
+
+    Parameters
+    ----------
+    module : str
+        Module to import, e.g. ``"pandas"`` or ``"plotly.graph_objects"``.
+    feature : str
+        What needs it, for the message, e.g. ``"to_dataframe()"``.
+
+    Examples
+    --------
+    >>> optional_import("math", "a doctest").pi > 3
+    True
+    """
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ModuleNotFoundError as exc:
+        top = module.split(".")[0]
+        if not package_missing(top):
+            raise  # the package is there but something inside it is missing: not an extra
+        raise MissingExtraError(missing_extra_message(module, feature)) from None

@@ -13,6 +13,8 @@ from functools import lru_cache
 from os import PathLike
 from pathlib import Path
 
+from .errors import optional_import
+
 __all__ = ["DIMENSIONS", "to_si", "unit_factor", "split_column", "read_columns", "ColumnError"]
 
 #: hexadyn's physical dimensions and the SI unit each is converted to.
@@ -44,7 +46,7 @@ def _a(word: str) -> str:
 
 @lru_cache(maxsize=1)
 def _registry():
-    import pint
+    pint = optional_import("pint", "a quantity with a unit ('90 mm')")
 
     return pint.UnitRegistry()
 
@@ -59,7 +61,7 @@ def unit_factor(unit: str, dimension: str) -> float:
         If ``unit`` is unknown, or of another dimension (``"kg"`` for a length); the message
         says which dimension was expected.
     """
-    import pint
+    pint = optional_import("pint", "a quantity with a unit ('90 mm')")
 
     if dimension not in DIMENSIONS:
         raise ValueError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
@@ -93,7 +95,7 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     >>> round(to_si("30 deg", "angle"), 6)
     0.523599
     """
-    import pint
+    pint = optional_import("pint", "a quantity with a unit ('90 mm')")
 
     if isinstance(value, bool):
         raise ValueError(f"expected {_a(dimension)}, got the boolean {value!r}")
@@ -198,7 +200,8 @@ def read_columns(
         missing; the message starts with the file's ``name`` and names the column.
     """
     import numpy as np
-    import pandas as pd
+
+    pd = optional_import("pandas", "reading a CSV file")
 
     path = Path(path)
     name = str(path) if name is None else name
@@ -248,7 +251,7 @@ def read_columns(
 
 def _read_frame(path: Path, name: str):
     """The CSV file as a DataFrame; ColumnError naming the file if it is missing or not CSV."""
-    import pandas as pd
+    pd = optional_import("pandas", "reading a CSV file")
 
     try:
         return pd.read_csv(path)

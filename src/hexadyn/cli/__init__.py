@@ -51,13 +51,35 @@ def _click_exceptions():
     return tuple(errors), tuple(aborts)
 
 
+def _exit_if_missing_extra(exc: ModuleNotFoundError, what: str) -> None:
+    """Exit with one line naming the extra to install, if ``exc`` is an optional package's."""
+    from ..errors import EXTRAS, missing_extra_message, package_missing
+
+    name = (exc.name or "").split(".")[0]
+    if name in EXTRAS and package_missing(name):  # the package itself, not a module inside it
+        extra = "cli" if EXTRAS[name] in ("data", "plot") else None  # [cli] brings both
+        print(f"hexadyn: error: {missing_extra_message(name, what, extra)}", file=sys.stderr)
+        sys.exit(EXIT_USAGE)
+
+
+def _exit_internal(exc: Exception) -> None:
+    print(f"hexadyn: internal error: {type(exc).__name__}: {_one_line(exc)} "
+          "(rerun with --debug for the traceback, and please report it)", file=sys.stderr)
+    sys.exit(1)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
     from ..errors import HexadynError
-    from . import design_commands, report_commands, simulate_commands  # noqa: F401 (register their commands)
-    from .commands import app
 
-    import typer
+    try:
+        from . import design_commands, report_commands, simulate_commands  # noqa: F401 (register their commands)
+        from .commands import app
+
+        import typer
+    except ModuleNotFoundError as exc:
+        _exit_if_missing_extra(exc, "the command line")
+        raise
 
     click_errors, aborts = _click_exceptions()
     args = list(sys.argv[1:] if argv is None else argv)
@@ -91,10 +113,14 @@ def main(argv: list[str] | None = None) -> None:
             raise
         print(f"hexadyn: error: {_one_line(_describe_os_error(exc))}", file=sys.stderr)
         sys.exit(EXIT_USAGE)
+    except ModuleNotFoundError as exc:
+        if debug:
+            raise
+        words = [a for a in args if not a.startswith("-")]
+        _exit_if_missing_extra(exc, f"hexadyn {words[0]}" if words else "hexadyn")
+        _exit_internal(exc)
     except Exception as exc:  # a bug: still one line, but say how to get the traceback
         if debug:
             raise
-        print(f"hexadyn: internal error: {type(exc).__name__}: {_one_line(exc)} "
-              "(rerun with --debug for the traceback, and please report it)", file=sys.stderr)
-        sys.exit(1)
+        _exit_internal(exc)
     sys.exit(rc if isinstance(rc, int) else 0)

@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..dynamics.summary import LegSummary
-from ..errors import ModelError
+from ..errors import ModelError, optional_import
 from ..kinematics.motion import Motion
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
@@ -119,7 +119,7 @@ def size_actuators(
     Each payload (a :class:`~hexadyn.RigidBody` or None) is mounted for its motion only.
     RMS values are over every sample of the whole cycle.
     """
-    import pandas as pd
+    pd = optional_import("pandas", "the sizing table")
 
     summary = LegSummary()
     for k, item in enumerate(duty_cycle):

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..errors import optional_import
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..kinematics.motion import AXES, Motion, Sinusoid, axis_index
 from ..model.actuators import ActuatorLimits
@@ -117,7 +118,7 @@ def motion_envelope(
     speed and (in practice) force limits.  The upper end of the search is the single-axis
     travel range.
     """
-    import pandas as pd
+    pd = optional_import("pandas", "the motion envelope table")
 
     rows = []
     geometric = dict(joints=joints, clearance=clearance, max_condition=max_condition)

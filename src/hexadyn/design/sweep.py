@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import optional_import
 from .._progress import progress_bar
 
 __all__ = [
@@ -90,7 +91,7 @@ def _evaluate_chunk(evaluate: Callable, chunk: list[dict], fixed: dict) -> list[
 
 
 def _table(sets: list[dict], results: list[dict]):
-    import pandas as pd
+    pd = optional_import("pandas", "the sweep table")
 
     pkeys: dict[str, None] = {}
     for p in sets:
@@ -391,7 +392,7 @@ def pareto_front(table, minimize: Sequence[str] = (), maximize: Sequence[str] = 
     one (smaller for ``minimize`` columns, larger for ``maximize`` ones).  Rows with a NaN in
     an objective (failed evaluations) are never on the front; identical rows are all kept.
     """
-    import pandas as pd
+    pd = optional_import("pandas", "the Pareto front")
 
     minimize, maximize = list(minimize), list(maximize)
     if not minimize and not maximize:

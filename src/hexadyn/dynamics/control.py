@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike
 
 from .inverse import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
 from .._arrays import per_leg
-from ..errors import ModelError
+from ..errors import ModelError, optional_import
 from ..model.hexapod import Hexapod
 from ..kinematics.inverse import leg_kinematics
 from ..model.loads import ExternalLoad
@@ -181,7 +181,7 @@ class TrackingResult:
     def to_dataframe(self):
         """``time_s``, the pose and its error (``error_x_m`` ...), per leg ``length_i_m``,
         ``length_error_i_m``, ``force_i_N``, ``command_i_N``, ``feedforward_i_N``, ``saturated_i``."""
-        import pandas as pd
+        pd = optional_import("pandas", "to_dataframe()")
 
         cols = {"time_s": self.time}
         cols.update({name: self.pose[:, j] for j, name in enumerate(POSE_COLUMNS)})
@@ -353,7 +353,7 @@ def tracking_study(
     peak error of the moving axis, the RMS leg-length error, the RMS force, the saturation
     fraction and ``error_ratio`` = RMS length error / that of PID alone.
     """
-    import pandas as pd
+    pd = optional_import("pandas", "the tracking comparison table")
 
     from ..kinematics.motion import Sinusoid, axis_index
     from ..model.presets import tanaka2015

@@ -67,7 +67,7 @@ from ._platform_kernels import (
 )
 from .inverse import STANDARD_GRAVITY, gravity_vector
 from .._arrays import as_array
-from ..errors import ModelError
+from ..errors import ModelError, optional_import
 from .._kernels import rpy_batch as _rpy_batch
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
@@ -229,7 +229,7 @@ class ForwardDynamicsResult:
     def to_dataframe(self):
         """Columns ``time_s``, the pose, the twist (``vx_m_per_s`` ... ``wz_rad_per_s``),
         ``qw`` ... ``qz``, and per leg ``length_i_m``, ``speed_i_m_per_s``, ``force_i_N``."""
-        import pandas as pd
+        pd = optional_import("pandas", "to_dataframe()")
 
         cols = {"time_s": self.time}
         cols.update({name: self.pose[:, j] for j, name in enumerate(POSE_COLUMNS)})

@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike
 
 from .. import _kernels
 from .._arrays import as_array, as_batch
-from ..errors import HexadynError, ModelError
+from ..errors import HexadynError, ModelError, optional_import
 from ..model.actuators import Actuator, ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
@@ -189,7 +189,7 @@ class InverseDynamicsResult:
         ``hydraulic_power_i_W``, ``motor_speed_i_rpm``, ``motor_torque_i_N_m``,
         ``mechanical_power_i_W``, ``electrical_power_i_W`` as they apply.
         """
-        import pandas as pd
+        pd = optional_import("pandas", "to_dataframe()")
 
         cols: dict[str, np.ndarray] = {"time_s": self.time}
         cols.update({name: self.pose[:, j] for j, name in enumerate(POSE_COLUMNS)})
@@ -260,13 +260,22 @@ def inverse_dynamics(
     --------
     Static leg forces of the paper's platform at its neutral pose:
 
-    >>> from hexadyn import presets, Motion
+    >>> from hexadyn import Motion, leg_vectors, presets
     >>> hexapod = presets.tanaka2015()
     >>> result = inverse_dynamics(hexapod, Motion.at_rest(hexapod.neutral_pose))
     >>> result.leg_forces.shape
     (1, 6)
-    >>> round(float(result.leg_forces.sum(axis=1)[0]), 1)  # 4 kg * g shared, legs inclined
-    54.7
+    >>> forces = result.leg_forces[0]
+    >>> round(float(forces.sum()), 1)  # 4 kg * g shared by six inclined legs: more than 39.2 N
+    54.3
+
+    Static balance: the legs' vertical components carry the weight, 4 kg * 9.80665 m/s^2:
+
+    >>> import numpy as np
+    >>> legs = leg_vectors(hexapod, hexapod.neutral_pose)
+    >>> vertical = legs[:, 2] / np.linalg.norm(legs, axis=1)
+    >>> round(float(forces @ vertical), 4)
+    39.2266
     """
     if not isinstance(motion, Motion):
         raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}; see Motion.at_rest for poses")

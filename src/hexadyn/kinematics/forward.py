@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike
 from .._arrays import as_array, as_batch
 from .._kernels import _fk_batch
 from .._kernels import rpy_batch as _rpy_batch
-from ..errors import HexadynError, ShapeError
+from ..errors import HexadynError, ShapeError, optional_import
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
 
@@ -167,7 +167,7 @@ class ForwardKinematicsResult:
     def to_dataframe(self):
         """A :class:`pandas.DataFrame`: the pose (``x_m`` ... ``yaw_rad``), ``status`` (name),
         ``iterations``, ``residual_m``, and the lengths ``length_i_m``."""
-        import pandas as pd
+        pd = optional_import("pandas", "to_dataframe()")
 
         pose = np.atleast_2d(self.pose)
         cols = {name: pose[:, j] for j, name in enumerate(POSE_COLUMNS)}
