@@ -17,6 +17,16 @@ def test_python_examples_run():
     assert namespace["forces"].shape == (401, 6)
 
 
+def test_each_python_example_runs_on_its_own():
+    """A reader may copy any one snippet: none leans on names from another (issue 15)."""
+    blocks = re.findall(r"```python\n(.*?)```", README, flags=re.S)
+    for number, block in enumerate(blocks, 1):
+        try:
+            exec(compile(block, f"README.md, Python example {number}", "exec"), {})
+        except Exception as exc:
+            raise AssertionError(f"README Python example {number} fails on its own: {type(exc).__name__}: {exc}") from None
+
+
 def quick_start() -> tuple[str, str]:
     """The README's two quick-start commands, as written."""
     block = re.search(r"## Quick start\n.*?```bash\n(.*?)```", README, flags=re.S).group(1)
