@@ -10,6 +10,7 @@ installs everything from the package index, or pip's cache).
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -62,4 +63,4 @@ def test_the_second_commands_set_up_in_that_venv(clone):
     assert out.returncode == 0, f"{setup}\nfailed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}"
     collect = _bash(f". .venv/bin/activate && {test_command} --collect-only -q -p no:cacheprovider", clone, timeout=900)
     assert collect.returncode == 0, collect.stdout[-3000:] + collect.stderr[-3000:]
-    assert " tests collected" in collect.stdout or " tests collected" in collect.stdout.splitlines()[-1]
+    assert re.search(r"^\d+ tests collected", collect.stdout, flags=re.M), collect.stdout[-2000:]
