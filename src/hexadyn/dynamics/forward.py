@@ -56,7 +56,7 @@ from ._forward_setup import (
 )
 from .inverse import STANDARD_GRAVITY, gravity_vector
 from .._arrays import as_array
-from ..errors import ModelError, _plain
+from ..errors import ModelError, _plain, optional_import
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import POSE_COLUMNS
@@ -230,7 +230,7 @@ class ForwardDynamicsResult(Displayed):
     def to_dataframe(self):
         """Columns ``time_s``, the pose, the twist (``vx_m_per_s`` ... ``wz_rad_per_s``),
         ``qw`` ... ``qz``, and per leg ``length_i_m``, ``speed_i_m_per_s``, ``force_i_N``."""
-        import pandas as pd
+        pd = optional_import("pandas", "to_dataframe()")
 
         cols = {"time_s": self.time}
         cols.update({name: self.pose[:, j] for j, name in enumerate(POSE_COLUMNS)})

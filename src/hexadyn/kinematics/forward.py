@@ -38,7 +38,7 @@ from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch
 from .. import _kernels
-from ..errors import HexadynError, ShapeError, _plain
+from ..errors import HexadynError, ShapeError, _plain, optional_import
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from .motion import POSE_COLUMNS
 from . import _display
@@ -174,7 +174,7 @@ class ForwardKinematicsResult(Displayed):
     def to_dataframe(self):
         """A :class:`pandas.DataFrame`: the pose (``x_m`` ... ``yaw_rad``), ``status`` (name),
         ``iterations``, ``residual_m``, and the lengths ``length_i_m``."""
-        import pandas as pd
+        pd = optional_import("pandas", "to_dataframe()")
 
         pose = np.atleast_2d(self.pose)
         cols = {name: pose[:, j] for j, name in enumerate(POSE_COLUMNS)}

@@ -17,6 +17,8 @@ import html
 
 import numpy as np
 
+from ..errors import optional_import
+
 __all__ = ["Displayed", "AXIS_COORDS", "span_text", "peak_text", "shape_text", "xarray_dataset"]
 
 #: Pose axes and their units, the ``axis`` coordinate of every dataset.
@@ -95,11 +97,7 @@ class Displayed:
 
 def xarray_dataset(variables: dict, coords: dict, attrs: dict | None = None):
     """An xarray Dataset of ``variables`` (name -> (dims, data, units, description))."""
-    try:
-        import xarray as xr
-    except ImportError:
-        raise ImportError("to_xarray needs the optional package xarray: pip install xarray "
-                          "(or the hexadyn extra that includes it)") from None
+    xr = optional_import("xarray", "to_xarray()")
     data_vars = {name: (dims, np.asarray(data), {"units": units, "long_name": text})
                  for name, (dims, data, units, text) in variables.items()}
     c = {}
