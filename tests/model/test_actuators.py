@@ -14,7 +14,7 @@ from hexadyn import (
     Sinusoid,
     inverse_dynamics,
 )
-from hexadyn.model.actuators import actuator_demand
+from hexadyn.dynamics.actuation import actuator_demand
 
 T = np.arange(4.0)
 # columns: pushing & extending, pushing & retracting, pulling & extending, pulling & retracting, ...
@@ -115,7 +115,7 @@ def test_validation(build, message):
 
 
 def test_summary_over_chunks_equals_summary_of_the_whole(tanaka):
-    from hexadyn.model.actuators import ActuatorSummary
+    from hexadyn.dynamics.actuation import ActuatorSummary
 
     act = Actuator(friction=Friction(viscous=10.0), electric=ElectricActuator(lead=0.004, motor_inertia=2e-5),
                    limits=ActuatorLimits(torque=0.05, motor_speed=300.0, force=15.0))

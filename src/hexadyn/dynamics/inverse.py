@@ -28,7 +28,8 @@ from numpy.typing import ArrayLike
 from .. import _kernels
 from .._arrays import as_array, as_batch
 from ..errors import HexadynError, ModelError, _plain, optional_import
-from ..model.actuators import Actuator, ActuatorResult, actuator_demand
+from ..model.actuators import Actuator
+from .actuation import ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads

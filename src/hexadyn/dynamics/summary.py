@@ -41,7 +41,7 @@ def _channels(result) -> np.ndarray:
     cols = [-L, L, np.abs(v), -F, F, np.abs(F), np.asarray(result.condition_number)[:, None]]
     act = result.actuation
     if act is not None:
-        from ..model.actuators import ActuatorSummary
+        from .actuation import ActuatorSummary
 
         for _, attr, _, stat in ActuatorSummary._SERIES:
             data = getattr(act, attr)
@@ -275,7 +275,7 @@ class LegSummary:
         self.sum_sq_force += (weights[:, None] * F * F).sum(axis=0)
         self.weight += float(weights.sum())
         if result.actuation is not None:
-            from ..model.actuators import ActuatorSummary
+            from .actuation import ActuatorSummary
 
             self.actuators = self.actuators or ActuatorSummary()
             self.actuators.add(result.actuation, weights)
