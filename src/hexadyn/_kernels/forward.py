@@ -74,7 +74,7 @@ def _orthonormalise(R):
     R[2, 2] = R[0, 0] * R[1, 1] - R[1, 0] * R[0, 1]
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _max_abs(f):
     """max_i |f_i| of f (6,)."""
     fmax = 0.0
@@ -84,7 +84,7 @@ def _max_abs(f):
     return fmax
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _accept(p, R, f, J, pt, Rt, ft, Jt):
     """Make the trial iterate (pt, Rt, ft, Jt) the current one (p, R, f, J)."""
     for i in range(3):
@@ -97,7 +97,7 @@ def _accept(p, R, f, J, pt, Rt, ft, Jt):
             J[i, j] = Jt[i, j]
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _step_scale(dx, max_dp, max_dr):
     """The step length alpha <= 1 that limits the Newton step dx (6,) to max_dp in position
     and max_dr in rotation."""
@@ -140,7 +140,7 @@ def _final_status(code, fmax, near, c1, sign0, J, f, A):
     return code
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _start(n, guess, sequential, have_prev, prevp, prevR, p, R):
     """The starting iterate (p, R) of sample n: the previous solution (sequential), else the
     guess (one for all samples, or one per sample)."""
