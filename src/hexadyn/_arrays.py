@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .errors import ModelError, ShapeError
+from .units import si
 
 __all__ = ["as_array", "as_batch", "as_limits", "per_leg"]
 
@@ -18,8 +19,13 @@ def _describe(shape) -> str:
     return f"({parts[0]},)" if len(parts) == 1 else "(" + ", ".join(parts) + ")"
 
 
-def as_array(value: ArrayLike, shape: tuple[int, ...], name: str) -> np.ndarray:
-    """Return ``value`` as a finite, C-contiguous float64 array of exactly ``shape``."""
+def as_array(value: ArrayLike, shape: tuple[int, ...], name: str, *, dim: str | None = None) -> np.ndarray:
+    """Return ``value`` as a finite, C-contiguous float64 array of exactly ``shape``.
+
+    ``dim`` (one of :data:`hexadyn.units.DIMENSIONS`): a pint Quantity is converted to SI.
+    """
+    if dim is not None:
+        value = si(value, dim, name)
     try:
         arr = np.array(value, dtype=np.float64, copy=True)
     except (TypeError, ValueError) as exc:
@@ -30,12 +36,15 @@ def as_array(value: ArrayLike, shape: tuple[int, ...], name: str) -> np.ndarray:
     return np.ascontiguousarray(arr)
 
 
-def as_batch(value: ArrayLike, row_shape: tuple[int, ...], name: str) -> tuple[np.ndarray, bool]:
+def as_batch(value: ArrayLike, row_shape: tuple[int, ...], name: str, *, dim: str | None = None) -> tuple[np.ndarray, bool]:
     """Return ``(batch, single)``: ``value`` as a finite float64 array of shape (N, *row_shape).
 
     A value of exactly ``row_shape`` is a single sample: it is returned as a batch of one and
-    ``single`` is True, so the caller can hand a single result back.
+    ``single`` is True, so the caller can hand a single result back.  ``dim``: a pint
+    Quantity is converted to SI (see :func:`as_array`).
     """
+    if dim is not None:
+        value = si(value, dim, name)
     try:
         arr = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError) as exc:
@@ -62,11 +71,15 @@ def _check_finite(arr: np.ndarray, name: str) -> None:
         raise ShapeError(f"{name}: every value must be finite; {name}{where} is {arr[tuple(bad)]}")
 
 
-def per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=False, at_most=None) -> np.ndarray:
+def per_leg(owner: str, name: str, value, unit: str, *, positive=False, nonneg=False, at_most=None,
+            dim: str | None = None) -> np.ndarray:
     """One value for every leg, or six (leg 1 first), as a read-only (6,) float array.
 
     Errors (:class:`~hexadyn.errors.ModelError`) name ``owner.name``, the leg and the rule.
+    ``dim``: a pint Quantity is converted to SI (see :func:`as_array`).
     """
+    if dim is not None:
+        value = si(value, dim, f"{owner}.{name}")
     try:
         arr = np.array(value, dtype=np.float64)
     except (TypeError, ValueError):

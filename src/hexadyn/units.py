@@ -8,12 +8,13 @@ reads a CSV table whose headers carry units (``x_mm``, ``t [ms]``) into SI colum
 
 from __future__ import annotations
 
+import sys
 from functools import lru_cache
 
 from os import PathLike
 from pathlib import Path
 
-__all__ = ["DIMENSIONS", "to_si", "unit_factor", "split_column", "read_columns", "ColumnError"]
+__all__ = ["DIMENSIONS", "si", "si_pose", "to_si", "unit_factor", "split_column", "read_columns", "ColumnError"]
 
 #: hexadyn's physical dimensions and the SI unit each is converted to.
 DIMENSIONS: dict[str, str] = {
@@ -31,6 +32,7 @@ DIMENSIONS: dict[str, str] = {
     "flow": "m**3 / s",
     "damping": "N * s / m",
     "angular_speed": "rad / s",
+    "angular_acceleration": "rad / s**2",
     "stiffness": "N / m",
     "integral_gain": "N / (m * s)",
     "dimensionless": "",
@@ -71,6 +73,111 @@ def unit_factor(unit: str, dimension: str) -> float:
         raise ValueError(f"unit {unit!r} is not {_a(dimension)} (expected something convertible to {DIMENSIONS[dimension] or '1'})") from None
     except (pint.UndefinedUnitError, AttributeError, TypeError, ValueError, AssertionError, SyntaxError):
         raise ValueError(f"unknown unit {unit!r} (expected {_a(dimension)}, e.g. {DIMENSIONS[dimension] or '1'})") from None
+
+
+def _is_quantity(value) -> bool:
+    """True if ``value`` is a pint Quantity (never imports pint: without it, nothing is one)."""
+    pint = sys.modules.get("pint")
+    return pint is not None and isinstance(value, pint.Quantity)
+
+
+def _holds_quantity(value) -> bool:
+    if _is_quantity(value):
+        return True
+    return isinstance(value, (list, tuple)) and any(_holds_quantity(v) for v in value)
+
+
+def si(value, dimension: str, name: str, *, error: type[Exception] | None = None):
+    """``value`` in SI: a pint Quantity (scalar or array) converted to :data:`DIMENSIONS`'s unit.
+
+    Anything that is not a Quantity (a number, a list or an array of numbers) is returned
+    unchanged: plain numbers are SI.  A list or tuple that holds Quantities is converted item
+    by item (its plain numbers are SI), so no unit is ever stripped silently.
+
+    Parameters
+    ----------
+    value : object
+        A Quantity, a list/tuple that may hold Quantities, or anything else.
+    dimension : str
+        One of :data:`DIMENSIONS` (``"length"``, ``"force"``, ...).
+    name : str
+        The argument, for messages (``"RigidBody.com"``).
+    error : exception class, optional
+        What to raise (default :class:`~hexadyn.errors.ModelError`, a ValueError).
+
+    Returns
+    -------
+    object
+        ``value`` itself, or its SI magnitude: a float or an ndarray of floats.
+
+    Raises
+    ------
+    ModelError (or ``error``)
+        If the Quantity's unit is not of ``dimension``; the message names the argument, its
+        unit and the expected dimension.
+
+    Examples
+    --------
+    >>> si(2.0, "length", "x")
+    2.0
+    """
+    if dimension not in DIMENSIONS:
+        raise ValueError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
+    if isinstance(value, (list, tuple)) and _holds_quantity(value):
+        return [si(v, dimension, f"{name}[{k}]", error=error) for k, v in enumerate(value)]
+    if not _is_quantity(value):
+        return value
+    import numpy as np
+    import pint
+
+    if error is None:
+        from .errors import ModelError as error
+    target = DIMENSIONS[dimension] or "dimensionless"
+    try:
+        magnitude = value.to(target).magnitude
+    except pint.DimensionalityError:
+        raise error(
+            f"{name}: unit {value.units:~} (dimension {value.dimensionality}) is not {_a(dimension)}; "
+            f"expected something convertible to {target}"
+        ) from None
+    if np.ndim(magnitude) == 0:
+        return float(magnitude)
+    return np.asarray(magnitude, dtype=float)
+
+
+#: Dimensions of the six pose items (x, y, z, roll, pitch, yaw), of their rates and accelerations.
+POSE_DIMS = {
+    "pose": ("length",) * 3 + ("angle",) * 3,
+    "rate": ("speed",) * 3 + ("angular_speed",) * 3,
+    "accel": ("acceleration",) * 3 + ("angular_acceleration",) * 3,
+}
+
+
+def si_pose(value, name: str, kind: str = "pose", *, error: type[Exception] | None = None):
+    """A pose (6,) or poses (N, 6) in SI: items that are pint Quantities converted by position.
+
+    A pose mixes lengths and angles, so one Quantity cannot carry it: give the six items as
+    Quantities (``[Q(0, "mm"), Q(0, "mm"), Q(250, "mm"), Q(0, "deg"), ...]``; plain numbers are
+    SI), or rows of such items.  A single Quantity is refused, with a message saying how to
+    write it.  ``kind``:
+    ``"pose"``, ``"rate"`` or ``"accel"`` (:data:`POSE_DIMS`).  Anything without Quantities
+    is returned unchanged.
+    """
+    dims = POSE_DIMS[kind]
+    if _is_quantity(value):
+        if error is None:
+            from .errors import ModelError as error
+        raise error(
+            f"{name}: a pose mixes lengths and angles, so one Quantity (unit {value.units:~}) cannot "
+            "carry it; give the six items (x, y, z, roll, pitch, yaw) as Quantities or SI numbers"
+        )
+    if not (isinstance(value, (list, tuple)) and _holds_quantity(value)):
+        return value
+    if len(value) == 6 and not any(isinstance(v, (list, tuple)) for v in value) and not any(
+        _is_quantity(v) and getattr(v, "ndim", 0) > 0 for v in value
+    ):
+        return [si(v, d, f"{name}[{j}]", error=error) for j, (v, d) in enumerate(zip(value, dims))]
+    return [si_pose(row, f"{name}[{k}]", kind, error=error) for k, row in enumerate(value)]
 
 
 def to_si(value: float | int | str, dimension: str, *, default_unit: str | None = None) -> float:

@@ -15,7 +15,8 @@ Modules, bottom first:
   lengths and kinematics of a batch;
 * ``dynamics``: inverse dynamics of a batch (platform Newton-Euler, legs' inertia);
 * ``forward``: the forward-kinematics Newton kernel;
-* ``feasibility``: feasibility of poses and the scaled condition number (design).
+* ``feasibility``: feasibility of poses and the scaled condition number (design);
+* ``plausibility``: poses that are physically impossible without leg limits.
 
 May import: numpy, numba, and each other; nothing else of hexadyn (not even ``errors``).
 """
@@ -23,6 +24,7 @@ May import: numpy, numba, and each other; nothing else of hexadyn (not even ``er
 from .dynamics import _leg_dynamics, inverse_dynamics_batch
 from .feasibility import _segment_distance, feasibility_batch, scaled_cond1_batch
 from .forward import _fk_batch
+from .plausibility import plausibility_batch
 from .geometry import (
     _load_sample,
     _legs,
@@ -50,6 +52,7 @@ __all__ = [
     "leg_row",
     "lengths_batch",
     "matrix_rpy",
+    "plausibility_batch",
     "rotation",
     "rotation_batch",
     "rpy_batch",

@@ -116,8 +116,37 @@ def _load(config: Path):
     return load_config(config)
 
 
-def _in_config(config: Path, key: str, exc: Exception) -> CliError:
-    return CliError(f"{config}: {key}: {exc}")
+#: An example value of each dimension an option takes, for the bare-number message.
+_OPTION_EXAMPLES = {"length": "mm", "acceleration": "m/s^2", "force": "N", "speed": "m/s", "time": "ms"}
+
+
+def quantity_option(text: str, option: str, dimension: str) -> float:
+    """The SI value of a physical-quantity option such as ``--neutral-height "300 mm"``.
+
+    A bare number is refused (it would be read silently in some unit): the one-line
+    :class:`CliError` shows the fix, ``--neutral-height "300 mm"``.
+    """
+    from ..units import to_si
+
+    unit = _OPTION_EXAMPLES[dimension]
+    try:
+        number = float(text)
+    except ValueError:
+        number = None
+    if number is not None:
+        raise CliError(f"{option}: {text!r} has no unit; write it with one, e.g. {option} \"{text} {unit}\"")
+    try:
+        return to_si(text, dimension)
+    except ValueError as exc:
+        raise CliError(f"{option}: {exc}") from None
+
+
+def _in_config(config: Path, key: str, exc: Exception, cfg=None) -> CliError:
+    """``FILE: key: message``; for a refused pose (with ``cfg``), the [motion] keys that drive it."""
+    pose = getattr(exc, "pose", None)
+    extra = cfg.explain_pose(pose) if cfg is not None and pose is not None and len(pose) == 6 else ""
+    msg = str(exc).removeprefix(f"{key}: ")
+    return CliError(f"{config}: {key}: {msg}" + (f"; {extra}" if extra else ""))
 
 
 def _analyse_chunks(cfg, config: Path, chunk: int):
@@ -148,7 +177,7 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
                                      max_condition=cfg.max_condition)
                 except (SingularPoseError, UnreachablePoseError) as full:
                     exc = full
-            raise _in_config(config, "motion", exc) from None
+            raise _in_config(config, "motion", exc, cfg) from None
         except HexadynError as exc:
             raise _in_config(config, "load" if cfg.loads else "motion", exc) from None
 
@@ -400,18 +429,10 @@ def reproduce_cmd(
     from ..model import presets
     from ..papers import tanaka2015 as rep
     from .._files import write_dataframe, write_text
-    from ..units import to_si
-
     if paper != "tanaka2015":
         raise CliError(f"PAPER: unknown paper {paper!r}; valid: tanaka2015")
-    try:
-        h = to_si(neutral_height, "length", default_unit="m")
-    except ValueError as exc:
-        raise CliError(f"--neutral-height: {exc}") from None
-    try:
-        g = to_si(gravity, "acceleration", default_unit="m/s^2")
-    except ValueError as exc:
-        raise CliError(f"--gravity: {exc}") from None
+    h = quantity_option(neutral_height, "--neutral-height", "length")
+    g = quantity_option(gravity, "--gravity", "acceleration")
     if samples_per_period < 200:
         raise CliError(f"--samples-per-period: must be >= 200 for smooth curves, got {samples_per_period}")
     _check_out(out, force)
@@ -465,12 +486,7 @@ def config_dump_cmd(
     else:
         kwargs = {}
         if neutral_height is not None:
-            from ..units import to_si
-
-            try:
-                kwargs["neutral_height"] = to_si(neutral_height, "length", default_unit="m")
-            except ValueError as exc:
-                raise CliError(f"--neutral-height: {exc}") from None
+            kwargs["neutral_height"] = quantity_option(neutral_height, "--neutral-height", "length")
         try:
             hexapod = presets.get(preset, **kwargs)
         except KeyError as exc:

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from ..errors import HexadynError
-from .commands import CliError, ForceOption, _in_config, _load, app
+from .commands import CliError, ForceOption, _in_config, _load, app, quantity_option
 
 
 @app.command("report")
@@ -29,19 +29,15 @@ def report_cmd(
     """
     from .._files import write_text
     from ..viz.report import report_from_config
-    from ..units import to_si
 
     if plotlyjs not in ("gzip", "plain"):
         raise CliError(f"--plotlyjs: expected gzip or plain, got {plotlyjs!r}")
     if max_frames < 2:
         raise CliError(f"--max-frames: must be >= 2, got {max_frames}")
     limits = {}
-    for name, text, dim, unit in (("force_limit", force_limit, "force", "N"), ("speed_limit", speed_limit, "speed", "m/s")):
+    for name, text, dim in (("force_limit", force_limit, "force"), ("speed_limit", speed_limit, "speed")):
         if text is not None:
-            try:
-                limits[name] = to_si(text, dim, default_unit=unit)
-            except ValueError as exc:
-                raise CliError(f"--{name.replace('_', '-')}: {exc}") from None
+            limits[name] = quantity_option(text, f"--{name.replace('_', '-')}", dim)
             if not limits[name] > 0:
                 raise CliError(f"--{name.replace('_', '-')}: must be positive, got {text!r}")
     if Path(out).exists() and not force:
@@ -52,7 +48,7 @@ def report_cmd(
     try:
         text = report_from_config(cfg, max_frames=max_frames, plotlyjs=plotlyjs, **limits)
     except HexadynError as exc:
-        raise _in_config(config, "motion", exc) from None
+        raise _in_config(config, "motion", exc, cfg) from None
     write_text(out, text)
     typer.echo(f"wrote {out} ({Path(out).stat().st_size / 1e6:.2f} MB)")
 
@@ -72,14 +68,10 @@ def export_mjcf_cmd(
     """Write CONFIG's hexapod as a MuJoCo model (MJCF): legs with slide actuators, free
     platform, connect constraints closing the loops.  See docs/report.md."""
     from ..io.mjcf import write_mjcf
-    from ..units import to_si
 
     if joint not in ("universal", "ball"):
         raise CliError(f"--joint: expected universal or ball, got {joint!r}")
-    try:
-        dt = to_si(timestep, "time", default_unit="s")
-    except ValueError as exc:
-        raise CliError(f"--timestep: {exc}") from None
+    dt = quantity_option(timestep, "--timestep", "time")
     if not dt > 0:
         raise CliError(f"--timestep: must be positive, got {timestep!r}")
     if Path(out).exists() and not force:

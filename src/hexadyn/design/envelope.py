@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
+from ..errors import UnreachablePoseError
 from ..kinematics.motion import AXES, Motion, Sinusoid, axis_index
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
@@ -58,7 +59,10 @@ def _envelope_violation(hexapod, limits, motion, geometric: dict, loads, gravity
         return {1: "stroke", 2: "stroke", 3: "joint", 4: "joint", 5: "clearance", 6: "singular"}[code]
     if limits is None or (limits.speed is None and limits.force is None):
         return None
-    res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
+    try:
+        res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
+    except UnreachablePoseError:  # without leg limits: through the base plane, legs crossing
+        return "implausible"
     if res.singular.any():
         return "singular"
     if limits.speed is not None and np.abs(res.leg_velocities).max() > limits.speed:

@@ -27,11 +27,12 @@ from .. import _kernels
 from .._arrays import as_batch
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..errors import ModelError
-from ..kinematics.inverse import cond2, jacobian, leg_lengths, leg_vectors
+from ..kinematics.inverse import cond2, implausible, jacobian, leg_lengths, leg_vectors
 from ..kinematics.motion import Motion
 from ..kinematics.rotation import rpy_matrix
 from ..model.actuators import ActuatorLimits
-from ..model.hexapod import Hexapod
+from ..model.hexapod import Hexapod, check_max_condition
+from ..units import si, si_pose
 from ..model.loads import ExternalLoad
 
 __all__ = [
@@ -84,7 +85,7 @@ class JointLimits:
             value = getattr(self, name)
             if value is None:
                 continue
-            arr = np.broadcast_to(np.array(value, dtype=float), (6,)).copy()
+            arr = np.broadcast_to(np.array(si(value, "angle", f"JointLimits.{name}"), dtype=float), (6,)).copy()
             if not np.all((arr > 0) & (arr <= np.pi)):
                 raise ModelError(f"JointLimits.{name}: every angle must be in (0, pi] rad, got {arr.tolist()}")
             object.__setattr__(self, name, arr)
@@ -167,7 +168,9 @@ def feasible(
     ``clearance`` is the legs' capsule diameter [m] (0: unchecked); ``max_condition`` bounds
     :func:`scaled_condition_number` (None: unchecked; it is the costly part).
     """
-    q, _ = as_batch(pose, (6,), "pose")
+    max_condition = check_max_condition(max_condition, optional=True)
+    clearance = si(clearance, "length", "clearance")
+    q, _ = as_batch(si_pose(pose, "pose"), (6,), "pose")
     lmin, lmax = stroke_bounds(hexapod, limits)
     joints = joints or JointLimits()
     bc, pc = joints.cosines()
@@ -258,15 +261,34 @@ def check_motion(
     # the ratings are checked only before the first geometric violation: a rating broken
     # there is earlier, so it wins; otherwise the geometric violation is the first
     upto = len(motion) if feas.ok.all() else int(np.argmax(~feas.ok))
+    odd = _implausible(hexapod, motion, limits)
+    if odd is not None and odd[0] < upto:
+        upto = odd[0]
+    else:
+        odd = None
     rating = _first_rating_violation(hexapod, motion, limits, upto, loads, gravity)
     if rating is not None:
         n, i, name, value, bound, unit = rating
         t = float(motion.time[n])
         msg = f"sample {n} (t = {t:.6g} s): leg {i + 1} {name} {value:.6g} {unit} exceeds the rating {bound:.6g} {unit}"
         return MotionCheck(False, n, t, i + 1, name, value, bound, msg)
+    if odd is not None:
+        n, leg, what, _ = odd
+        t = float(motion.time[n])
+        return MotionCheck(False, n, t, leg, "implausible", message=f"sample {n} (t = {t:.6g} s): implausible pose "
+                           f"(no stroke limits): {what}")
     if upto < len(motion):
         return _geometric_violation(hexapod, motion, limits, feas, upto)
     return MotionCheck(True)
+
+
+def _implausible(hexapod, motion, limits):
+    """Without stroke limits, the first physically implausible sample (see
+    :func:`hexadyn.kinematics.inverse.check_reachable`) as (sample, leg, what, count), or None."""
+    if hexapod.leg_limits is not None or (limits is not None and limits.stroke is not None):
+        return None
+    J = jacobian(hexapod, motion.pose)
+    return implausible(hexapod, np.linalg.norm(leg_vectors(hexapod, motion.pose), axis=-1), J)
 
 
 def _first_rating_violation(hexapod, motion, limits, upto, loads, gravity):

@@ -69,7 +69,7 @@ from .inverse import STANDARD_GRAVITY, gravity_vector
 from .._arrays import as_array
 from ..errors import ModelError
 from .._kernels import rpy_batch as _rpy_batch
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import POSE_COLUMNS
 
@@ -532,6 +532,7 @@ def forward_dynamics(
     timed = _timed(loads)
     model = _Model(hexapod, timed, g)
     y0 = _initial_state(hexapod, initial_pose, initial_velocity, initial_twist)
+    max_condition = check_max_condition(max_condition, optional=True)
     _check_start(hexapod, y0, max_condition)
     forces = _leg_force_source(leg_forces, force_times, interpolation, t0, model)
     events = _StopEvents(hexapod, model, y0, max_condition)

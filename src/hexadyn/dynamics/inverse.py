@@ -28,8 +28,9 @@ from numpy.typing import ArrayLike
 from .. import _kernels
 from .._arrays import as_array, as_batch
 from ..errors import HexadynError, ModelError
+from ..units import si
 from ..model.actuators import Actuator, ActuatorResult, actuator_demand
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
 from ..kinematics.motion import POSE_COLUMNS, Motion
@@ -51,7 +52,11 @@ _WRENCH_COLUMNS = ("fx_N", "fy_N", "fz_N", "mx_N_m", "my_N_m", "mz_N_m")
 
 
 def gravity_vector(gravity: float | ArrayLike) -> np.ndarray:
-    """Gravity acceleration in base components [m/s^2]: a magnitude points along -z."""
+    """Gravity acceleration in base components [m/s^2]: a magnitude points along -z.
+
+    A pint Quantity (scalar or (3,)) is converted to m/s^2.
+    """
+    gravity = si(gravity, "acceleration", "gravity")
     if np.ndim(gravity) == 0:
         try:
             g = float(gravity)
@@ -295,17 +300,19 @@ def inverse_dynamics(
     )
 
 
-def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time):
+def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time, name="motion"):
     """Inverse dynamics of validated pose arrays (Euler-angle rates)."""
-    return _solve_kernel(hexapod, q, qd, qdd, True, stack_loads(loads, q.shape[0]), g, max_condition, on_singular, time)
+    return _solve_kernel(hexapod, q, qd, qdd, True, stack_loads(loads, q.shape[0]), g, max_condition, on_singular,
+                         time, name)
 
 
-def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condition, on_singular, time):
+def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condition, on_singular, time, name):
     """Run the kernel on validated arrays, then the reachability and singularity checks.
 
     ``euler`` selects the input form (see ``_kernels._load_sample``); ``packed_loads`` is
     :func:`~hexadyn.model.loads.stack_loads` output.
     """
+    max_condition = check_max_condition(max_condition)
     n = pose.shape[0]
     lf, lm, lp, lplat = packed_loads
     body = hexapod.moving_body
@@ -322,7 +329,7 @@ def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condit
         body.mass, body.com, body.inertia, g, lf, lm, lp, lplat, legs, has_legs,
         L, Ld, Ldd, J, wrench, parts, forces, cond1, leg_q,
     )
-    check_reachable(hexapod, L, time)
+    check_reachable(hexapod, L, time, pose, jacobian=J, euler=euler, name=name)
     bad, cond = singular_samples(J, cond1, max_condition)
     singular = np.zeros(n, dtype=bool)
     if bad.size:
@@ -374,7 +381,7 @@ def task_space_dynamics(
     and without gravity or loads; ``h`` the wrench at the given twist and zero acceleration.
     All 7 N evaluations run in one batched kernel call.
     """
-    pos, single = as_batch(position, (3,), "position")
+    pos, single = as_batch(position, (3,), "position", dim="length")
     Rm, _ = as_batch(rotation, (3, 3), "rotation")
     tw, _ = as_batch(twist, (6,), "twist")
     n = pos.shape[0]
@@ -394,7 +401,8 @@ def task_space_dynamics(
         lf = np.concatenate([lf, np.zeros((lf.shape[0], 6 * n, 3))], axis=1)
         lm = np.concatenate([lm, np.zeros((lm.shape[0], 6 * n, 3))], axis=1)
     _, _, _, J, _, parts, forces, _, _ = _solve_kernel(
-        hexapod, pose7, tw7, twa7, False, (lf, lm, lp, lplat), g, max_condition, "raise", None
+        hexapod, pose7, tw7, twa7, False, (lf, lm, lp, lplat), g, max_condition, "raise", None,
+        "position, rotation"
     )
     Jn = J[:n]
     # bias: everything at zero acceleration; mass matrix: inertial part of the unit cases
@@ -422,5 +430,6 @@ def leg_forces(
     zero (statics).
     """
     q, qd, qdd = _motion_arrays(pose, pose_rate, pose_accel)
-    forces = _solve(hexapod, q, qd, qdd, loads, gravity_vector(gravity), max_condition, "raise", None)[6]
+    forces = _solve(hexapod, q, qd, qdd, loads, gravity_vector(gravity), max_condition, "raise", None,
+                    "pose")[6]
     return forces[0] if np.ndim(pose) == 1 else forces

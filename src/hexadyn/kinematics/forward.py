@@ -40,7 +40,7 @@ from .._arrays import as_array, as_batch
 from .._kernels import _fk_batch
 from .._kernels import rpy_batch as _rpy_batch
 from ..errors import HexadynError, ShapeError
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
 from .motion import POSE_COLUMNS
 
 __all__ = ["FKStatus", "ForwardKinematicsResult", "ForwardKinematicsError", "forward_kinematics"]
@@ -225,7 +225,8 @@ def forward_kinematics(
     >>> fk.status.name, bool(np.allclose(fk.pose, pose, atol=1e-12))
     ('CONVERGED', True)
     """
-    lengths, single = as_batch(leg_lengths, (6,), "leg_lengths")
+    max_condition = check_max_condition(max_condition)
+    lengths, single = as_batch(leg_lengths, (6,), "leg_lengths", dim="length")
     n = lengths.shape[0]
     if np.any(lengths <= 0):
         k, i = np.argwhere(lengths <= 0)[0]

@@ -28,6 +28,7 @@ from .. import _kernels
 from .._arrays import as_batch
 from ..errors import HexadynError, MotionError, SingularPoseError, UnreachablePoseError
 from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..units import si_pose
 from .motion import Motion
 from .rotation import euler_rate_matrix, rpy_matrix
 
@@ -41,8 +42,8 @@ __all__ = [
 ]
 
 
-def _poses(pose: ArrayLike, name: str = "pose") -> tuple[np.ndarray, bool]:
-    return as_batch(pose, (6,), name)
+def _poses(pose: ArrayLike, name: str = "pose", kind: str = "pose") -> tuple[np.ndarray, bool]:
+    return as_batch(si_pose(pose, name, kind, error=MotionError), (6,), name)
 
 
 def leg_vectors(hexapod: Hexapod, pose: ArrayLike) -> np.ndarray:
@@ -189,8 +190,8 @@ def _motion_arrays(motion, pose_rate=None, pose_accel=None):
         return motion.pose, motion.pose_rate, motion.pose_accel
     try:
         q, _ = _poses(motion)
-        qd = np.zeros_like(q) if pose_rate is None else _poses(pose_rate, "pose_rate")[0]
-        qdd = np.zeros_like(q) if pose_accel is None else _poses(pose_accel, "pose_accel")[0]
+        qd = np.zeros_like(q) if pose_rate is None else _poses(pose_rate, "pose_rate", "rate")[0]
+        qdd = np.zeros_like(q) if pose_accel is None else _poses(pose_accel, "pose_accel", "accel")[0]
     except HexadynError as exc:
         raise MotionError(str(exc)) from None
     if not (q.shape == qd.shape == qdd.shape):
@@ -198,10 +199,53 @@ def _motion_arrays(motion, pose_rate=None, pose_accel=None):
     return q, qd, qdd
 
 
-def check_reachable(hexapod: Hexapod, lengths: np.ndarray, time: np.ndarray | None = None) -> None:
-    """Raise :class:`UnreachablePoseError` at the first sample needing a length off the limits."""
-    if hexapod.leg_limits is None:
-        return
+#: Without leg limits, a leg length more than this factor from its neutral length (longer than
+#: ``PLAUSIBLE_LENGTH_FACTOR * L0`` or shorter than ``L0 / PLAUSIBLE_LENGTH_FACTOR``) is refused
+#: as physically implausible (see :func:`check_reachable`).
+PLAUSIBLE_LENGTH_FACTOR = 3.0
+
+_POSE_LABELS = (("x", "m"), ("y", "m"), ("z", "m"), ("roll", "rad"), ("pitch", "rad"), ("yaw", "rad"))
+
+
+def check_reachable(hexapod: Hexapod, lengths: np.ndarray, time: np.ndarray | None = None,
+                    pose: np.ndarray | None = None, *, jacobian: np.ndarray | None = None,
+                    euler: bool = True, name: str = "motion") -> None:
+    """Refuse poses the hexapod cannot take: off the leg limits, or physically implausible.
+
+    With leg limits, a length outside them raises :class:`UnreachablePoseError`.  Without
+    leg limits (and given ``pose`` and ``jacobian``), a pose is implausible, and raises the
+    same error, if
+
+    - the platform reaches or passes through the base plane (the best-fit plane of the base
+      joints): some platform joint is on the plane or on the side opposite to the one all
+      platform joints are on at the neutral pose (the mirror-image assembly);
+    - two legs cross: the segments B_i A_i and B_j A_j intersect or have passed through each
+      other (their lines' signed volume changed sign while the closest points lay on both
+      segments; pairs that already touch at the neutral pose are a design choice and are not
+      checked);
+    - a leg is more than :data:`PLAUSIBLE_LENGTH_FACTOR` times longer or shorter than its
+      neutral length.
+
+    Parameters
+    ----------
+    lengths : ndarray, shape (N, 6), [m]
+    time : ndarray, shape (N,), [s], optional
+    pose : ndarray, shape (N, 6) (``euler``) or (N, 12) (position and rotation matrix rows)
+        For the message (which pose coordinates moved).
+    jacobian : ndarray, shape (N, 6, 6)
+        Twist Jacobians of the poses: their first three columns are the leg directions.
+    name : str
+        The argument that carries the poses, for messages.
+    """
+    if hexapod.leg_limits is not None:
+        _check_limits(hexapod, lengths, time)
+    elif pose is not None and jacobian is not None:
+        problem = implausible(hexapod, lengths, jacobian)
+        if problem is not None:
+            _raise_implausible(hexapod, lengths, pose, euler, time, name, *problem)
+
+
+def _check_limits(hexapod, lengths, time):
     lo, hi = hexapod.leg_limits[:, 0], hexapod.leg_limits[:, 1]
     bad = (lengths < lo) | (lengths > hi)
     if not bad.any():
@@ -217,6 +261,119 @@ def check_reachable(hexapod: Hexapod, lengths: np.ndarray, time: np.ndarray | No
         length=lengths[n, i],
         limits=(lo[i], hi[i]),
     )
+
+
+_PAIRS = tuple(np.ascontiguousarray(ix, dtype=np.int64) for ix in np.triu_indices(6, 1))
+
+
+@dataclass(frozen=True)
+class _Plausible:
+    """What the plausibility check needs of a hexapod, computed once per hexapod."""
+
+    short: np.ndarray   # (6,) shortest plausible leg length [m]
+    long: np.ndarray    # (6,) longest plausible leg length [m]
+    has_plane: bool     # the neutral platform joints are all on one side of the base plane
+    normal: np.ndarray  # (3,) base plane normal, towards the neutral platform joints
+    base_height: np.ndarray  # (6,) height of each base joint above the plane [m]
+    d: np.ndarray       # (15, 3) B_j - B_i of each leg pair
+    side0: np.ndarray   # (15,) signed volume of the pair's lines at the neutral pose
+    inside0: np.ndarray  # (15,) closest points of the lines on both segments at neutral
+    clear0: np.ndarray  # (15,) the neutral sign is clear-cut
+    valid: np.ndarray   # (15,) checked: the pair does not touch at the neutral pose (a design choice)
+
+
+def _plausible_data(hexapod: Hexapod) -> _Plausible:
+    cached = hexapod.__dict__.get("_plausible")
+    if cached is not None:
+        return cached
+    L0 = hexapod.neutral_leg_lengths
+    b = hexapod.base_joints
+    c = b.mean(axis=0)
+    normal = np.linalg.svd(b - c)[2][-1]
+    l0 = hexapod.neutral_jacobian[:, :3] * L0[:, None]
+    if np.all((b - c) @ normal + l0 @ normal < 0):
+        normal = -normal
+    heights = (b - c) @ normal
+    i, j = _PAIRS
+    d = np.ascontiguousarray(b[j] - b[i])
+    side0 = np.einsum("kc,kc->k", np.cross(l0[i], l0[j]), d)
+    aa, bb, cc = (l0[i] ** 2).sum(-1), (l0[i] * l0[j]).sum(-1), (l0[j] ** 2).sum(-1)
+    dd, ee = (l0[i] * d).sum(-1), (l0[j] * d).sum(-1)
+    den = aa * cc - bb * bb
+    s, t = (dd * cc - bb * ee) / den, (bb * dd - aa * ee) / den
+    inside0 = (den > 0) & (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1)
+    size0 = L0[i] * L0[j] * np.linalg.norm(d, axis=1)
+    data = _Plausible(L0 / PLAUSIBLE_LENGTH_FACTOR, L0 * PLAUSIBLE_LENGTH_FACTOR,
+                      bool(np.all(heights + l0 @ normal > 0)), np.ascontiguousarray(normal), heights, d,
+                      side0, inside0, np.abs(side0) > 1e-3 * size0, ~(inside0 & (np.abs(side0) <= 1e-9 * size0)))
+    object.__setattr__(hexapod, "_plausible", data)
+    return data
+
+
+def implausible(hexapod: Hexapod, lengths: np.ndarray, jacobian: np.ndarray):
+    """The first implausible sample of a batch (see :func:`check_reachable`), or None.
+
+    Parameters
+    ----------
+    lengths : ndarray, shape (N, 6), [m]
+    jacobian : ndarray, shape (N, 6, 6)
+        Twist Jacobians (their first three columns are the unit leg vectors, base to platform).
+
+    Returns
+    -------
+    tuple or None
+        ``(sample, leg, what, count)``: index, 1-based leg, a phrase saying what is wrong,
+        and how many samples are implausible.
+    """
+    data = _plausible_data(hexapod)
+    n = lengths.shape[0]
+    code, which = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    _kernels.plausibility_batch(np.ascontiguousarray(lengths), np.ascontiguousarray(jacobian), data.short,
+                                data.long, data.has_plane, data.normal, data.base_height, _PAIRS[0], _PAIRS[1],
+                                data.d, data.side0, data.inside0, data.clear0, data.valid, code, which)
+    bad = np.flatnonzero(code)
+    if bad.size == 0:
+        return None
+    k = int(bad[0])
+    w = int(which[k])
+    if code[k] == 1:
+        height = data.base_height[w] + lengths[k, w] * (jacobian[k, w, :3] @ data.normal)
+        what = (f"the platform reaches or passes through the base plane (the platform joint of leg {w + 1} is "
+                f"{-height:.6g} m beyond the plane of the base joints: the mirror-image assembly)")
+        leg = w + 1
+    elif code[k] == 2:
+        i, j = int(_PAIRS[0][w]), int(_PAIRS[1][w])
+        what = f"legs {i + 1} and {j + 1} cross (they intersect or have passed through each other)"
+        leg = i + 1
+    else:
+        what = (f"leg {w + 1} needs {lengths[k, w]:.6g} m, more than {PLAUSIBLE_LENGTH_FACTOR:g} times off its "
+                f"neutral length {hexapod.neutral_leg_lengths[w]:.6g} m")
+        leg = w + 1
+    return k, leg, what, int(bad.size)
+
+
+def _raise_implausible(hexapod, lengths, pose, euler, time, name, k, leg, what, count):
+    when = f" (t = {time[k]:.6g} s)" if time is not None else ""
+    q = pose[k]
+    neutral = hexapod.neutral_pose
+    if euler:
+        moved = [j for j in range(6) if abs(q[j] - neutral[j]) > 1e-12 * max(1.0, abs(neutral[j]))]
+        show = lambda v, js: ", ".join(f"{_POSE_LABELS[j][0]} = {v[j]:.6g} {_POSE_LABELS[j][1]}" for j in js)
+        at = f"; the pose there: {show(q, moved)} (neutral: {show(neutral, moved)})" if moved else ""
+    else:
+        at = f"; the platform's origin there: ({q[0]:.6g}, {q[1]:.6g}, {q[2]:.6g}) m"
+    exc = UnreachablePoseError(
+        f"{name}: sample {k}{when}: implausible pose (the hexapod has no leg limits): {what}{at}; "
+        f"{count} of {lengths.shape[0]} samples are implausible. Check the motion's values and their "
+        "units, or set leg_limits",
+        sample=k,
+        leg=leg,
+        length=lengths[k, leg - 1],
+        limits=(hexapod.neutral_leg_lengths[leg - 1] / PLAUSIBLE_LENGTH_FACTOR,
+                hexapod.neutral_leg_lengths[leg - 1] * PLAUSIBLE_LENGTH_FACTOR),
+    )
+    exc.pose = np.array(q[:6] if euler else q[:3])
+    raise exc
 
 
 def singular_samples(J: np.ndarray, cond1: np.ndarray, max_condition: float) -> tuple[np.ndarray, np.ndarray]:

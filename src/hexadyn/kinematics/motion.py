@@ -16,6 +16,7 @@ from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch
 from ..errors import HexadynError, MotionError
+from ..units import _is_quantity, si, si_pose
 
 __all__ = ["Motion", "Sinusoid", "AXES", "AXIS_ALIASES", "POSE_COLUMNS", "POSE_UNITS"]
 
@@ -38,6 +39,26 @@ def axis_index(name: str) -> int:
     return AXES.index(key)
 
 
+def _a(word):
+    return ("an " if word[0] in "aeiou" else "a ") + word
+
+
+def _sinusoid_si(value, name):
+    """(SI value, kind) of a Sinusoid field: a Quantity converted, its kind ('length', 'angle') noted."""
+    if not _is_quantity(value):
+        return value, None
+    if name == "frequency":
+        return si(value, "frequency", "Sinusoid.frequency", error=MotionError), None
+    if name == "phase":
+        return si(value, "angle", "Sinusoid.phase", error=MotionError), "angle"
+    if value.check("[length]"):
+        return si(value, "length", f"Sinusoid.{name}", error=MotionError), "length"
+    try:
+        return si(value, "angle", f"Sinusoid.{name}", error=MotionError), "angle"
+    except MotionError:
+        raise MotionError(f"Sinusoid.{name}: unit {value.units:~} is neither a length nor an angle") from None
+
+
 @dataclass(frozen=True)
 class Sinusoid:
     """One term ``offset + amplitude * sin(2 pi frequency t + phase)`` of an axis motion.
@@ -58,8 +79,10 @@ class Sinusoid:
     offset: float = 0.0
 
     def __post_init__(self):
+        kinds = {}
         for name in ("amplitude", "frequency", "phase", "offset"):
             value = getattr(self, name)
+            value, kinds[name] = _sinusoid_si(value, name)
             try:
                 value = float(value)
             except (TypeError, ValueError):
@@ -69,6 +92,15 @@ class Sinusoid:
             object.__setattr__(self, name, value)
         if self.frequency < 0:
             raise MotionError(f"Sinusoid.frequency: must be >= 0 Hz, got {self.frequency!r}")
+        object.__setattr__(self, "_kinds", kinds)
+
+    def check_axis(self, axis: str) -> None:
+        """Refuse a Quantity amplitude or offset of the wrong kind for ``axis`` (a length on roll)."""
+        want = "length" if axis_index(axis) < 3 else "angle"
+        for name in ("amplitude", "offset"):
+            kind = self._kinds.get(name)
+            if kind is not None and kind != want:
+                raise MotionError(f"components[{axis!r}]: Sinusoid.{name} is {_a(kind)} but the {axis} axis needs {_a(want)}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,14 +136,14 @@ class Motion:
 
     def __post_init__(self):
         try:
-            time = np.array(self.time, dtype=np.float64)
+            time = np.array(si(self.time, "time", "time", error=MotionError), dtype=np.float64)
             if time.ndim != 1 or time.size == 0:
                 raise MotionError(f"time: expected shape (N,) with N >= 1, got {time.shape}")
             n = time.size
             time = as_array(time, (n,), "time")
-            pose = as_array(self.pose, (n, 6), "pose")
-            rate = as_array(self.pose_rate, (n, 6), "pose_rate")
-            accel = as_array(self.pose_accel, (n, 6), "pose_accel")
+            pose = as_array(si_pose(self.pose, "pose", error=MotionError), (n, 6), "pose")
+            rate = as_array(si_pose(self.pose_rate, "pose_rate", "rate", error=MotionError), (n, 6), "pose_rate")
+            accel = as_array(si_pose(self.pose_accel, "pose_accel", "accel", error=MotionError), (n, 6), "pose_accel")
         except MotionError:
             raise
         except HexadynError as exc:
@@ -153,9 +185,10 @@ class Motion:
         ``pose`` is (6,) or (N, 6); ``time`` defaults to 0, 1, 2, ... s.
         """
         try:
-            batch, _ = as_batch(pose, (6,), "pose")
+            batch, _ = as_batch(si_pose(pose, "pose", error=MotionError), (6,), "pose")
         except HexadynError as exc:
             raise MotionError(str(exc)) from None
+        time = si(time, "time", "time", error=MotionError)
         t = np.arange(batch.shape[0], dtype=float) if time is None else time
         zeros = np.zeros_like(batch)
         return cls(t, batch, zeros, zeros)
@@ -195,6 +228,8 @@ class Motion:
             base = as_array(base, (6,), "neutral pose")
         except HexadynError as exc:
             raise MotionError(str(exc)) from None
+        duration, sample_rate = si(duration, "time", "duration", error=MotionError), si(sample_rate, "frequency", "sample_rate", error=MotionError)
+        time, fade_in = si(time, "time", "time", error=MotionError), si(fade_in, "time", "fade_in", error=MotionError)
         t = _time_grid(duration, sample_rate, time)
         fade_in = float(fade_in)
         if not np.isfinite(fade_in) or fade_in < 0:
@@ -211,6 +246,7 @@ class Motion:
             for term in terms:
                 if not isinstance(term, Sinusoid):
                     raise MotionError(f"components[{axis!r}]: expected Sinusoid terms, got {term!r}")
+                term.check_axis(axis)
                 w = 2.0 * np.pi * term.frequency
                 arg = w * t + term.phase
                 y[:, j] += term.amplitude * np.sin(arg)
@@ -262,12 +298,12 @@ class Motion:
         """
         from scipy.interpolate import make_interp_spline, make_smoothing_spline
 
-        t = np.asarray(time, dtype=float)
+        t = np.asarray(si(time, "time", "time", error=MotionError), dtype=float)
         if t.ndim != 1:
             raise MotionError(f"time: expected shape (N,), got {t.shape}")
         try:
             t = as_array(t, t.shape, "time")
-            q = as_array(pose, (t.size, 6), "pose")
+            q = as_array(si_pose(pose, "pose", error=MotionError), (t.size, 6), "pose")
         except HexadynError as exc:
             raise MotionError(str(exc)) from None
         if t.size > 1 and np.any(np.diff(t) <= 0):

@@ -11,7 +11,14 @@ An :class:`Actuator` turns it into what the actuator itself must deliver:
   ``p = (F_act + p_back A_rod) / A_cap`` on the cap side, and when pulling the pressure
   ``p = (-F_act + p_back A_cap) / A_rod`` on the rod side, with ``A_cap = pi D^2 / 4`` and the
   annulus ``A_rod = pi (D^2 - d^2) / 4``; it draws the oil flow ``Q = A_cap v`` when extending
-  and ``Q = A_rod |v|`` when retracting; hydraulic power ``p Q``;
+  and ``Q = A_rod |v|`` when retracting, into the *filling* chamber (cap side extending, rod
+  side retracting).  The **hydraulic power** is what the supply (pump) must deliver,
+  ``P_hyd = p_fill Q``, with ``p_fill`` the filling chamber's pressure: the driving pressure
+  ``p`` when the filling side drives (``F_act`` and ``v`` of the same sign), else the back
+  pressure ``p_back`` (the load drives the motion; the driving side is then the outflow
+  side, and ``p Q`` would multiply one chamber's pressure by the other's flow).  The
+  **mechanical power** ``F_act v`` is a separate quantity (negative where the load does work
+  on the actuator); ``P_hyd - F_act v >= 0`` is lost across the valve and to the back pressure;
 * an **electric linear actuator** (screw lead l per turn, gear ratio G motor turns per screw
   turn, screw efficiency eta, motor and screw inertia) turns at ``omega_m = 2 pi G v / l``
   and needs the torque ``tau = F_act l / (2 pi G eta) + J_eff domega_m/dt`` when driving the
@@ -32,6 +39,7 @@ from numpy.typing import ArrayLike
 from .._arrays import as_limits
 from .._arrays import per_leg as _per_leg
 from ..errors import ModelError
+from ..units import si
 
 __all__ = [
     "Friction",
@@ -45,6 +53,11 @@ __all__ = [
 ]
 
 
+#: The dimension of each unit a per-leg field is declared in (pint Quantities are converted).
+_DIM_OF_UNIT = {"m": "length", "N": "force", "N s/m": "damping", "m/s": "speed", "Pa": "pressure",
+                "kg m^2": "inertia", "": "dimensionless", "N/m": "stiffness", "kg": "mass"}
+
+
 class _PerLeg:
     """Mixin: validate and freeze per-leg fields; compare arrays in __eq__."""
 
@@ -52,7 +65,8 @@ class _PerLeg:
 
     def __post_init__(self):
         for name, (unit, rules) in self._spec.items():
-            object.__setattr__(self, name, _per_leg(type(self).__name__, name, getattr(self, name), unit, **rules))
+            value = _per_leg(type(self).__name__, name, getattr(self, name), unit, dim=_DIM_OF_UNIT.get(unit), **rules)
+            object.__setattr__(self, name, value)
         self._check()
 
     def _check(self):
@@ -162,6 +176,10 @@ class ElectricActuator(_PerLeg):
     }
 
 
+_LIMIT_DIMS = {"force": "force", "speed": "speed", "pressure": "pressure", "flow": "flow", "torque": "moment",
+               "motor_speed": "angular_speed"}
+
+
 @dataclass(frozen=True)
 class ActuatorLimits:
     """Ratings to check a motion against; None leaves a quantity unchecked.
@@ -196,7 +214,7 @@ class ActuatorLimits:
     def __post_init__(self):
         if self.stroke is not None:
             try:
-                rows = as_limits(self.stroke)
+                rows = as_limits(si(self.stroke, "length", "ActuatorLimits.stroke"))
             except ModelError as exc:
                 raise ModelError(f"ActuatorLimits.stroke: {str(exc).removeprefix('leg_limits: ')}") from None
             object.__setattr__(self, "stroke", tuple(tuple(float(x) for x in row) for row in rows))
@@ -204,6 +222,7 @@ class ActuatorLimits:
             value = getattr(self, f.name)
             if value is None or f.name == "stroke":
                 continue
+            value = si(value, _LIMIT_DIMS[f.name], f"ActuatorLimits.{f.name}")
             try:
                 value = float(value)
             except (TypeError, ValueError):
@@ -253,7 +272,9 @@ class ActuatorResult:
     force : actuator force, leg force plus friction [N]
     friction : friction force [N]
     pressure, flow, hydraulic_power : with a hydraulic drive: pressure of the driving side
-        [Pa], oil flow drawn [m^3/s], power drawn from the supply [W]; else None
+        [Pa] (what the supply must reach), oil flow into the filling chamber [m^3/s], and the
+        power the supply must deliver ``p_fill Q`` [W] (``p_fill`` = ``pressure`` where
+        ``F_act v >= 0``, else the back pressure; see the module docstring); else None
     cap_side : with a hydraulic drive: True where the cap side drives (pushing), bool (N, 6)
     motor_speed, motor_torque, electrical_power : with an electric drive [rad/s, N m, W]
     mechanical_power : actuator force times leg speed [W] (motor shaft power with an

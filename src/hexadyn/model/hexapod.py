@@ -12,6 +12,7 @@ from numpy.typing import ArrayLike
 from .. import _kernels
 from .._arrays import as_array, as_limits
 from ..errors import HexadynError, ModelError
+from ..units import si, si_pose
 from .rigid_body import RigidBody
 from .legs import LegModel
 from .actuators import Actuator
@@ -20,6 +21,23 @@ __all__ = ["Hexapod", "MAX_CONDITION"]
 
 #: Default largest 2-norm condition number of the leg Jacobian accepted as non-singular.
 MAX_CONDITION = 1e6
+
+
+def check_max_condition(value, name: str = "max_condition", *, optional: bool = False) -> float | None:
+    """``value`` as a float > 1 (a condition number is never below 1), or None if ``optional``.
+
+    ``inf`` is allowed (nothing is singular but exact singularities).  Raises
+    :class:`~hexadyn.errors.ModelError` naming ``name``.
+    """
+    if value is None and optional:
+        return None
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ModelError(f"{name}: expected a number > 1 (a condition number), got {value!r}") from None
+    if not x > 1.0:
+        raise ModelError(f"{name}: must be > 1 (a condition number is at least 1; the default is {MAX_CONDITION:g}), got {value!r}")
+    return x
 
 _POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
 
@@ -76,9 +94,9 @@ class Hexapod:
 
     def __post_init__(self):
         try:
-            b = as_array(self.base_joints, (6, 3), "base_joints")
-            a = as_array(self.platform_joints, (6, 3), "platform_joints")
-            pose = as_array(self.neutral_pose, (6,), "neutral_pose")
+            b = as_array(self.base_joints, (6, 3), "base_joints", dim="length")
+            a = as_array(self.platform_joints, (6, 3), "platform_joints", dim="length")
+            pose = as_array(si_pose(self.neutral_pose, "neutral_pose"), (6,), "neutral_pose")
         except HexadynError as exc:
             raise ModelError(str(exc)) from None
         if not isinstance(self.platform, RigidBody):
@@ -89,7 +107,7 @@ class Hexapod:
                 raise ModelError(f"payloads[{k}]: expected a RigidBody, got {type(body).__name__}")
         _check_distinct(b, "base_joints")
         _check_distinct(a, "platform_joints")
-        limits = None if self.leg_limits is None else as_limits(self.leg_limits)
+        limits = None if self.leg_limits is None else as_limits(si(self.leg_limits, "length", "leg_limits"))
         legs = self.legs
         if legs is not None and not isinstance(legs, LegModel):
             if isinstance(legs, (list, tuple)):
@@ -185,7 +203,7 @@ class Hexapod:
     def with_neutral_height(self, height: float) -> "Hexapod":
         """A copy whose neutral pose has O' at ``height`` [m] above O."""
         pose = self.neutral_pose.copy()
-        pose[2] = height
+        pose[2] = si(height, "length", "height")
         return dataclasses.replace(self, neutral_pose=pose)
 
     def with_legs(self, legs: LegModel | None) -> "Hexapod":
@@ -225,6 +243,10 @@ class Hexapod:
         deg, leg ``2k+2`` from the base pair at ``120(k+1)`` deg to the same platform pair.
         ``base_z`` and ``platform_z`` [m] offset the joint planes from O and O'.
         """
+        base_radius, platform_radius = si(base_radius, "length", "base_radius"), si(platform_radius, "length", "platform_radius")
+        base_spacing, platform_spacing = si(base_spacing, "angle", "base_spacing"), si(platform_spacing, "angle", "platform_spacing")
+        neutral_height = si(neutral_height, "length", "neutral_height")
+        base_z, platform_z = si(base_z, "length", "base_z"), si(platform_z, "length", "platform_z")
         k = np.arange(3)
         beta = np.empty(6)
         alpha = np.empty(6)

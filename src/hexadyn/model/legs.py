@@ -65,7 +65,8 @@ class LegModel:
 
     def __post_init__(self):
         for field, unit in zip(_FIELDS, _UNITS):
-            value = per_leg("LegModel", field, getattr(self, field), unit, nonneg=field.endswith(("mass", "inertia")))
+            dim = {"kg": "mass", "m": "length", "kg m^2": "inertia"}[unit]
+            value = per_leg("LegModel", field, getattr(self, field), unit, nonneg=field.endswith(("mass", "inertia")), dim=dim)
             object.__setattr__(self, field, value)
 
     @classmethod

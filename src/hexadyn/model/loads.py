@@ -52,9 +52,9 @@ class ExternalLoad:
 
     def __post_init__(self):
         try:
-            force, _ = as_batch(self.force, (3,), "force")
-            moment, _ = as_batch(self.moment, (3,), "moment")
-            point = as_array(self.point, (3,), "point")
+            force, _ = as_batch(self.force, (3,), "force", dim="force")
+            moment, _ = as_batch(self.moment, (3,), "moment", dim="moment")
+            point = as_array(self.point, (3,), "point", dim="length")
         except HexadynError as exc:
             raise ModelError(f"ExternalLoad {self.name!r}: {exc}" if self.name else f"ExternalLoad: {exc}") from None
         if self.frame not in ("base", "platform"):

@@ -34,7 +34,7 @@ def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str
     return Config(
         path=Path(where) if where != "<config>" else None,
         hexapod=hexapod, motion=motion, loads=tuple(loads), gravity=gravity,
-        max_condition=spec.analysis.max_condition, spec=spec,
+        max_condition=spec.analysis.max_condition, spec=spec, source="\n".join(lines),
         design=_build_design(spec.design, hexapod, where, lines),
         simulation=_build_simulation(spec.simulation, motion, loads, where, lines, base),
     )

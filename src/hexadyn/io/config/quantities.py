@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any
 
-from pydantic import BeforeValidator, ValidationInfo
+from pydantic import AfterValidator, BeforeValidator, ValidationInfo
 
 from ...units import to_si
 from .errors import _show
@@ -166,6 +166,35 @@ Flow = Annotated[float, _q("flow")]
 Torque = Annotated[float, _q("moment")]
 AngularSpeed = Annotated[float, _q("angular_speed")]
 PerLeg = Any  # a float or a tuple of six floats, validated by _per_leg
+
+
+def in_range(*, gt: float | None = None, ge: float | None = None, le: float | None = None,
+             unit: str = "", why: str = ""):
+    """An AfterValidator refusing SI values (a float, or every item of a tuple) out of range.
+
+    The message says the rule in SI (``unit``), the value, and ``why`` the rule holds; pydantic
+    puts the key in front of it.
+    """
+    u = f" {unit}" if unit else ""
+
+    def check(value):
+        if value is None:
+            return value
+        items = value if isinstance(value, (tuple, list)) else (value,)
+        for k, x in enumerate(items):
+            at = f"[{k}] " if len(items) > 1 else ""
+            rule = None
+            if gt is not None and not x > gt:
+                rule = f"> {gt:g}{u}"
+            elif ge is not None and not x >= ge:
+                rule = f">= {ge:g}{u}"
+            elif le is not None and not x <= le:
+                rule = f"<= {le:g}{u}"
+            if rule is not None:
+                raise ValueError(f"{at}must be {rule}{f' ({why})' if why else ''}, got {x:g}{u}")
+        return value
+
+    return AfterValidator(check)
 
 
 def _leg(dim: str):

@@ -15,8 +15,12 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, model_validator
 from ...units import unit_factor
 from .quantities import (
     Angle, AngularSpeed, Flow, Force, Frequency, Gravity, Inertia, Joints, Length, Limits, Mass, Number, Pose6,
-    Pressure, Speed, Time, Torque, Vec3Force, Vec3Length, Vec3Moment, _as_list, _leg, _sim_forces, _vec,
+    Pressure, Speed, Time, Torque, Vec3Force, Vec3Length, Vec3Moment, _as_list, _leg, _sim_forces, _vec, in_range,
 )
+
+_COND = dict(gt=1, why="a condition number is at least 1; the default is 1e6")
+_POS = dict(gt=0)
+_NONNEG = dict(ge=0)
 
 __all__ = ["SCHEMA_VERSION", "ConfigSpec"]
 
@@ -244,7 +248,7 @@ class LoadSpec(_Section):
 
 
 class AnalysisSpec(_Section):
-    max_condition: Number = 1e6
+    max_condition: Annotated[Number, in_range(**_COND)] = 1e6
 
 
 _DESIGN_AXES = ("x", "y", "z", "roll", "pitch", "yaw", "surge", "sway", "heave")
@@ -259,15 +263,15 @@ class DesignSpec(_Section):
     """
 
     stroke: Limits | None = None
-    speed: Speed | None = None
-    force: Force | None = None
-    base_max_angle: Angle | None = math.pi / 2
-    platform_max_angle: Angle | None = math.pi / 2
-    clearance: Length = 0.0
-    max_condition: Number | None = None
-    frequencies: list[Frequency] = [0.1, 0.2, 0.5, 1.0, 2.0, 5.0]
+    speed: Annotated[Speed, in_range(gt=0, unit="m/s")] | None = None
+    force: Annotated[Force, in_range(gt=0, unit="N")] | None = None
+    base_max_angle: Annotated[Angle, in_range(gt=0, le=math.pi, unit="rad")] | None = math.pi / 2
+    platform_max_angle: Annotated[Angle, in_range(gt=0, le=math.pi, unit="rad")] | None = math.pi / 2
+    clearance: Annotated[Length, in_range(ge=0, unit="m")] = 0.0
+    max_condition: Annotated[Number, in_range(**_COND)] | None = None
+    frequencies: list[Annotated[Frequency, in_range(gt=0, unit="Hz")]] = [0.1, 0.2, 0.5, 1.0, 2.0, 5.0]
     axes: list[str] = ["x", "y", "z", "roll", "pitch", "yaw"]
-    workspace_samples: int = 2**18
+    workspace_samples: Annotated[int, in_range(ge=16, why="samples of the workspace estimate")] = 2**18
     orientation: Annotated[tuple[float, float, float], _vec(("angle",) * 3, "roll, pitch, yaw")] = (0.0, 0.0, 0.0)
 
     @model_validator(mode="after")
@@ -294,25 +298,25 @@ class DisturbanceSpec(_Section):
     moment: Vec3Moment | None = None
     point: Vec3Length = (0.0, 0.0, 0.0)
     frame: Literal["base", "platform"] = "base"
-    start: Time = 0.0
-    stop: Time | None = None
+    start: Annotated[Time, in_range(ge=0, unit="s")] = 0.0
+    stop: Annotated[Time, in_range(ge=0, unit="s")] | None = None
 
 
 class ControllerSpec(_Section):
     """Leg-space PID (PIDController); gains one value for all legs or a list of six."""
 
-    kp: _leg("stiffness") = 2.0e4
-    kd: _leg("damping") = 300.0
-    ki: _leg("integral_gain") = 0.0
+    kp: Annotated[_leg("stiffness"), in_range(ge=0, unit="N/m")] = 2.0e4
+    kd: Annotated[_leg("damping"), in_range(ge=0, unit="N s/m")] = 300.0
+    ki: Annotated[_leg("integral_gain"), in_range(ge=0, unit="N/(m s)")] = 0.0
     feedforward: Literal["full", "gravity", "none"] = "full"
 
 
 class ServoSpec(_Section):
     """Servo limits of the simulated actuators (ServoActuator); omitted: ideal."""
 
-    force_limit: _leg("force") | None = None
-    speed_limit: _leg("speed") | None = None
-    bandwidth: Frequency | None = None
+    force_limit: Annotated[_leg("force"), in_range(gt=0, unit="N")] | None = None
+    speed_limit: Annotated[_leg("speed"), in_range(gt=0, unit="m/s")] | None = None
+    bandwidth: Annotated[Frequency, in_range(gt=0, unit="Hz")] | None = None
 
 
 _SIM_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -330,14 +334,14 @@ class SimulationSpec(_Section):
     controller: ControllerSpec | None = None
     servo: ServoSpec | None = None
     disturbance: Annotated[list[DisturbanceSpec], BeforeValidator(_as_list)] = []
-    length_noise: Length = 0.0
-    velocity_noise: Speed = 0.0
-    seed: int | None = 0
-    substeps: int = 4
+    length_noise: Annotated[Length, in_range(ge=0, unit="m")] = 0.0
+    velocity_noise: Annotated[Speed, in_range(ge=0, unit="m/s")] = 0.0
+    seed: Annotated[int, in_range(ge=0)] | None = 0
+    substeps: Annotated[int, in_range(ge=1)] = 4
     # forward
     t_span: Annotated[tuple[float, float], _vec(("time",) * 2, "t0, t1")] | None = None
-    duration: Time | None = None
-    sample_rate: Frequency | None = None
+    duration: Annotated[Time, in_range(gt=0, unit="s")] | None = None
+    sample_rate: Annotated[Frequency, in_range(gt=0, unit="Hz")] | None = None
     initial_velocity: Annotated[tuple[float, float, float, float, float, float],
                                 _vec(("speed",) * 3 + ("angular_speed",) * 3,
                                      "vx, vy, vz, roll rate, pitch rate, yaw rate")] | None = None
@@ -346,9 +350,9 @@ class SimulationSpec(_Section):
     units: dict[str, str] | None = None
     interpolation: Literal["cubic", "linear", "previous"] = "cubic"
     method: str = "DOP853"
-    rtol: Number = 1e-8
-    atol: Number = 1e-10
-    max_step: Time | None = None
+    rtol: Annotated[Number, in_range(gt=0)] = 1e-8
+    atol: Annotated[Number, in_range(gt=0)] = 1e-10
+    max_step: Annotated[Time, in_range(gt=0, unit="s")] | None = None
 
 
 class ConfigSpec(_Section):

@@ -15,6 +15,9 @@ import numpy as np
 
 from .schema import _AXIS_KEYS, ConfigSpec
 
+_AXES = ("x", "y", "z", "roll", "pitch", "yaw")
+_SI = {"length": "m", "angle": "rad"}
+
 __all__ = ["Config", "DesignSettings", "SimulationSettings"]
 
 
@@ -49,6 +52,51 @@ class Config:
     spec: ConfigSpec = field(repr=False)
     design: Any = field(default=None, repr=False)
     simulation: Any = field(default=None, repr=False)
+    source: str = field(default="", repr=False)
+
+    def explain_pose(self, pose) -> str:
+        """Which ``[motion]`` keys drive ``pose`` (6,) away from the neutral pose, with their values.
+
+        For a refused pose: ``"driven by motion.z: amplitude = '300 mm', frequency = '1 Hz'"``, and
+        for a bare number read as SI that is implausibly large, the hint ``"motion.x.amplitude =
+        90 is read as 90 m; did you mean '90 mm'?"``.  Empty if there is no [motion].
+        """
+        m = self.spec.motion
+        if m is None:
+            return ""
+        if m.file is not None:
+            return f"the poses come from motion.file = {m.file!r}; check its values and the units of its columns"
+        import tomllib
+
+        try:
+            raw = tomllib.loads(self.source).get("motion", {}) if self.source else {}
+        except tomllib.TOMLDecodeError:
+            raw = {}
+        units = (self.spec.units.model_dump() if self.spec.units is not None else {})
+        moved = {j for j in range(6) if abs(pose[j] - self.hexapod.neutral_pose[j]) > 1e-12}
+        parts, hints = [], []
+        for key, axis in _AXIS_KEYS.items():
+            terms = getattr(m, key) or ()
+            if not terms or _AXES.index(axis) not in moved:
+                continue
+            written = raw.get(key, {})
+            written = written if isinstance(written, list) else [written]
+            dim = "length" if axis in ("x", "y", "z") else "angle"
+            for k, term in enumerate(terms):
+                w = written[k] if k < len(written) and isinstance(written[k], dict) else {}
+                at = f"motion.{key}" + (f"[{k}]" if len(terms) > 1 else "")
+                shown = [f"{name} = {w[name]!r}" if name in w else f"{name} = {getattr(term, name):.6g} {_SI[dim]}"
+                         for name in ("amplitude", "offset") if name in w or getattr(term, name)]
+                parts.append(f"{at}: " + ", ".join(shown + [f"frequency = {w.get('frequency', term.frequency)!r}"]))
+                for name in ("amplitude", "offset"):
+                    value = w.get(name)
+                    if isinstance(value, (int, float)) and not isinstance(value, bool) and units.get(dim) is None:
+                        big = abs(value) >= 1.0 if dim == "length" else abs(value) > 2 * math.pi
+                        if big:
+                            hints.append(f"{at}.{name} = {value:g} is read as {value:g} {_SI[dim]}; "
+                                         f"did you mean '{value:g} {'mm' if dim == 'length' else 'deg'}'?")
+        text = ("driven by " + "; ".join(parts)) if parts else ""
+        return "; ".join([t for t in [text, *hints] if t])
 
     def describe_motion(self) -> str:
         """One line saying what the motion is."""

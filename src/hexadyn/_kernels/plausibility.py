@@ -1,0 +1,83 @@
+"""Plausibility of poses without leg limits: platform through the base plane, legs crossing,
+leg lengths far off the neutral ones (see :func:`hexadyn.kinematics.inverse.check_reachable`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ._jit import JIT
+
+
+@njit(**JIT)
+def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i, pair_j, d, side0, inside0,
+                       clear0, valid, code, which):
+    """Classify N poses from their leg lengths L (N, 6) and Jacobians J (N, 6, 6).
+
+    ``code[n]``: 0 plausible; 1 a platform joint on or beyond the base plane (``which``: the
+    leg, 0-based); 2 a leg pair that has passed through each other or touches (``which``: the
+    pair index into ``pair_i``, ``pair_j``); 3 a leg length outside ``[short, long]``
+    (``which``: the leg).  One code per sample, in that order of precedence.
+
+    Two legs pass through each other where the signed volume ``d . (l_i x l_j)`` of their
+    lines changes sign between consecutive samples (from the neutral pose's ``side0`` before
+    sample 0, where ``clear0``) while the closest points of the lines lie on both segments;
+    an odd number of such passes leaves the pair crossed.  Pairs not ``valid`` (those that
+    already touch at the neutral pose) are not checked.
+    """
+    n_samples = L.shape[0]
+    n_pairs = pair_i.shape[0]
+    prev_side = side0.copy()
+    prev_inside = inside0.copy()
+    state = np.zeros(n_pairs, dtype=np.bool_)
+    for n in range(n_samples):
+        code[n] = 0
+        which[n] = -1
+        if has_plane:
+            lowest = np.inf
+            arg = -1
+            for i in range(6):
+                h = base_height[i] + L[n, i] * (J[n, i, 0] * normal[0] + J[n, i, 1] * normal[1] + J[n, i, 2] * normal[2])
+                if h < lowest:
+                    lowest = h
+                    arg = i
+            if lowest <= 0.0:
+                code[n] = 1
+                which[n] = arg
+        for p in range(n_pairs):
+            if not valid[p]:
+                continue
+            i = pair_i[p]
+            j = pair_j[p]
+            lix, liy, liz = L[n, i] * J[n, i, 0], L[n, i] * J[n, i, 1], L[n, i] * J[n, i, 2]
+            ljx, ljy, ljz = L[n, j] * J[n, j, 0], L[n, j] * J[n, j, 1], L[n, j] * J[n, j, 2]
+            dx, dy, dz = d[p, 0], d[p, 1], d[p, 2]
+            side = dx * (liy * ljz - liz * ljy) + dy * (liz * ljx - lix * ljz) + dz * (lix * ljy - liy * ljx)
+            aa = lix * lix + liy * liy + liz * liz
+            bb = lix * ljx + liy * ljy + liz * ljz
+            cc = ljx * ljx + ljy * ljy + ljz * ljz
+            dd = lix * dx + liy * dy + liz * dz
+            ee = ljx * dx + ljy * dy + ljz * dz
+            den = aa * cc - bb * bb
+            inside = False
+            if den > 0.0:
+                s = (dd * cc - bb * ee) / den
+                t = (bb * dd - aa * ee) / den
+                inside = 0.0 <= s <= 1.0 and 0.0 <= t <= 1.0
+            trusted = clear0[p] if n == 0 else True
+            if inside and prev_inside[p] and trusted and side * prev_side[p] < 0.0:
+                state[p] = not state[p]
+            size = np.sqrt(aa * cc * (dx * dx + dy * dy + dz * dz))
+            touching = inside and abs(side) <= 1e-12 * size
+            prev_side[p] = side
+            prev_inside[p] = inside
+            if (state[p] or touching) and code[n] == 0:
+                code[n] = 2
+                which[n] = p
+        if code[n] == 0:
+            for i in range(6):
+                if L[n, i] < short[i] or L[n, i] > long[i]:
+                    code[n] = 3
+                    which[n] = i
+                    break
