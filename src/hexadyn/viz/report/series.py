@@ -45,6 +45,9 @@ class LegSeries:
         SI-to-display factor (1e-5 for Pa -> bar).
     limit : float or array_like, shape (6,), optional
         Largest allowed absolute value, SI; the summary table shows the margin.
+    total_limit : float, optional
+        Largest allowed sum over the six legs at any instant, SI (a pump's total flow); the
+        summary table states the peak total and its margin.
     """
 
     key: str
@@ -53,6 +56,7 @@ class LegSeries:
     values: np.ndarray
     scale: float = 1.0
     limit: float | np.ndarray | None = None
+    total_limit: float | None = None
 
     def __post_init__(self):
         arr = np.asarray(self.values, dtype=np.float64)
@@ -63,7 +67,8 @@ class LegSeries:
 
 #: Series of an actuator model drawn automatically when present (``result.actuation``, see
 #: :mod:`hexadyn.model.actuators`): (attribute, key, label, display unit, SI-to-display factor,
-#: name of the matching ``ActuatorLimits`` field or None).
+#: name of the matching per-leg ``ActuatorLimits`` field or None).  The flow rating is a total
+#: over the six legs (:data:`TOTAL_LIMITS`).
 OPTIONAL_SERIES = (
     ("force", "actuator_force", "Actuator force (with friction)", "N", 1.0, "force"),
     ("pressure", "pressure", "Pressure", "bar", 1e-5, "pressure"),
@@ -71,6 +76,10 @@ OPTIONAL_SERIES = (
     ("motor_torque", "motor_torque", "Motor torque", "N m", 1.0, "torque"),
     ("motor_speed", "motor_speed", "Motor speed", "rpm", 60.0 / (2 * np.pi), "motor_speed"),
 )
+
+
+#: Series whose ``ActuatorLimits`` rating bounds the six legs' sum: key -> limit field.
+TOTAL_LIMITS = {"flow": "flow"}
 
 
 def actuator_series(result) -> list[LegSeries]:
@@ -84,7 +93,8 @@ def actuator_series(result) -> list[LegSeries]:
         values = getattr(act, attr, None)
         if values is not None:
             lim = None if limits is None or limit is None else getattr(limits, limit, None)
-            out.append(LegSeries(key, label, unit, values, scale, lim))
+            total = None if limits is None or key not in TOTAL_LIMITS else getattr(limits, TOTAL_LIMITS[key], None)
+            out.append(LegSeries(key, label, unit, values, scale, lim, total))
     return out
 
 

@@ -1,9 +1,11 @@
 """The report's HTML tables and lists: per-leg summary, model parameters, assumptions.
 
 :func:`summary_table` gives per leg the stroke, peak speed, peak and RMS force and the
-margins against limits (red over the limit, amber within 10 % of it); :func:`parameters_html`
-lists joints, neutral pose, bodies, legs, gravity and loads; :func:`_auto_assumptions` the
-assumptions every report states.  Values are shown in mm, mm/s, N, s, deg (SI inside).
+margins against limits (red over the limit, amber within 10 % of it; a limit on the six legs'
+total, such as a pump's flow, as a total below the table); :func:`parameters_html` lists
+joints, neutral pose, bodies, legs, the actuator (friction, drive, ratings), gravity and loads;
+:func:`_auto_assumptions` the assumptions, read from the model object itself (never a fixed
+list).  Values are shown in mm, mm/s, N, s, deg (SI inside).
 """
 
 from __future__ import annotations
@@ -83,7 +85,7 @@ def _extra_cells(i: int, extra: Sequence[LegSeries]) -> list[str]:
         sl_ = _per_leg(s_.limit, f"{s_.key} limit")
         cells.append(_cell(f"{peak * s_.scale:.4g}"))
         if sl_ is None:
-            cells.append(_cell("no limit"))
+            cells.append(_cell("total limit: see below" if s_.total_limit is not None else "no limit"))
         else:
             m = float(sl_[i] - peak)
             cells.append(_cell(f"{m * s_.scale:.4g}", m, float(sl_[i])))
@@ -117,7 +119,21 @@ def summary_table(hexapod, result, *, force_limit=None, speed_limit=None, extra:
         + f'<p class="note">{d and len(result.time)} samples, t = {cond["time_span_s"][0]:.6g} .. '
         f'{cond["time_span_s"][1]:.6g} s; worst condition number of the leg Jacobian '
         f'{cond["worst_condition_number"]:.4g} (t = {cond["worst_condition_time_s"]:.4g} s).</p>'
+        + "".join(_total_note(s_, result.time) for s_ in extra if s_.total_limit is not None)
     )
+
+
+def _total_note(s_: LegSeries, time) -> str:
+    """The six legs' total of a series against its total limit: peak, when, margin."""
+    total = np.nansum(s_.values, axis=1)
+    k = int(np.nanargmax(np.abs(total)))
+    peak = float(abs(total[k]))
+    margin = float(s_.total_limit - peak)
+    cls = ' class="over"' if margin < 0 else ""
+    return (f'<p class="note"{cls}>Total {html.escape(s_.label.lower())} of the six legs: peak '
+            f"{peak * s_.scale:.4g} {html.escape(s_.unit)} (t = {float(time[k]):.4g} s), limit "
+            f"{s_.total_limit * s_.scale:.4g} {html.escape(s_.unit)} (a total), margin "
+            f"{margin * s_.scale:.4g} {html.escape(s_.unit)}.</p>")
 
 
 def _vec_mm(v) -> str:
@@ -126,7 +142,16 @@ def _vec_mm(v) -> str:
 
 
 def _joints_table(hexapod, fl, sl) -> list[str]:
-    """Rows of the joints table: B_i, A_i, neutral length and the limits of each leg."""
+    """Rows of the joints table: B_i, A_i, neutral length and the limits of each leg.
+
+    The force limit is ``fl`` (on the leg force) if given, else the actuator's force rating
+    (on the actuator force, friction included), else none.
+    """
+    limits = getattr(hexapod.actuator, "limits", None)
+    if fl is None and limits is not None and limits.force is not None:
+        fl_text = [f"{limits.force:.6g} (actuator force rating)"] * 6
+    else:
+        fl_text = ["none" if fl is None else f"{fl[i]:.6g}" for i in range(6)]
     out = ['<table class="params"><thead><tr><th>Leg</th><th>Base joint B<sub>i</sub> [mm] (frame O)</th>'
            "<th>Platform joint A<sub>i</sub> [mm] (frame O')</th><th>Neutral length [mm]</th>"
            "<th>Length limits [mm]</th><th>Force limit [N]</th><th>Speed limit [mm/s]</th></tr></thead><tbody>"]
@@ -134,7 +159,7 @@ def _joints_table(hexapod, fl, sl) -> list[str]:
         lim = "none" if hexapod.leg_limits is None else f"{hexapod.leg_limits[i, 0] * 1e3:.2f} .. {hexapod.leg_limits[i, 1] * 1e3:.2f}"
         out.append(f"<tr><th>{i + 1}</th><td>{_vec_mm(hexapod.base_joints[i])}</td><td>{_vec_mm(hexapod.platform_joints[i])}</td>"
                    f"<td>{hexapod.neutral_leg_lengths[i] * 1e3:.3f}</td><td>{lim}</td>"
-                   f"<td>{'none' if fl is None else f'{fl[i]:.6g}'}</td><td>{'none' if sl is None else f'{sl[i] * 1e3:.6g}'}</td></tr>")
+                   f"<td>{fl_text[i]}</td><td>{'none' if sl is None else f'{sl[i] * 1e3:.6g}'}</td></tr>")
     out.append("</tbody></table>")
     return out
 
@@ -169,6 +194,73 @@ def _legs_html(hexapod) -> list[str]:
     return out
 
 
+def _values(arr, factor=1.0) -> str:
+    """A per-leg parameter: one value if all legs share it, else the six."""
+    arr = np.asarray(arr, dtype=float) * factor
+    return f"{arr[0]:.6g}" if np.all(arr == arr[0]) else "(" + ", ".join(f"{x:.6g}" for x in arr) + ")"
+
+
+def friction_text(friction) -> str:
+    """What the friction model is, read from the object ('viscous 40 N s/m, ...'), or 'none'."""
+    if friction is None or (not np.any(friction.viscous) and not np.any(friction.coulomb)):
+        return "none"
+    parts = []
+    if np.any(friction.viscous):
+        parts.append(f"viscous {_values(friction.viscous)} N s/m")
+    if np.any(friction.coulomb):
+        parts.append(f"Coulomb {_values(friction.coulomb)} N (smoothed, tanh(v / v_s), "
+                     f"v_s = {_values(friction.smoothing_speed, 1e3)} mm/s)")
+    return ", ".join(parts)
+
+
+def drive_text(actuator) -> str:
+    """The drive of ``actuator`` with its parameters, or 'none (leg forces only)'."""
+    if actuator is None or (actuator.hydraulic is None and actuator.electric is None):
+        return "none (leg forces only)"
+    if actuator.hydraulic is not None:
+        h = actuator.hydraulic
+        return (f"hydraulic cylinder: bore {_values(h.bore, 1e3)} mm, rod {_values(h.rod, 1e3)} mm, "
+                f"back pressure {_values(h.back_pressure, 1e-5)} bar")
+    e = actuator.electric
+    return (f"electric screw: lead {_values(e.lead, 1e3)} mm/rev, gear ratio {_values(e.gear_ratio)}, screw "
+            f"efficiency {_values(e.efficiency)}, motor inertia {_values(e.motor_inertia)} kg m\u00b2, screw inertia "
+            f"{_values(e.screw_inertia)} kg m\u00b2, motor efficiency {_values(e.motor_efficiency)}")
+
+
+def ratings_text(limits) -> str:
+    """Every rating that is set, and where it applies (the flow rating is the six legs' total)."""
+    if limits is None:
+        return "none"
+    parts = []
+    if limits.stroke is not None:
+        rows = np.asarray(limits.stroke)
+        parts.append(f"stroke (leg length) {_values(rows[:, 0], 1e3)} .. {_values(rows[:, 1], 1e3)} mm")
+    for name, label, factor, unit, where in (
+            ("force", "force", 1.0, "N", "per leg, on the actuator force"),
+            ("speed", "speed", 1e3, "mm/s", "per leg"),
+            ("pressure", "pressure", 1e-5, "bar", "per leg, driving side"),
+            ("flow", "flow", 6e4, "L/min", "total of the six legs"),
+            ("torque", "motor torque", 1.0, "N m", "per leg"),
+            ("motor_speed", "motor speed", 60 / (2 * np.pi), "rpm", "per leg")):
+        value = getattr(limits, name)
+        if value is not None:
+            parts.append(f"{label} {value * factor:.6g} {unit} ({where})")
+    return "; ".join(parts) if parts else "none"
+
+
+def _actuator_html(actuator) -> list[str]:
+    """The actuator: friction, drive and ratings, each as the model has it."""
+    if actuator is None:
+        return ["<p>Actuator: none modelled (the leg forces are what the actuators must deliver; no friction, "
+                "no drive, no ratings).</p>"]
+    name = f" ({html.escape(actuator.name)})" if actuator.name else ""
+    return [f"<p>Actuator{name}:</p><ul>",
+            f"<li>Friction: {html.escape(friction_text(actuator.friction))}.</li>",
+            f"<li>Drive: {html.escape(drive_text(actuator))}.</li>",
+            f"<li>Ratings: {html.escape(ratings_text(actuator.limits))}.</li>",
+            "</ul>"]
+
+
 def _loads_html(loads) -> list[str]:
     """The external loads as a list (constant ones with their force and moment)."""
     if not loads:
@@ -195,6 +287,7 @@ def parameters_html(hexapod, *, gravity=None, loads=(), max_condition=None, forc
     out += _joints_table(hexapod, _per_leg(force_limit, "force_limit"), _per_leg(speed_limit, "speed_limit"))
     out += _bodies_table(hexapod)
     out += _legs_html(hexapod)
+    out += _actuator_html(hexapod.actuator)
     out.append(f"<p>Gravity ({', '.join(f'{v:.6g}' for v in g)}) m/s\u00b2 (base frame)"
                + (f"; singular above condition number {max_condition:.3g}" if max_condition is not None else "") + ".</p>")
     out += _loads_html(loads)
@@ -206,11 +299,21 @@ def _auto_assumptions(hexapod, gravity, sections, max_frames) -> list[str]:
     from ...dynamics.inverse import STANDARD_GRAVITY, gravity_vector
 
     g = gravity_vector(STANDARD_GRAVITY if gravity is None else gravity)
+    act = hexapod.actuator
+    friction = friction_text(getattr(act, "friction", None))
     out = [
         "Rigid bodies and ideal joints: universal (or spherical) joints at the base, spherical joints at the "
-        "platform, prismatic actuators along the leg axes; no friction, no joint compliance.",
+        "platform, prismatic actuators along the leg axes; no joint compliance.",
+        "No friction in the prismatic joints." if friction == "none" else
+        f"Friction in the prismatic joints: {friction}; the actuator force is the leg force plus friction.",
+        f"Drive: {drive_text(act)}." + ("" if act is None or act.hydraulic is None else
+                                         " Hydraulic power is what the supply delivers: the filling chamber's "
+                                         "pressure times the flow into it (docs/theory.md)."),
+        f"Actuator ratings: {ratings_text(getattr(act, 'limits', None))}.",
         "Legs massless (as in the paper)." if hexapod.legs is None else
         "Leg masses as listed; leg inertia about its own axis neglected.",
+        ("No payloads." if not hexapod.payloads else
+         f"{len(hexapod.payloads)} payload(s) rigidly fixed to the platform, as listed."),
         f"Gravity |g| = {np.linalg.norm(g):.6g} m/s\u00b2 along ({', '.join(f'{v:.3g}' for v in g / max(np.linalg.norm(g), 1e-300))}).",
         "No leg length limits given." if hexapod.leg_limits is None else "Leg length limits as listed.",
         "Leg forces are positive when the leg pushes the platform away from the base (compression).",
