@@ -9,14 +9,14 @@ from _cli_helpers import run_many
 
 @pytest.mark.parametrize("args, option, fix", [
     (("config", "dump", "tanaka2015", "--neutral-height", "300"), "--neutral-height", '--neutral-height "300 mm"'),
-    (("reproduce", "tanaka2015", "--out", "{tmp}/r", "--neutral-height", "0.3"), "--neutral-height", '"0.3 mm"'),
+    (("reproduce", "tanaka2015", "--out", "{tmp}/r", "--neutral-height", "0.3"), "--neutral-height", '"0.3 m"'),
     (("reproduce", "tanaka2015", "--out", "{tmp}/g", "--gravity", "9.81"), "--gravity", '--gravity "9.81 m/s^2"'),
     (("report", "examples/tanaka2015_surge.toml", "--out", "{tmp}/a.html", "--force-limit", "15"), "--force-limit",
      '--force-limit "15 N"'),
     (("report", "examples/tanaka2015_surge.toml", "--out", "{tmp}/b.html", "--speed-limit", "0.3"), "--speed-limit",
-     '"0.3 m/s"'),
+     '--speed-limit "0.3 m/s"'),
     (("export", "mjcf", "examples/tanaka2015_surge.toml", "--out", "{tmp}/m.xml", "--timestep", "0.001"), "--timestep",
-     '"0.001 ms"'),
+     '--timestep "0.001 s"'),
 ])
 def test_bare_numbers_are_refused_with_the_fix(tmp_path, args, option, fix):
     (proc,) = run_many([[a.format(tmp=tmp_path) for a in args]])

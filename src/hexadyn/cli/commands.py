@@ -116,8 +116,9 @@ def _load(config: Path):
     return load_config(config)
 
 
-#: An example value of each dimension an option takes, for the bare-number message.
-_OPTION_EXAMPLES = {"length": "mm", "acceleration": "m/s^2", "force": "N", "speed": "m/s", "time": "ms"}
+#: Two units of each dimension an option takes (a common one, SI), for the bare-number message.
+_OPTION_UNITS = {"length": ("mm", "m"), "acceleration": ("m/s^2", "g0"), "force": ("N", "kN"),
+                 "speed": ("mm/s", "m/s"), "time": ("ms", "s")}
 
 
 def quantity_option(text: str, option: str, dimension: str) -> float:
@@ -128,13 +129,14 @@ def quantity_option(text: str, option: str, dimension: str) -> float:
     """
     from ..units import to_si
 
-    unit = _OPTION_EXAMPLES[dimension]
     try:
         number = float(text)
     except ValueError:
         number = None
     if number is not None:
-        raise CliError(f"{option}: {text!r} has no unit; write it with one, e.g. {option} \"{text} {unit}\"")
+        a, b = _OPTION_UNITS[dimension]
+        raise CliError(f"{option}: {text!r} has no unit; give one, e.g. {option} \"{text} {a}\" or "
+                       f"{option} \"{text} {b}\"")
     try:
         return to_si(text, dimension)
     except ValueError as exc:
