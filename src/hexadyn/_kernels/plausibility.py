@@ -11,8 +11,8 @@ from ._jit import JIT
 
 
 @njit(**JIT)
-def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i, pair_j, d, side0, inside0,
-                       clear0, valid, code, which):
+def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i, pair_j, d, side0, cross0,
+                       inside0, clear0, valid, margin, code, which):
     """Classify N poses from their leg lengths L (N, 6) and Jacobians J (N, 6, 6).
 
     ``code[n]``: 0 plausible; 1 a platform joint on or beyond the base plane (``which``: the
@@ -21,14 +21,18 @@ def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i
     (``which``: the leg).  One code per sample, in that order of precedence.
 
     Two legs pass through each other where the signed volume ``d . (l_i x l_j)`` of their
-    lines changes sign between consecutive samples (from the neutral pose's ``side0`` before
-    sample 0, where ``clear0``) while the closest points of the lines lie on both segments;
-    an odd number of such passes leaves the pair crossed.  Pairs not ``valid`` (those that
+    lines changes sign, with their common normal ``l_i x l_j`` keeping its direction (a flip
+    of the normal is the lines passing through parallel, not through each other), between
+    consecutive samples (from the neutral pose's ``side0`` before
+    sample 0, where ``clear0``) while the closest points of the lines lie on both segments, at
+    least ``margin`` (a fraction of the leg) from either end: legs that meet near a shared
+    joint region are not counted.  An odd number of such passes leaves the pair crossed.  Pairs not ``valid`` (those that
     already touch at the neutral pose) are not checked.
     """
     n_samples = L.shape[0]
     n_pairs = pair_i.shape[0]
     prev_side = side0.copy()
+    prev_cross = cross0.copy()
     prev_inside = inside0.copy()
     state = np.zeros(n_pairs, dtype=np.bool_)
     for n in range(n_samples):
@@ -53,7 +57,9 @@ def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i
             lix, liy, liz = L[n, i] * J[n, i, 0], L[n, i] * J[n, i, 1], L[n, i] * J[n, i, 2]
             ljx, ljy, ljz = L[n, j] * J[n, j, 0], L[n, j] * J[n, j, 1], L[n, j] * J[n, j, 2]
             dx, dy, dz = d[p, 0], d[p, 1], d[p, 2]
-            side = dx * (liy * ljz - liz * ljy) + dy * (liz * ljx - lix * ljz) + dz * (lix * ljy - liy * ljx)
+            cx, cy, cz = liy * ljz - liz * ljy, liz * ljx - lix * ljz, lix * ljy - liy * ljx
+            side = dx * cx + dy * cy + dz * cz
+            same_normal = cx * prev_cross[p, 0] + cy * prev_cross[p, 1] + cz * prev_cross[p, 2] > 0.0
             aa = lix * lix + liy * liy + liz * liz
             bb = lix * ljx + liy * ljy + liz * ljz
             cc = ljx * ljx + ljy * ljy + ljz * ljz
@@ -64,13 +70,14 @@ def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i
             if den > 0.0:
                 s = (dd * cc - bb * ee) / den
                 t = (bb * dd - aa * ee) / den
-                inside = 0.0 <= s <= 1.0 and 0.0 <= t <= 1.0
+                inside = margin <= s <= 1.0 - margin and margin <= t <= 1.0 - margin
             trusted = clear0[p] if n == 0 else True
-            if inside and prev_inside[p] and trusted and side * prev_side[p] < 0.0:
+            if inside and prev_inside[p] and trusted and same_normal and side * prev_side[p] < 0.0:
                 state[p] = not state[p]
             size = np.sqrt(aa * cc * (dx * dx + dy * dy + dz * dz))
             touching = inside and abs(side) <= 1e-12 * size
             prev_side[p] = side
+            prev_cross[p, 0], prev_cross[p, 1], prev_cross[p, 2] = cx, cy, cz
             prev_inside[p] = inside
             if (state[p] or touching) and code[n] == 0:
                 code[n] = 2

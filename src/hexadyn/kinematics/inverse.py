@@ -221,8 +221,8 @@ def check_reachable(hexapod: Hexapod, lengths: np.ndarray, time: np.ndarray | No
       platform joints are on at the neutral pose (the mirror-image assembly);
     - two legs cross: the segments B_i A_i and B_j A_j intersect or have passed through each
       other (their lines' signed volume changed sign while the closest points lay on both
-      segments; pairs that already touch at the neutral pose are a design choice and are not
-      checked);
+      segments, away from their ends; pairs that already touch at the neutral pose are a
+      design choice and are not checked);
     - a leg is more than :data:`PLAUSIBLE_LENGTH_FACTOR` times longer or shorter than its
       neutral length.
 
@@ -263,6 +263,10 @@ def _check_limits(hexapod, lengths, time):
     )
 
 
+#: Crossings count only where the legs' closest points are this fraction of a leg or more
+#: from either end (legs that meet near their joints, as a V pair does, are not crossing).
+_CROSSING_MARGIN = 0.05
+
 _PAIRS = tuple(np.ascontiguousarray(ix, dtype=np.int64) for ix in np.triu_indices(6, 1))
 
 
@@ -277,6 +281,7 @@ class _Plausible:
     base_height: np.ndarray  # (6,) height of each base joint above the plane [m]
     d: np.ndarray       # (15, 3) B_j - B_i of each leg pair
     side0: np.ndarray   # (15,) signed volume of the pair's lines at the neutral pose
+    cross0: np.ndarray  # (15, 3) their common normal l_i x l_j there
     inside0: np.ndarray  # (15,) closest points of the lines on both segments at neutral
     clear0: np.ndarray  # (15,) the neutral sign is clear-cut
     valid: np.ndarray   # (15,) checked: the pair does not touch at the neutral pose (a design choice)
@@ -296,16 +301,18 @@ def _plausible_data(hexapod: Hexapod) -> _Plausible:
     heights = (b - c) @ normal
     i, j = _PAIRS
     d = np.ascontiguousarray(b[j] - b[i])
-    side0 = np.einsum("kc,kc->k", np.cross(l0[i], l0[j]), d)
+    cross0 = np.ascontiguousarray(np.cross(l0[i], l0[j]))
+    side0 = np.einsum("kc,kc->k", cross0, d)
     aa, bb, cc = (l0[i] ** 2).sum(-1), (l0[i] * l0[j]).sum(-1), (l0[j] ** 2).sum(-1)
     dd, ee = (l0[i] * d).sum(-1), (l0[j] * d).sum(-1)
     den = aa * cc - bb * bb
     s, t = (dd * cc - bb * ee) / den, (bb * dd - aa * ee) / den
-    inside0 = (den > 0) & (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1)
+    m = _CROSSING_MARGIN
+    inside0 = (den > 0) & (s >= m) & (s <= 1 - m) & (t >= m) & (t <= 1 - m)
     size0 = L0[i] * L0[j] * np.linalg.norm(d, axis=1)
     data = _Plausible(L0 / PLAUSIBLE_LENGTH_FACTOR, L0 * PLAUSIBLE_LENGTH_FACTOR,
                       bool(np.all(heights + l0 @ normal > 0)), np.ascontiguousarray(normal), heights, d,
-                      side0, inside0, np.abs(side0) > 1e-3 * size0, ~(inside0 & (np.abs(side0) <= 1e-9 * size0)))
+                      side0, cross0, inside0, np.abs(side0) > 1e-3 * size0, ~(inside0 & (np.abs(side0) <= 1e-9 * size0)))
     object.__setattr__(hexapod, "_plausible", data)
     return data
 
@@ -330,7 +337,7 @@ def implausible(hexapod: Hexapod, lengths: np.ndarray, jacobian: np.ndarray):
     code, which = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
     _kernels.plausibility_batch(np.ascontiguousarray(lengths), np.ascontiguousarray(jacobian), data.short,
                                 data.long, data.has_plane, data.normal, data.base_height, _PAIRS[0], _PAIRS[1],
-                                data.d, data.side0, data.inside0, data.clear0, data.valid, code, which)
+                                data.d, data.side0, data.cross0, data.inside0, data.clear0, data.valid, _CROSSING_MARGIN, code, which)
     bad = np.flatnonzero(code)
     if bad.size == 0:
         return None
