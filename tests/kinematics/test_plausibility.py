@@ -33,7 +33,7 @@ def test_heave_through_the_base_plane_is_refused(tanaka):
 
 
 def test_bare_ninety_metres_is_refused_not_blamed_on_a_singular_jacobian(tanaka):
-    with pytest.raises(UnreachablePoseError, match=r"more than 3 times off its neutral length") as info:
+    with pytest.raises(UnreachablePoseError, match=r"more than 10 times off its neutral length") as info:
         inverse_dynamics(tanaka, _motion(tanaka, "x", 90.0))
     assert "singular" not in str(info.value)
     assert "x = " in str(info.value)
@@ -53,10 +53,10 @@ def test_the_api_names_its_argument(tanaka):
 
 
 def test_length_factor_bounds_both_ways(tanaka):
-    assert PLAUSIBLE_LENGTH_FACTOR == 3.0
+    assert PLAUSIBLE_LENGTH_FACTOR == 10.0
     L0 = tanaka.neutral_leg_lengths
-    # far out sideways, but above the base: legs more than 3 L0 long
-    pose = tanaka.neutral_pose + [4 * L0.max(), 0, 0, 0, 0, 0]
+    # far out sideways, but above the base: legs more than 10 L0 long
+    pose = tanaka.neutral_pose + [11 * L0.max(), 0, 0, 0, 0, 0]
     with pytest.raises(UnreachablePoseError, match="times off its neutral length"):
         leg_forces(tanaka, pose)
 

@@ -202,7 +202,7 @@ def _motion_arrays(motion, pose_rate=None, pose_accel=None):
 #: Without leg limits, a leg length more than this factor from its neutral length (longer than
 #: ``PLAUSIBLE_LENGTH_FACTOR * L0`` or shorter than ``L0 / PLAUSIBLE_LENGTH_FACTOR``) is refused
 #: as physically implausible (see :func:`check_reachable`).
-PLAUSIBLE_LENGTH_FACTOR = 3.0
+PLAUSIBLE_LENGTH_FACTOR = 10.0
 
 _POSE_LABELS = (("x", "m"), ("y", "m"), ("z", "m"), ("roll", "rad"), ("pitch", "rad"), ("yaw", "rad"))
 
