@@ -19,7 +19,8 @@ Modules, bottom first:
   one-pose form for FeedForward; imported by its users, not here;
 * ``forward``: the forward-kinematics Newton kernel;
 * ``feasibility``: feasibility of poses and the scaled condition number (design);
-* ``singular``: det J and the condition number of a batch (the singularity-crossing guard).
+* ``singular``: det J and the condition number of a batch (the singularity-crossing guard);
+* ``plausibility``: poses that are physically impossible without leg limits.
 
 May import: numpy, numba, and each other; nothing else of hexadyn (not even ``errors``).
 The names above are re-exported lazily: a kernel module (and numba) loads when one of its
@@ -39,6 +40,7 @@ _WHERE = {
     "_fk_batch": "forward",
     "det_batch": "singular",
     "det_cond_batch": "singular",
+    "plausibility_batch": "plausibility",
     "_load_sample": "geometry",
     "_legs": "geometry",
     "body_rates": "geometry",
@@ -85,6 +87,7 @@ __all__ = [
     "leg_row",
     "lengths_batch",
     "matrix_rpy",
+    "plausibility_batch",
     "rotation",
     "rotation_batch",
     "rpy_batch",

@@ -16,6 +16,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import optional_import
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
+from ..errors import UnreachablePoseError
 from ..kinematics.motion import AXES, Motion, Sinusoid, axis_index
 from ..kinematics.singular import find_crossing
 from ..model.actuators import ActuatorLimits
@@ -73,7 +74,10 @@ def _envelope_violation(hexapod, limits, motion, geometric: dict, loads, gravity
         return binding
     if limits is None or (limits.speed is None and limits.force is None):
         return None
-    res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
+    try:
+        res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
+    except UnreachablePoseError:  # without leg limits: through the base plane, legs crossing
+        return "implausible"
     if res.singular.any():
         return "singular"
     if limits.speed is not None and np.abs(res.leg_velocities).max() > limits.speed:

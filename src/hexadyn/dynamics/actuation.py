@@ -29,7 +29,9 @@ class ActuatorResult:
     force : actuator force, leg force plus friction [N]
     friction : friction force [N]
     pressure, flow, hydraulic_power : with a hydraulic drive: pressure of the driving side
-        [Pa], oil flow drawn [m^3/s], power drawn from the supply [W]; else None
+        [Pa] (what the supply must reach), oil flow into the filling chamber [m^3/s], and the
+        power the supply must deliver ``p_fill Q`` [W] (``p_fill`` = ``pressure`` where
+        ``F_act v >= 0``, else the back pressure; see the module docstring); else None
     cap_side : with a hydraulic drive: True where the cap side drives (pushing), bool (N, 6)
     motor_speed, motor_torque, electrical_power : with an electric drive [rad/s, N m, W]
     mechanical_power : actuator force times leg speed [W] (motor shaft power with an

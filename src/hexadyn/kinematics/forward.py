@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike
 from .._arrays import as_array, as_batch
 from .. import _kernels
 from ..errors import HexadynError, ShapeError, _plain, optional_import
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
 from .motion import POSE_COLUMNS
 from . import _display
 from ..model._display import Displayed
@@ -232,7 +232,8 @@ def forward_kinematics(
     >>> fk.status.name, bool(np.allclose(fk.pose, pose, atol=1e-12))
     ('CONVERGED', True)
     """
-    lengths, single = as_batch(leg_lengths, (6,), "leg_lengths")
+    max_condition = check_max_condition(max_condition)
+    lengths, single = as_batch(leg_lengths, (6,), "leg_lengths", dim="length")
     n = lengths.shape[0]
     if np.any(lengths <= 0):
         k, i = np.argwhere(lengths <= 0)[0]

@@ -11,7 +11,14 @@ An :class:`Actuator` turns it into what the actuator itself must deliver:
   ``p = (F_act + p_back A_rod) / A_cap`` on the cap side, and when pulling the pressure
   ``p = (-F_act + p_back A_cap) / A_rod`` on the rod side, with ``A_cap = pi D^2 / 4`` and the
   annulus ``A_rod = pi (D^2 - d^2) / 4``; it draws the oil flow ``Q = A_cap v`` when extending
-  and ``Q = A_rod |v|`` when retracting; hydraulic power ``p Q``;
+  and ``Q = A_rod |v|`` when retracting, into the *filling* chamber (cap side extending, rod
+  side retracting).  The **hydraulic power** is what the supply (pump) must deliver,
+  ``P_hyd = p_fill Q``, with ``p_fill`` the filling chamber's pressure: the driving pressure
+  ``p`` when the filling side drives (``F_act`` and ``v`` of the same sign), else the back
+  pressure ``p_back`` (the load drives the motion; the driving side is then the outflow
+  side, and ``p Q`` would multiply one chamber's pressure by the other's flow).  The
+  **mechanical power** ``F_act v`` is a separate quantity (negative where the load does work
+  on the actuator); ``P_hyd - F_act v >= 0`` is lost across the valve and to the back pressure;
 * an **electric linear actuator** (screw lead l per turn, gear ratio G motor turns per screw
   turn, screw efficiency eta, motor and screw inertia) turns at ``omega_m = 2 pi G v / l``
   and needs the torque ``tau = F_act l / (2 pi G eta) + J_eff domega_m/dt`` when driving the
@@ -32,6 +39,7 @@ from numpy.typing import ArrayLike
 from .._arrays import as_limits, per_leg_pairs
 from .._arrays import per_leg as _per_leg
 from ..errors import ModelError, _plain
+from ..units import si
 
 __all__ = [
     "Friction",
@@ -40,6 +48,11 @@ __all__ = [
     "ActuatorLimits",
     "Actuator",
 ]
+
+
+#: The dimension of each unit a per-leg field is declared in (pint Quantities are converted).
+_DIM_OF_UNIT = {"m": "length", "N": "force", "N s/m": "damping", "m/s": "speed", "Pa": "pressure",
+                "kg m^2": "inertia", "": "dimensionless", "N/m": "stiffness", "kg": "mass"}
 
 
 class _PerLeg:
@@ -53,7 +66,8 @@ class _PerLeg:
             value = getattr(self, name)
             if rules.pop("optional", False) and value is None:
                 continue
-            object.__setattr__(self, name, _per_leg(type(self).__name__, name, value, unit, **rules))
+            value = _per_leg(type(self).__name__, name, value, unit, dim=_DIM_OF_UNIT.get(unit), **rules)
+            object.__setattr__(self, name, value)
         self._check()
 
     def _check(self):
@@ -247,6 +261,10 @@ class ElectricActuator(_PerLeg):
     }
 
 
+_LIMIT_DIMS = {"force": "force", "speed": "speed", "pressure": "pressure", "flow": "flow", "torque": "moment",
+               "motor_speed": "angular_speed"}
+
+
 @dataclass(frozen=True)
 class ActuatorLimits:
     """Ratings to check a motion against; None leaves a quantity unchecked.
@@ -286,7 +304,7 @@ class ActuatorLimits:
     def __post_init__(self):
         if self.stroke is not None:
             try:
-                rows = as_limits(self.stroke)
+                rows = as_limits(si(self.stroke, "length", "ActuatorLimits.stroke"))
             except ModelError as exc:
                 raise ModelError(f"ActuatorLimits.stroke: {str(exc).removeprefix('leg_limits: ')}") from None
             object.__setattr__(self, "stroke", tuple(tuple(float(x) for x in row) for row in rows))
@@ -294,6 +312,7 @@ class ActuatorLimits:
             value = getattr(self, f.name)
             if value is None or f.name == "stroke":
                 continue
+            value = si(value, _LIMIT_DIMS[f.name], f"ActuatorLimits.{f.name}")
             try:
                 value = float(value)
             except (TypeError, ValueError):
