@@ -96,3 +96,18 @@ def test_workspace_to_xarray(results):
     ds = results["workspace"].to_xarray()
     assert ds.position.dims == ("point", "xyz") and ds.position.attrs["units"] == "m"
     assert ds.attrs["volume_m3"] == results["workspace"].volume
+
+
+def test_modal_result_repr_and_html():
+    """ModalResult reads like the other results: one short line, and an HTML table of the modes."""
+    from hexadyn import Actuator, modes, presets
+
+    hexapod = presets.tanaka2015().with_actuator(Actuator(stiffness=2e5))
+    res = modes(hexapod, hexapod.neutral_pose)
+    text = repr(res)
+    assert text.startswith("ModalResult(frequencies=") and "Hz" in text and "\n" not in text and len(text) < 200
+    assert f"{res.frequencies[0]:.4g}" in text
+    page = res._repr_html_()
+    assert page.count("<tr><td>") == 6 and "frequency [Hz]" in page and res.labels[0] in page
+    batch = modes(hexapod, np.stack([hexapod.neutral_pose] * 3))
+    assert "N=3" in repr(batch) and "lowest frequency=" in repr(batch)

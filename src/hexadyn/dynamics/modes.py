@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+import html
 from os import PathLike
 
 import numpy as np
@@ -27,6 +28,7 @@ from .._arrays import as_batch
 from ..errors import ModelError
 from ..kinematics.rotation import rpy_matrix
 from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model._display import Displayed, span_text
 from ..model.loads import ExternalLoad
 from .inverse import STANDARD_GRAVITY, gravity_vector, task_space_dynamics
 from .stiffness import _stiffness_parts, leg_damping
@@ -39,8 +41,8 @@ MOTION_NAMES = ("x translation", "y translation", "z translation", "roll", "pitc
 SHAPE_COLUMNS = ("x_m", "y_m", "z_m", "rx_rad", "ry_rad", "rz_rad")
 
 
-@dataclass(frozen=True, eq=False)
-class ModalResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class ModalResult(Displayed):
     """Modes of the platform at one pose or N poses (single-pose arrays drop the N axis).
 
     Attributes
@@ -78,6 +80,24 @@ class ModalResult:
     @property
     def single(self) -> bool:
         return self.pose.ndim == 1
+
+    def _summary(self) -> list[tuple[str, str]]:
+        if self.single:
+            f = ", ".join("unstable" if not np.isfinite(x) else f"{x:.4g}" for x in self.frequencies)
+            return [("frequencies", f"{f} Hz"), ("lowest", f"{self.labels[0]}")]
+        return [("N", str(self.pose.shape[0])),
+                ("lowest frequency", span_text(self.frequencies[:, 0], "Hz")),
+                ("highest frequency", span_text(self.frequencies[:, -1], "Hz"))]
+
+    def _html_extra(self) -> str:
+        if not self.single:
+            return ""
+        rows = "".join(
+            f"<tr><td>{j + 1}</td><td>{'unstable' if not np.isfinite(f) else f'{f:.4g}'}</td>"
+            f"<td>{z:.3g}</td><td>{html.escape(str(lab))}</td></tr>"
+            for j, (f, z, lab) in enumerate(zip(self.frequencies, self.damping_ratios, self.labels)))
+        return ("<table><tr><th>mode</th><th>frequency [Hz]</th><th>damping ratio [-]</th>"
+                f"<th>dominant motion</th></tr>{rows}</table>")
 
     @property
     def lowest_frequency(self):
