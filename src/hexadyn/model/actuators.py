@@ -262,7 +262,7 @@ class ElectricActuator(_PerLeg):
 
 
 _LIMIT_DIMS = {"force": "force", "speed": "speed", "pressure": "pressure", "flow": "flow", "torque": "moment",
-               "motor_speed": "angular_speed"}
+               "motor_speed": "angular_speed", "min_frequency": "frequency", "min_stiffness": "stiffness"}
 
 
 @dataclass(frozen=True)
