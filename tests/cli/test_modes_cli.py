@@ -53,6 +53,7 @@ def test_modes_command_writes_the_library_results(tmp_path):
     np.testing.assert_allclose(pd.read_csv(out / "lowest_frequency.csv").lowest_frequency_Hz, trace.lowest_frequency,
                                rtol=1e-12)
     assert f"{res.frequencies[0]:.4g} Hz" in ok.stdout and "(limit 300 Hz)" in ok.stdout
+    assert ok.stdout.strip().splitlines()[-1].startswith("wrote 5 files to out: lowest_frequency.csv")
     # no leg stiffness: one line naming the table, exit status 2, no output folder
     assert bad.returncode == 2
     assert bad.stderr.strip().count("\n") == 0 and "plain.toml: stiffness:" in bad.stderr and "leg stiffness" in bad.stderr

@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from ..errors import HexadynError
-from .commands import ForceOption, OutOption, _check_out, _in_config, _load, app, output_folder
+from .commands import ForceOption, OutOption, _check_out, _in_config, _load, _names, app, output_folder, written_line
 
 
 @app.command("modes")
@@ -52,6 +52,7 @@ def modes_cmd(
             if trace is not None:
                 save_figure(plot_lowest_frequency(trace, limit=limit, title=f"{h.name}: lowest natural frequency").figure,
                             tmp / "lowest_frequency.png")
+        written = _names(tmp)
     typer.echo(f"modes of {h.name} at the neutral pose:")
     for j in range(6):
         f, z = res.frequencies[j], res.damping_ratios[j]
@@ -61,3 +62,4 @@ def modes_cmd(
         worst = trace.minimum()
         typer.echo(f"lowest natural frequency along the motion: {worst['lowest_frequency_Hz']:.4g} Hz at "
                    f"t = {worst['time_lowest_frequency_s']:.4g} s" + (f" (limit {limit:.4g} Hz)" if limit else ""))
+    typer.echo(written_line(out, written))
