@@ -98,6 +98,9 @@ def test_crossings_between_samples_are_reported_with_an_interval_that_contains_t
     from scipy.optimize import brentq
 
     A = np.deg2rad(amp)
+    # yaw past about 80 deg also makes legs cross, an implausible pose refused first on a
+    # hexapod without leg limits: wide limits leave the singular crossing as the only fault
+    tanaka = tanaka.with_leg_limits((0.01, 1.0))
     yaw = lambda t: A * np.sin(2 * np.pi * f * t + phase)  # noqa: E731
     duration = 2.0 / f
     m = Motion.sinusoidal(tanaka, {"yaw": Sinusoid(A, f, phase)}, duration=duration, sample_rate=per_period * f)

@@ -162,6 +162,7 @@ def test_singular_samples_reported_as_today(tanaka, parallel, room, monkeypatch)
 def test_condition_bound_is_conservative(tanaka):
     """The screen's bound is >= the exact 2-norm condition number, also near singularity."""
     rng = np.random.default_rng(7)
+    tanaka = tanaka.with_leg_limits((0.01, 1.0))  # yaw near 90 deg: legs cross, implausible without limits
     q = random_poses(rng, tanaka, 400, trans=0.05, rot=np.deg2rad(30))
     q[:200, 5] = np.pi / 2 + rng.normal(0, 1e-2, 200) * np.logspace(-8, 0, 200)
     motion = Motion.at_rest(q)

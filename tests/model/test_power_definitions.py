@@ -8,6 +8,7 @@ import numpy as np
 
 import hexadyn
 from hexadyn import Actuator, ActuatorLimits, Friction, HydraulicCylinder, LegModel, Motion, Sinusoid, presets
+from hexadyn.dynamics import actuation
 from hexadyn.model import actuators
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -51,7 +52,7 @@ def test_docs_and_docstrings_give_the_same_definition():
     doc = actuators.__doc__
     assert "hydraulic power ``p Q``" not in doc
     assert "P_hyd = p_fill Q" in doc and "filling" in doc
-    assert "p_fill Q" in actuators.ActuatorResult.__doc__
+    assert "p_fill Q" in actuation.ActuatorResult.__doc__
     theory = (ROOT / "docs" / "theory.md").read_text()
     assert "`hydraulic_power` | what the supply (pump) must deliver, `p_fill Q`" in theory
     assert "`mechanical_power` | `F_act v`" in theory

@@ -278,6 +278,8 @@ def check_motion(
         cross_at = min(max(int(np.searchsorted(motion.time, crossing[0], side="right")) - 1, 0), len(motion) - 1)
         if cross_at >= upto:
             cross_at = None
+        elif odd is not None and odd[0] <= cross_at + 1:
+            cross_at = None  # the implausible pose right after it is the cause: report that
     rating = _first_rating_violation(hexapod, motion, limits, upto if cross_at is None else cross_at + 1, loads, gravity)
     if rating is not None:
         n, i, name, value, bound, unit = rating

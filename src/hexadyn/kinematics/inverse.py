@@ -322,7 +322,8 @@ def _plausible_data(hexapod: Hexapod) -> _Plausible:
     aa, bb, cc = (l0[i] ** 2).sum(-1), (l0[i] * l0[j]).sum(-1), (l0[j] ** 2).sum(-1)
     dd, ee = (l0[i] * d).sum(-1), (l0[j] * d).sum(-1)
     den = aa * cc - bb * bb
-    s, t = (dd * cc - bb * ee) / den, (bb * dd - aa * ee) / den
+    with np.errstate(divide="ignore", invalid="ignore"):  # parallel legs (den = 0) are not "inside"
+        s, t = (dd * cc - bb * ee) / den, (bb * dd - aa * ee) / den
     m = _CROSSING_MARGIN
     inside0 = (den > 0) & (s >= m) & (s <= 1 - m) & (t >= m) & (t <= 1 - m)
     size0 = L0[i] * L0[j] * np.linalg.norm(d, axis=1)
