@@ -8,8 +8,6 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from .errors import ArgumentError
-
 __all__ = ["DIMENSIONS", "to_si", "unit_factor", "split_column"]
 
 #: hexadyn's physical dimensions and the SI unit each is converted to.
@@ -52,22 +50,22 @@ def unit_factor(unit: str, dimension: str) -> float:
 
     Raises
     ------
-    ArgumentError
-        (a ValueError) If ``unit`` is unknown, or of another dimension (``"kg"`` for a length); the message
+    ValueError
+        If ``unit`` is unknown, or of another dimension (``"kg"`` for a length); the message
         says which dimension was expected.
     """
     import pint
 
     if dimension not in DIMENSIONS:
-        raise ArgumentError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
+        raise ValueError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
     ureg = _registry()
     try:
         q = ureg.Quantity(1.0, unit.strip() or "dimensionless")
         return float(q.to(DIMENSIONS[dimension] or "dimensionless").magnitude)
     except pint.DimensionalityError:
-        raise ArgumentError(f"unit {unit!r} is not {_a(dimension)} (expected something convertible to {DIMENSIONS[dimension] or '1'})") from None
+        raise ValueError(f"unit {unit!r} is not {_a(dimension)} (expected something convertible to {DIMENSIONS[dimension] or '1'})") from None
     except (pint.UndefinedUnitError, AttributeError, TypeError, ValueError, AssertionError, SyntaxError):
-        raise ArgumentError(f"unknown unit {unit!r} (expected {_a(dimension)}, e.g. {DIMENSIONS[dimension] or '1'})") from None
+        raise ValueError(f"unknown unit {unit!r} (expected {_a(dimension)}, e.g. {DIMENSIONS[dimension] or '1'})") from None
 
 
 def to_si(value: float | int | str, dimension: str, *, default_unit: str | None = None) -> float:
@@ -93,21 +91,17 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     import pint
 
     if isinstance(value, bool):
-        raise ArgumentError(f"expected {_a(dimension)}, got the boolean {value!r}")
+        raise ValueError(f"expected {_a(dimension)}, got the boolean {value!r}")
     if isinstance(value, (int, float)):
         factor = 1.0 if default_unit is None else unit_factor(default_unit, dimension)
-        try:
-            return float(value) * factor
-        except OverflowError:
-            raise ArgumentError(f"expected {_a(dimension)}, got an integer of {len(str(value))} digits, "
-                                "too large for a float") from None
+        return float(value) * factor
     if not isinstance(value, str):
-        raise ArgumentError(f"expected a number or a string such as '90 mm', got {value!r}")
+        raise ValueError(f"expected a number or a string such as '90 mm', got {value!r}")
     ureg = _registry()
     try:
         q = ureg.Quantity(value.strip())
     except (pint.UndefinedUnitError, AttributeError, TypeError, ValueError, AssertionError, SyntaxError, pint.errors.DefinitionSyntaxError):
-        raise ArgumentError(f"cannot read {value!r} as {_a(dimension)} (write e.g. '90 mm', '30 deg', '0.5 Hz')") from None
+        raise ValueError(f"cannot read {value!r} as {_a(dimension)} (write e.g. '90 mm', '30 deg', '0.5 Hz')") from None
     if isinstance(q, (int, float)):
         return to_si(float(q), dimension, default_unit=default_unit)
     if q.dimensionless and default_unit is not None and str(q.units) == "dimensionless":
@@ -116,7 +110,7 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     try:
         return float(q.to(target).magnitude)
     except pint.DimensionalityError:
-        raise ArgumentError(f"{value!r} is not {_a(dimension)} (its unit {q.units:~} has dimension {q.dimensionality}; expected {target})") from None
+        raise ValueError(f"{value!r} is not {_a(dimension)} (its unit {q.units:~} has dimension {q.dimensionality}; expected {target})") from None
 
 
 def split_column(header: str) -> tuple[str, str]:
