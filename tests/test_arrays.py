@@ -63,7 +63,7 @@ def test_type_error_variants_stay_in_their_family():
     ([1.0, 10**400, 2.0], ValueError, "too large for a float"),
     ([1j, 2.0, 3.0], TypeError, "complex"),
     (np.array([1.0, 2.0, 3.0]) + 0j, TypeError, "complex"),
-    ("90 mm", TypeError, "str '90 mm'"),
+    ("90 mm", TypeError, "got '90 mm'"),
     (["1", "2", "3"], TypeError, "strings"),
     (None, TypeError, "None"),
     ([1.0, None, 2.0], TypeError, "None"),
@@ -131,7 +131,7 @@ def test_scalars():
     with pytest.raises(ArgumentError, match="finite"):
         as_float(float("inf"), "duration")
     assert as_float(float("inf"), "limit", allow_inf=True) == float("inf")
-    with pytest.raises(ArgumentTypeError, match=r"tol: expected a number, got str '1e-9'"):
+    with pytest.raises(ArgumentTypeError, match=r"tol: expected a number, got '1e-9'"):
         as_float("1e-9", "tol")
     with pytest.raises(ArgumentTypeError, match="tol: expected a number"):
         as_float([1.0, 2.0], "tol")
@@ -151,8 +151,12 @@ def test_scalars():
     with pytest.raises(ArgumentTypeError, match="sequential: expected True or False, got 'yes'"):
         as_bool("yes", "sequential")
     assert as_choice("nan", "on_singular", ("raise", "nan")) == "nan"
-    with pytest.raises(ArgumentError, match="on_singular: expected one of 'raise', 'nan', got 'x'"):
+    with pytest.raises(ArgumentError, match="on_singular: expected 'raise' or 'nan', got 'x'"):
         as_choice("x", "on_singular", ("raise", "nan"))
+    with pytest.raises(ArgumentError, match="method: expected one of 'a', 'b', 'c', got 3"):
+        as_choice(3, "method", ("a", "b", "c"))
+    with pytest.raises(ArgumentError, match="frame: expected 'base' or 'platform', got an array"):
+        as_choice(np.array([]), "frame", ("base", "platform"))
     with pytest.raises(ArgumentTypeError, match="hexapod: expected a Hexapod, got None"):
         class Hexapod:
             pass

@@ -48,6 +48,7 @@ __all__ = [
     "as_instance",
     "as_limits",
     "per_leg",
+    "rewrap",
     "sample_count",
     "check_memory",
     "memory_budget",
@@ -138,7 +139,8 @@ def _real_array(value, name: str, expected: str, error, dim: str | None) -> np.n
     if _is_quantity(value):
         value = _strip_quantity(value, name, dim, error)
     if value is None or isinstance(value, (str, bytes, bool, np.bool_, dict, set)):
-        what = "None" if value is None else f"{type(value).__name__} {_given(value)}"
+        what = "None" if value is None or isinstance(value, str) else f"{type(value).__name__} {_given(value)}"
+        what = _given(value) if isinstance(value, str) else what
         raise type_error(f"{name}: expected {expected}, got {what}")
     try:
         raw = np.asarray(value)
@@ -252,11 +254,12 @@ def as_batch(value: ArrayLike, row_shape: tuple[int, ...], name: str, *, dim: st
 
 
 def as_float(value, name: str, *, dim: str | None = None, unit: str | None = None, error=ArgumentError,
-             gt=None, ge=None, lt=None, le=None, allow_inf: bool = False) -> float:
+             gt=None, ge=None, lt=None, le=None, allow_inf: bool = False, positive: bool = False) -> float:
     """One real number (SI), range-checked: ``as_float(tol, "tol", dim="length", gt=0)``.
 
     ``unit`` (default: the SI unit of ``dim``) is only used in messages.  ``allow_inf`` lets
-    ``+inf``/``-inf`` through (for "no limit" settings); NaN never passes.
+    ``+inf``/``-inf`` through (for "no limit" settings); NaN never passes.  ``positive``:
+    finite and > 0, refused as "must be a positive finite number of <unit>".
     """
     unit = unit if unit is not None else _dim_unit(dim)
     if isinstance(value, np.ndarray) and value.ndim:
@@ -265,6 +268,8 @@ def as_float(value, name: str, *, dim: str | None = None, unit: str | None = Non
     if arr.ndim:
         raise type_error_for(error)(f"{name}: expected a number{_in_unit(unit)}, got {_given(value)}")
     x = float(arr)
+    if positive and not (math.isfinite(x) and x > 0):
+        raise error(f"{name}: must be a positive finite number{' of ' + unit if unit else ''}, got {_given(value)}")
     if math.isnan(x) or (math.isinf(x) and not allow_inf):
         raise error(f"{name}: must be a finite number{_in_unit(unit)}, got {_given(value)}")
     _check_range(np.float64(x), name, error, unit, gt, ge, lt, le)
@@ -305,8 +310,10 @@ def as_choice(value, name: str, choices, *, error=ArgumentError):
     for choice in choices:
         if isinstance(value, type(choice)) and not isinstance(value, np.ndarray) and value == choice:
             return choice
-    listed = ", ".join(repr(c) for c in choices)
-    raise error(f"{name}: expected one of {listed}, got {_given(value)}")
+    choices = tuple(choices)
+    listed = (" or ".join(repr(c) for c in choices) if len(choices) <= 2
+              else "one of " + ", ".join(repr(c) for c in choices))
+    raise error(f"{name}: expected {listed}, got {_given(value)}")
 
 
 def as_instance(value, name: str, cls, *, error=ArgumentError, hint: str = ""):
@@ -316,6 +323,13 @@ def as_instance(value, name: str, cls, *, error=ArgumentError, hint: str = ""):
     wanted = " or ".join(_a(c.__name__) for c in (cls if isinstance(cls, tuple) else (cls,)))
     got = "None" if value is None else f"{type(value).__name__} {_given(value, 40)}"
     raise type_error_for(error)(f"{name}: expected {wanted}, got {got}{'; ' + hint if hint else ''}")
+
+
+def rewrap(exc: Exception, error, prefix: str = "") -> Exception:
+    """``exc`` as an ``error`` (its TypeError variant if ``exc`` is a TypeError), the message
+    prefixed: ``raise rewrap(exc, ModelError, "ExternalLoad: ") from None``."""
+    cls = type_error_for(error) if isinstance(exc, TypeError) else error
+    return cls(prefix + str(exc))
 
 
 # -- per-leg parameters and limits -----------------------------------------------------------
