@@ -167,10 +167,10 @@ def _real_array(value, name: str, expected: str, error, dim: str | None) -> np.n
 
 
 def _check_shape(arr: np.ndarray, shape, name: str, error) -> None:
-    if arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape)):
-        raise error(f"{name}: expected shape {_describe(shape)}, got {arr.shape}")
-    if any(s is None and a == 0 for s, a in zip(shape, arr.shape)):
-        raise error(f"{name}: expected shape {_describe(shape)} with N >= 1, got {arr.shape}")
+    wanted = _describe(shape) + (" with N >= 1" if None in shape else "")
+    if (arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape))
+            or any(s is None and a == 0 for s, a in zip(shape, arr.shape))):
+        raise error(f"{name}: expected shape {wanted}, got {arr.shape}")
 
 
 def _index(bad) -> str:

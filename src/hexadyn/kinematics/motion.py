@@ -14,8 +14,8 @@ from os import PathLike
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_array, as_batch
-from ..errors import HexadynError, MotionError
+from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, check_memory, sample_count
+from ..errors import MotionError, MotionTypeError
 
 __all__ = ["Motion", "Sinusoid", "AXES", "AXIS_ALIASES", "POSE_COLUMNS", "POSE_UNITS"]
 
@@ -58,17 +58,11 @@ class Sinusoid:
     offset: float = 0.0
 
     def __post_init__(self):
-        for name in ("amplitude", "frequency", "phase", "offset"):
-            value = getattr(self, name)
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise MotionError(f"Sinusoid.{name}: expected a number, got {value!r}") from None
-            if not np.isfinite(value):
-                raise MotionError(f"Sinusoid.{name}: must be finite, got {value!r}")
+        # amplitude and offset are a length or an angle, depending on the axis: plain SI numbers
+        for name, dim, low in (("amplitude", None, None), ("frequency", "frequency", 0.0), ("phase", "angle", None),
+                               ("offset", None, None)):
+            value = as_float(getattr(self, name), f"Sinusoid.{name}", dim=dim, error=MotionError, ge=low)
             object.__setattr__(self, name, value)
-        if self.frequency < 0:
-            raise MotionError(f"Sinusoid.frequency: must be >= 0 Hz, got {self.frequency!r}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,19 +97,11 @@ class Motion:
     pose_accel: np.ndarray
 
     def __post_init__(self):
-        try:
-            time = np.array(self.time, dtype=np.float64)
-            if time.ndim != 1 or time.size == 0:
-                raise MotionError(f"time: expected shape (N,) with N >= 1, got {time.shape}")
-            n = time.size
-            time = as_array(time, (n,), "time")
-            pose = as_array(self.pose, (n, 6), "pose")
-            rate = as_array(self.pose_rate, (n, 6), "pose_rate")
-            accel = as_array(self.pose_accel, (n, 6), "pose_accel")
-        except MotionError:
-            raise
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
+        time = as_array(self.time, (None,), "time", dim="time", error=MotionError)
+        n = time.size
+        pose = as_array(self.pose, (n, 6), "pose", error=MotionError)
+        rate = as_array(self.pose_rate, (n, 6), "pose_rate", error=MotionError)
+        accel = as_array(self.pose_accel, (n, 6), "pose_accel", error=MotionError)
         if n > 1:
             dt = np.diff(time)
             if np.any(dt <= 0):
@@ -152,10 +138,7 @@ class Motion:
 
         ``pose`` is (6,) or (N, 6); ``time`` defaults to 0, 1, 2, ... s.
         """
-        try:
-            batch, _ = as_batch(pose, (6,), "pose")
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
+        batch, _ = as_batch(pose, (6,), "pose", error=MotionError)
         t = np.arange(batch.shape[0], dtype=float) if time is None else time
         zeros = np.zeros_like(batch)
         return cls(t, batch, zeros, zeros)
@@ -190,41 +173,53 @@ class Motion:
             motion starts at rest (zero velocity and acceleration) and the derivatives stay
             continuous; the offsets are not faded.
         """
-        base = np.asarray(getattr(neutral, "neutral_pose", neutral), dtype=float)
-        try:
-            base = as_array(base, (6,), "neutral pose")
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
+        base = as_array(getattr(neutral, "neutral_pose", neutral), (6,), "neutral", error=MotionError)
+        if not isinstance(components, Mapping):
+            as_instance(components, "components", Mapping, error=MotionError,
+                        hint="a mapping such as {'surge': Sinusoid(0.09, 0.5)}")
+        terms_of = {}
+        for axis, terms in components.items():
+            j = axis_index(axis)
+            terms = (terms,) if isinstance(terms, Sinusoid) else terms
+            if isinstance(terms, (str, bytes)) or not isinstance(terms, (tuple, list)):
+                as_instance(terms, f"components[{axis!r}]", (Sinusoid, list, tuple), error=MotionError,
+                            hint="one Sinusoid or a sequence of them")
+            for term in terms:
+                if not isinstance(term, Sinusoid):
+                    raise MotionTypeError(f"components[{axis!r}]: expected Sinusoid terms, got {term!r:.60}")
+            terms_of[axis] = (j, tuple(terms))
+        fade_in = as_float(fade_in, "fade_in", dim="time", error=MotionError, ge=0)
         t = _time_grid(duration, sample_rate, time)
-        fade_in = float(fade_in)
-        if not np.isfinite(fade_in) or fade_in < 0:
-            raise MotionError(f"fade_in: must be >= 0 s, got {fade_in!r}")
         n = t.size
         y = np.zeros((n, 6))
         yd = np.zeros((n, 6))
         ydd = np.zeros((n, 6))
         offset = np.zeros(6)
-        for axis, terms in components.items():
-            j = axis_index(axis)
-            if isinstance(terms, Sinusoid):
-                terms = (terms,)
-            for term in terms:
-                if not isinstance(term, Sinusoid):
-                    raise MotionError(f"components[{axis!r}]: expected Sinusoid terms, got {term!r}")
-                w = 2.0 * np.pi * term.frequency
-                arg = w * t + term.phase
-                y[:, j] += term.amplitude * np.sin(arg)
-                yd[:, j] += term.amplitude * w * np.cos(arg)
-                ydd[:, j] -= term.amplitude * w * w * np.sin(arg)
-                offset[j] += term.offset
-        if fade_in > 0:
-            s = np.clip(t / fade_in, 0.0, 1.0)[:, None]
-            inside = (t < fade_in)[:, None]
-            g = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
-            gd = np.where(inside, 30.0 * s**2 * (1.0 - s) ** 2 / fade_in, 0.0)
-            gdd = np.where(inside, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / fade_in**2, 0.0)
-            y, yd, ydd = g * y, gd * y + g * yd, gdd * y + 2.0 * gd * yd + g * ydd
-        return cls(t, base + offset + y, yd, ydd)
+        with np.errstate(over="ignore", invalid="ignore"):  # huge inputs: refused below, by name
+            for axis, (j, terms) in terms_of.items():
+                for term in terms:
+                    w = 2.0 * np.pi * term.frequency
+                    arg = w * t + term.phase
+                    y[:, j] += term.amplitude * np.sin(arg)
+                    yd[:, j] += term.amplitude * w * np.cos(arg)
+                    ydd[:, j] -= term.amplitude * w * w * np.sin(arg)
+                    offset[j] += term.offset
+            if fade_in > 0:
+                s = np.clip(t / fade_in, 0.0, 1.0)[:, None]
+                inside = (t < fade_in)[:, None]
+                g = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
+                gd = np.where(inside, 30.0 * s**2 * (1.0 - s) ** 2 / fade_in, 0.0)
+                gdd = np.where(inside, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / fade_in / fade_in, 0.0)
+                y, yd, ydd = g * y, gd * y + g * yd, gdd * y + 2.0 * gd * yd + g * ydd
+            pose = base + offset + y
+        for axis, (j, terms) in terms_of.items():
+            for arr, what in ((pose, "pose"), (yd, "rate"), (ydd, "acceleration")):
+                if not np.all(np.isfinite(arr[:, j])):
+                    raise MotionError(
+                        f"components[{axis!r}]: the {what} overflows (not finite) with "
+                        + ", ".join(f"amplitude {term.amplitude:g}, frequency {term.frequency:g} Hz" for term in terms)
+                        + "; check the values and their units")
+        return cls(t, pose, yd, ydd)
 
     @classmethod
     def from_samples(
@@ -262,14 +257,13 @@ class Motion:
         """
         from scipy.interpolate import make_interp_spline, make_smoothing_spline
 
-        t = np.asarray(time, dtype=float)
-        if t.ndim != 1:
-            raise MotionError(f"time: expected shape (N,), got {t.shape}")
-        try:
-            t = as_array(t, t.shape, "time")
-            q = as_array(pose, (t.size, 6), "pose")
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
+        t = as_array(time, (None,), "time", dim="time", error=MotionError)
+        q = as_array(pose, (t.size, 6), "pose", error=MotionError)
+        method = as_choice(method, "method", ("quintic", "cubic", "smoothing"), error=MotionError)
+        if smoothing is not None:
+            if method != "smoothing":
+                raise MotionError(f"smoothing is only used with method='smoothing', not {method!r}")
+            smoothing = as_float(smoothing, "smoothing", error=MotionError, ge=0)
         if t.size > 1 and np.any(np.diff(t) <= 0):
             i = int(np.argmax(np.diff(t) <= 0)) + 1
             raise MotionError(f"time: must be strictly increasing; sample {i} (t = {t[i]!r} s) does not come after sample {i - 1}")
@@ -278,16 +272,21 @@ class Motion:
             k = 5 if method == "quintic" else 3
             if t.size < k + 1:
                 raise MotionError(f"method={method!r} needs at least {k + 1} samples, got {t.size}")
-            if smoothing is not None:
-                raise MotionError(f"smoothing is only used with method='smoothing', not {method!r}")
-            spline = make_interp_spline(t, q, k=k, axis=0)
+            try:
+                spline = make_interp_spline(t, q, k=k, axis=0)
+            except (ValueError, np.linalg.LinAlgError) as exc:
+                raise MotionError(f"method={method!r}: no interpolating spline through these samples ({exc})") from None
             return cls(t, spline(t), spline.derivative(1)(t), spline.derivative(2)(t))
         if method == "smoothing":
             if t.size < 5:
                 raise MotionError(f"method='smoothing' needs at least 5 samples, got {t.size}")
             out = np.empty((3, t.size, 6))
             for j in range(6):
-                spline = make_smoothing_spline(t, q[:, j], lam=smoothing)
+                try:
+                    spline = make_smoothing_spline(t, q[:, j], lam=smoothing)
+                except (ValueError, np.linalg.LinAlgError) as exc:
+                    raise MotionError(f"method='smoothing', smoothing={smoothing!r}: no smoothing spline through "
+                                      f"column {AXES[j]} ({exc})") from None
                 out[0, :, j] = spline(t)
                 out[1, :, j] = spline.derivative(1)(t)
                 out[2, :, j] = spline.derivative(2)(t)
@@ -355,21 +354,23 @@ class Motion:
             raise MotionError(f"{path}: {exc}") from None
 
 
+#: Bytes per sample that building a motion takes: time, pose, rate and acceleration, and the
+#: temporaries of their computation (about as much again).
+MOTION_BYTES_PER_SAMPLE = 8 * (1 + 18) * 2
+
+
 def _time_grid(duration, sample_rate, time) -> np.ndarray:
     if time is not None:
         if duration is not None or sample_rate is not None:
             raise MotionError("give either time, or duration and sample_rate, not both")
-        t = np.asarray(time, dtype=float)
-        if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
-            raise MotionError(f"time: expected a finite 1-D array of sample times in s, got shape {t.shape}")
-        return np.ascontiguousarray(t)
+        t = as_array(time, (None,), "time", dim="time", error=MotionError)
+        check_memory(t.size * MOTION_BYTES_PER_SAMPLE, f"a motion of {t.size} samples (time)",
+                     "build it in chunks of time, or sample it more coarsely")
+        return t
     if duration is None or sample_rate is None:
         raise MotionError("give duration [s] and sample_rate [Hz] (or explicit time samples)")
-    duration = float(duration)
-    sample_rate = float(sample_rate)
-    if not (np.isfinite(duration) and duration > 0):
-        raise MotionError(f"duration: must be > 0 s, got {duration!r}")
-    if not (np.isfinite(sample_rate) and sample_rate > 0):
-        raise MotionError(f"sample_rate: must be > 0 Hz, got {sample_rate!r}")
-    n = int(round(duration * sample_rate)) + 1
-    return np.arange(n) / sample_rate
+    n = sample_count(duration, sample_rate, bytes_per_sample=MOTION_BYTES_PER_SAMPLE, error=MotionError,
+                     hint="lower the sample rate or the duration, or build the motion in chunks of time "
+                          "(Motion.sinusoidal(..., time=...))")
+    rate = float(sample_rate)
+    return np.arange(n) / rate
