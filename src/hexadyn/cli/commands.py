@@ -105,13 +105,22 @@ def output_folder(out: Path, force: bool):
     """Yield a temporary sibling folder; on success move its files into ``out``.
 
     A new (or empty) ``out`` is created by renaming the temporary folder; with ``--force`` an
-    existing folder gets each file replaced atomically (other files are kept).  On failure the
-    temporary folder is removed and ``out`` is untouched.
+    existing folder gets each file replaced atomically (other files are kept).  On failure or
+    interrupt nothing is left behind: the temporary folder is removed, ``out`` is untouched,
+    and the parent folders this run created for ``out`` are removed again.  Temporary folders
+    of earlier runs into the same ``out`` that were killed (their process is gone) are removed
+    first.  An operating-system error about the temporary folder is reported on ``--out``.
     """
     out = _check_out(out, force)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
+    created = _make_parents(out.parent, out)
+    tmp = None
     try:
+        _remove_stale(out)
+        try:
+            tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.{os.getpid()}.", suffix=".tmp", dir=out.parent))
+        except OSError as exc:
+            raise CliError(f"--out {out}: cannot create the output folder in {out.parent} "
+                           f"({exc.strerror or exc})") from None
         yield tmp
         _publish_modes(tmp)
         if out.is_dir() and not any(out.iterdir()):
@@ -122,9 +131,101 @@ def output_folder(out: Path, force: bool):
             for f in sorted(tmp.iterdir()):
                 os.replace(f, out / f.name)
             tmp.rmdir()
+    except OSError as exc:
+        _discard(tmp, created)
+        if isinstance(exc, BrokenPipeError) or tmp is None:
+            raise
+        message = _on_out(exc, tmp, out)
+        if message is None:
+            raise
+        raise CliError(message) from None
     except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
+        _discard(tmp, created)
         raise
+
+
+def _make_parents(folder: Path, out: Path) -> list[Path]:
+    """Create ``folder`` and its missing parents; return the ones created, deepest first."""
+    missing = []
+    p = folder
+    while not p.exists() and p != p.parent:
+        missing.append(p)
+        p = p.parent
+    made = []
+    try:
+        for d in reversed(missing):
+            d.mkdir(exist_ok=True)
+            made.insert(0, d)
+    except OSError as exc:
+        _discard(None, made)
+        raise CliError(f"--out {out}: cannot create the folder {d} ({exc.strerror or exc})") from None
+    return made
+
+
+def _discard(tmp: Path | None, created: list[Path]) -> None:
+    """Remove the temporary folder and the (still empty) parents this run created."""
+    if tmp is not None:
+        shutil.rmtree(tmp, ignore_errors=True)
+    for d in created:
+        try:
+            d.rmdir()
+        except OSError:
+            break
+
+
+def _pid_alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # exists, owned by someone else
+        return True
+    return True
+
+
+#: Age after which a temporary output folder that names no process is taken for stale [s].
+STALE_AFTER = 600.0
+
+
+def _remove_stale(out: Path) -> None:
+    """Remove ``.<out>.<pid>.<random>.tmp`` folders whose process is gone (a killed run), and
+    older ``.<out>.<random>.tmp`` folders (no pid) untouched for :data:`STALE_AFTER` seconds."""
+    import time
+
+    prefix = f".{out.name}."
+    try:
+        candidates = [p for p in out.parent.iterdir()
+                      if p.name.startswith(prefix) and p.name.endswith(".tmp") and p.is_dir()]
+    except OSError:
+        return
+    for p in candidates:
+        middle = p.name[len(prefix):-len(".tmp")]
+        pid, _, rest = middle.partition(".")
+        try:
+            stale = (not _pid_alive(int(pid))) if pid.isdigit() and rest else \
+                time.time() - p.stat().st_mtime > STALE_AFTER
+        except OSError:
+            continue
+        if stale:
+            shutil.rmtree(p, ignore_errors=True)
+
+
+def _on_out(exc: OSError, tmp: Path, out: Path) -> str | None:
+    """The message of an OS error about the temporary folder, told about ``out`` instead."""
+    name = exc.filename
+    if name is None:
+        return None
+    try:
+        rel = Path(os.fspath(name)).resolve().relative_to(tmp.resolve())
+    except (ValueError, OSError, TypeError):
+        return None
+    parts = [part for part in rel.parts]
+    if parts and parts[-1].startswith(".") and parts[-1].endswith(".tmp"):  # an atomic write's temporary file
+        parts[-1] = parts[-1][1:].rsplit(".", 2)[0]
+    where = f"{out}/{'/'.join(parts)}" if parts else str(out)
+    return f"--out {out}: cannot write {where} ({exc.strerror or exc})"
 
 
 def _publish_modes(folder: Path) -> None:
