@@ -116,8 +116,12 @@ def output_folder(out: Path, force: bool):
     tmp = None
     try:
         _remove_stale(out)
+        import secrets
+
+        # named before it exists, so that an interrupt at any moment leaves nothing behind
+        tmp = out.parent / f".{out.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
         try:
-            tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.{os.getpid()}.", suffix=".tmp", dir=out.parent))
+            tmp.mkdir(mode=0o700)
         except OSError as exc:
             raise CliError(f"--out {out}: cannot create the output folder in {out.parent} "
                            f"({exc.strerror or exc})") from None
@@ -154,8 +158,8 @@ def _make_parents(folder: Path, out: Path) -> list[Path]:
     made = []
     try:
         for d in reversed(missing):
+            made.insert(0, d)  # before it exists: an interrupt in mkdir still removes it
             d.mkdir(exist_ok=True)
-            made.insert(0, d)
     except OSError as exc:
         _discard(None, made)
         raise CliError(f"--out {out}: cannot create the folder {d} ({exc.strerror or exc})") from None
@@ -169,7 +173,9 @@ def _discard(tmp: Path | None, created: list[Path]) -> None:
     for d in created:
         try:
             d.rmdir()
-        except OSError:
+        except FileNotFoundError:
+            continue
+        except OSError:  # not empty: someone else's files are in it now
             break
 
 
