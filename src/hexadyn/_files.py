@@ -1,4 +1,8 @@
-"""Writing results: atomic file writes, so a failed run never leaves a half-written file."""
+"""The edges of a run: atomic file writes and the progress bar.
+
+Atomic writes, so a failed run never leaves a half-written file; a progress bar on stderr
+(rich, imported only when a bar is shown), so long computations say how far they are.
+"""
 
 from __future__ import annotations
 

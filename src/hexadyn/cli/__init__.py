@@ -1,7 +1,7 @@
 """The ``hexadyn`` command-line tool: a thin layer over the library.
 
 :func:`main` is the console-script entry.  Every error hexadyn raises on purpose
-(:class:`~hexadyn.errors.HexadynError`, including :class:`~hexadyn.config.ConfigError`) and
+(:class:`~hexadyn.errors.HexadynError`, including :class:`~hexadyn.io.config.ConfigError`) and
 every operating-system error becomes one line on stderr, ``hexadyn: error: ...``, and exit
 status 2; ``--debug`` shows the traceback instead.  Ctrl-C prints one line and exits 130; a
 closed output pipe (``hexadyn check ... | head -1``) ends quietly with status 141 (128 +

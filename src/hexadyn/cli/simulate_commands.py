@@ -8,8 +8,9 @@ from typing import Annotated
 
 import typer
 
+from .._progress import progress_bar
 from ..errors import HexadynError
-from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, _progress, app, output_folder
+from .commands import CliError, ForceOption, OutOption, _check_out, _in_config, _load, app, output_folder
 
 
 @app.command("simulate")
@@ -33,7 +34,7 @@ def simulate_cmd(
     if s is None:
         raise CliError(f"{config}: simulation: missing; 'hexadyn simulate' needs a [simulation] table (see docs/config.md)")
     started = _time.perf_counter()
-    with _progress(3 if plots else 2, f"simulating ({s.kind})") as advance:
+    with progress_bar(3 if plots else 2, f"simulating ({s.kind})") as advance:
         run = _sim_tracking if s.kind == "tracking" else _sim_forward
         result, frame, info, line = run(cfg, config, s)
         advance()
@@ -49,12 +50,12 @@ def simulate_cmd(
 
                 title = f"{cfg.hexapod.name}: {s.kind} run"
                 if s.kind == "tracking":
-                    from ..dynamics.control import plot_tracking
+                    from ..viz.simulation import plot_tracking
 
                     save_figure(plot_tracking(result, title=title).figure, tmp / "tracking.png")
                     result = result.simulation
                 if len(result):
-                    from ..dynamics.forward import plot_forward_dynamics
+                    from ..viz.simulation import plot_forward_dynamics
 
                     save_figure(plot_forward_dynamics(result, title=title).figure,
                                 tmp / ("motion.png" if s.kind == "tracking" else "forward.png"))
