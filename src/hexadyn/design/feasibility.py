@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike
 from .. import _kernels
 from .._arrays import as_batch
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
-from ..errors import ModelError
+from ..errors import ArgumentError, ModelError
 from ..kinematics.inverse import cond2, jacobian, leg_lengths, leg_vectors
 from ..kinematics.motion import Motion
 from ..kinematics.rotation import rpy_matrix
@@ -213,7 +213,7 @@ def scaled_condition_number(hexapod: Hexapod, pose: ArrayLike, *, length_scale: 
 def _length_scale(hexapod: Hexapod, length_scale: float | None) -> float:
     Lc = float(np.linalg.norm(hexapod.platform_joints, axis=1).mean()) if length_scale is None else float(length_scale)
     if not Lc > 0:
-        raise ValueError(f"length_scale: must be > 0 m, got {length_scale!r}")
+        raise ArgumentError(f"length_scale: must be > 0 m, got {length_scale!r}")
     return Lc
 
 

@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ArgumentError, ArgumentTypeError
 from .._progress import progress_bar
 
 __all__ = [
@@ -63,13 +64,13 @@ def expand(parameters) -> list[dict]:
             if isinstance(v, (str, bytes)) or not isinstance(v, (Sequence, np.ndarray)):
                 v = [v]
             if len(v) == 0:
-                raise ValueError(f"parameters[{k!r}]: empty list of values")
+                raise ArgumentError(f"parameters[{k!r}]: empty list of values")
             values.append(list(v))
         return [dict(zip(keys, combo)) for combo in itertools.product(*values)]
     out = []
     for k, p in enumerate(parameters):
         if not isinstance(p, Mapping):
-            raise TypeError(f"parameters[{k}]: expected a dict of parameter values, got {type(p).__name__}")
+            raise ArgumentTypeError(f"parameters[{k}]: expected a dict of parameter values, got {type(p).__name__}")
         out.append(dict(p))
     return out
 
@@ -79,7 +80,7 @@ def _evaluate_one(evaluate: Callable, params: dict, fixed: dict) -> dict:
     try:
         metrics = evaluate({**fixed, **params})
         if not isinstance(metrics, Mapping):
-            raise TypeError(f"evaluate must return a dict of metrics, got {type(metrics).__name__}")
+            raise ArgumentTypeError(f"evaluate must return a dict of metrics, got {type(metrics).__name__}")
         return dict(metrics)
     except Exception as exc:  # one bad geometry must not end the sweep
         return {"error": f"{type(exc).__name__}: {' '.join(str(exc).split())}"}
@@ -100,7 +101,7 @@ def _table(sets: list[dict], results: list[dict]):
         mkeys.update(dict.fromkeys(k for k in r if k != "error"))
     clash = [k for k in mkeys if k in pkeys]
     if clash:
-        raise ValueError(f"evaluate returned metric(s) named like parameters: {', '.join(clash)}")
+        raise ArgumentError(f"evaluate returned metric(s) named like parameters: {', '.join(clash)}")
     columns = list(pkeys) + list(mkeys) + ["error"]
     rows = [{**p, **{k: r.get(k, np.nan) for k in mkeys}, "error": r.get("error")} for p, r in zip(sets, results)]
     frame = pd.DataFrame(rows, columns=columns)
@@ -157,11 +158,11 @@ def sweep(
         metrics are NaN).
     """
     if backend not in BACKENDS:
-        raise ValueError(f"backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
+        raise ArgumentError(f"backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
     if workers is not None and (not isinstance(workers, int) or workers < 1):
-        raise ValueError(f"workers: expected a positive integer, got {workers!r}")
+        raise ArgumentError(f"workers: expected a positive integer, got {workers!r}")
     if chunksize is not None and (not isinstance(chunksize, int) or chunksize < 1):
-        raise ValueError(f"chunksize: expected a positive integer, got {chunksize!r}")
+        raise ArgumentError(f"chunksize: expected a positive integer, got {chunksize!r}")
     sets = expand(parameters)
     fixed = dict(fixed or {})
     n = len(sets)
@@ -395,7 +396,7 @@ def pareto_front(table, minimize: Sequence[str] = (), maximize: Sequence[str] = 
 
     minimize, maximize = list(minimize), list(maximize)
     if not minimize and not maximize:
-        raise ValueError("pareto_front: give at least one column to minimize or maximize")
+        raise ArgumentError("pareto_front: give at least one column to minimize or maximize")
     frame = table if isinstance(table, pd.DataFrame) else pd.DataFrame(table)
     missing = [c for c in minimize + maximize if c not in frame.columns]
     if missing:
@@ -440,5 +441,5 @@ def write_table(table, path: str | PathLike) -> Path:
         with atomic_path(p) as tmp:
             table.to_parquet(tmp, index=False)
     else:
-        raise ValueError(f"write_table: {p}: expected a .csv or .parquet file name")
+        raise ArgumentError(f"write_table: {p}: expected a .csv or .parquet file name")
     return p

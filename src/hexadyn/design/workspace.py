@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import ModelError
+from ..errors import ArgumentError, ModelError
 from ..kinematics.motion import AXES, axis_index
 from ..kinematics.rotation import rpy_matrix
 from ..model.actuators import ActuatorLimits
@@ -147,7 +147,7 @@ def workspace_volume(
     from scipy.stats import qmc
 
     if replicates < 2:
-        raise ValueError(f"replicates: need at least 2 for an error estimate, got {replicates}")
+        raise ArgumentError(f"replicates: need at least 2 for an error estimate, got {replicates}")
     rpy = np.asarray(orientation, dtype=float)
     lmin, lmax = stroke_bounds(hexapod, limits)
     lo, hi = _position_box(hexapod, rpy, lmax)

@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike
 
 from .inverse import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
 from .._arrays import per_leg
-from ..errors import ModelError
+from ..errors import ArgumentError, ArgumentTypeError, ModelError
 from ..model.hexapod import Hexapod
 from ..kinematics.inverse import leg_kinematics
 from ..model.loads import ExternalLoad
@@ -297,15 +297,15 @@ def simulate_tracking(
 def _check_tracking(motion, substeps, length_noise, velocity_noise) -> int:
     """The arguments of :func:`simulate_tracking` checked; returns ``substeps`` as an int."""
     if not isinstance(motion, Motion):
-        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
+        raise ArgumentTypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
     if motion.n_samples < 2:
-        raise ValueError("motion: needs at least 2 samples (the control instants)")
+        raise ArgumentError("motion: needs at least 2 samples (the control instants)")
     substeps = int(substeps)
     if substeps < 1:
-        raise ValueError(f"substeps: must be >= 1, got {substeps}")
+        raise ArgumentError(f"substeps: must be >= 1, got {substeps}")
     for name, v in (("length_noise", length_noise), ("velocity_noise", velocity_noise)):
         if not (np.isfinite(v) and v >= 0):
-            raise ValueError(f"{name}: must be >= 0, got {v!r}")
+            raise ArgumentError(f"{name}: must be >= 0, got {v!r}")
     return substeps
 
 

@@ -66,10 +66,10 @@ from ._platform_kernels import (
     _singular_margin,
 )
 from .inverse import STANDARD_GRAVITY, gravity_vector
-from .._arrays import as_array
-from ..errors import ModelError
+from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, sample_count
+from ..errors import ArgumentError, ArgumentTypeError, ModelError
 from .._kernels import rpy_batch as _rpy_batch
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, as_max_condition
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import POSE_COLUMNS
 
@@ -114,7 +114,8 @@ class TimedLoad:
             raise ModelError(f"TimedLoad.load: expected an ExternalLoad, got {type(self.load).__name__}")
         if self.load.samples != 1:
             raise ModelError("TimedLoad.load: force and moment must be constant (3,) in a simulation")
-        start, stop = float(self.start), float(self.stop)
+        start = as_float(self.start, "TimedLoad.start", dim="time", error=ModelError, allow_inf=True)
+        stop = as_float(self.stop, "TimedLoad.stop", dim="time", error=ModelError, allow_inf=True)
         if not stop > start:
             raise ModelError(f"TimedLoad: stop ({stop!r} s) must come after start ({start!r} s)")
         object.__setattr__(self, "start", start)
@@ -291,7 +292,7 @@ class _FunctionForces:
         state = PlatformState(y[:3].copy(), m.R.copy(), y[7:].copy(), m.L.copy(), m.Ld.copy())
         F = np.asarray(self.fn(t, state), dtype=float)
         if F.shape != (6,) or not np.all(np.isfinite(F)):
-            raise ValueError(f"leg_forces(t={t:.6g}, state) must return 6 finite forces [N], got {F!r}")
+            raise ArgumentError(f"leg_forces(t={t:.6g}, state) must return 6 finite forces [N], got {F!r}")
         return F
 
     def rhs(self, model: _Model, active: np.ndarray):
@@ -305,17 +306,15 @@ def _leg_force_source(leg_forces, force_times, interpolation, t0, model):
     """The leg forces argument of :func:`forward_dynamics`, checked: a function or samples."""
     if callable(leg_forces):
         return _FunctionForces(leg_forces, model)
-    arr = np.asarray(leg_forces, dtype=float)
-    if arr.shape == (6,):
+    arr, single = as_batch(leg_forces, (6,), "leg_forces", dim="force")
+    if single:
         ftimes = np.array([t0])
-        arr = arr[None]
     else:
-        arr = as_array(arr, (arr.shape[0] if arr.ndim == 2 else -1, 6), "leg_forces")
         if force_times is None:
-            raise TypeError("leg_forces: sampled forces (M, 6) need force_times (M,) [s]")
+            raise ArgumentTypeError("leg_forces: sampled forces (M, 6) need force_times (M,) [s]")
         ftimes = as_array(force_times, (arr.shape[0],), "force_times")
         if np.any(np.diff(ftimes) <= 0):
-            raise ValueError("force_times: must be strictly increasing")
+            raise ArgumentError("force_times: must be strictly increasing")
     return _SampledForces(ftimes, arr, interpolation)
 
 
@@ -411,17 +410,28 @@ class _StopEvents:
 # -- the integrator ----------------------------------------------------------------------
 
 
+#: Smallest relative tolerance scipy's integrators accept (100 machine epsilons).
+MIN_RTOL = 100 * np.finfo(float).eps
+#: Most integration steps ``max_step`` may force over ``t_span``.
+MAX_STEPS = 1e8
+#: Bytes per output time of a simulation: state (13), pose, rates, leg lengths and speeds,
+#: forces and their parts, with a margin.
+_BYTES_PER_OUTPUT = 8 * 64
+
+
 def _output_times(t0: float, t1: float, t_eval, sample_rate: float) -> np.ndarray:
     """``t_eval`` checked, or ``t0, t0 + 1/sample_rate, ..., t1`` [s]."""
     if t_eval is None:
+        sample_count(t1 - t0, sample_rate, bytes_per_sample=_BYTES_PER_OUTPUT, names=("t_span", "sample_rate"),
+                     hint="lower sample_rate, or pass t_eval")
         n_out = int(math.floor((t1 - t0) * float(sample_rate) * (1 + 1e-12))) + 1
         out_t = t0 + np.arange(n_out) / float(sample_rate)
         if out_t[-1] < t1 - 1e-12 * max(1.0, abs(t1)):
             out_t = np.append(out_t, t1)
         return out_t
-    out_t = np.asarray(t_eval, dtype=float)
+    out_t = as_array(t_eval, (None,), "t_eval", dim="time")
     if out_t.ndim != 1 or np.any(np.diff(out_t) < 0) or out_t[0] < t0 or out_t[-1] > t1:
-        raise ValueError("t_eval: must be sorted and within t_span")
+        raise ArgumentError("t_eval: must be sorted and within t_span")
     return out_t
 
 
@@ -525,9 +535,18 @@ def forward_dynamics(
     UnreachablePoseError, SingularPoseError
         If the initial pose is already outside the limits or singular.
     """
-    t0, t1 = (float(v) for v in t_span)
-    if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
-        raise ValueError(f"t_span: expected (t0, t1) with t1 > t0, got {t_span!r}")
+    hexapod = as_hexapod(hexapod)
+    t0, t1 = (float(v) for v in as_array(t_span, (2,), "t_span", dim="time"))
+    if not t1 > t0:
+        raise ArgumentError(f"t_span: expected (t0, t1) with t1 > t0, got {t_span!r}")
+    interpolation = as_choice(interpolation, "interpolation", ("previous", "linear", "cubic"))
+    rtol = as_float(rtol, "rtol", ge=MIN_RTOL)
+    atol = as_float(atol, "atol", ge=1e-200)
+    max_step = as_float(max_step, "max_step", dim="time", ge=(t1 - t0) / MAX_STEPS, allow_inf=True)
+    sample_rate = as_float(sample_rate, "sample_rate", dim="frequency", positive=True)
+    max_condition = None if max_condition is None else as_max_condition(max_condition)
+    if not isinstance(method, str):
+        as_instance(method, "method", str, hint="a scipy.integrate.solve_ivp method name such as 'DOP853'")
     g = gravity_vector(gravity)
     timed = _timed(loads)
     model = _Model(hexapod, timed, g)

@@ -29,7 +29,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_limits
+from .._arrays import as_float, as_limits
 from .._arrays import per_leg as _per_leg
 from ..errors import ModelError
 
@@ -204,12 +204,7 @@ class ActuatorLimits:
             value = getattr(self, f.name)
             if value is None or f.name == "stroke":
                 continue
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise ModelError(f"ActuatorLimits.{f.name}: expected a number, got {value!r}") from None
-            if not (np.isfinite(value) and value > 0):
-                raise ModelError(f"ActuatorLimits.{f.name}: must be a positive finite number, got {value!r}")
+            value = as_float(value, f"ActuatorLimits.{f.name}", error=ModelError, positive=True)
             object.__setattr__(self, f.name, value)
 
 

@@ -92,10 +92,11 @@ def stack_loads(loads, n_samples: int):
     1 nor ``n_samples`` is an error naming it.
     """
     try:
-        if isinstance(loads, (str, bytes, dict, ExternalLoad)):
-            raise TypeError
-        loads = tuple(loads)
+        iterable = not isinstance(loads, (str, bytes, dict, ExternalLoad))
+        loads = tuple(loads) if iterable else loads
     except TypeError:
+        iterable = False
+    if not iterable:
         hint = "wrap a single load in a list: loads=[load]" if isinstance(loads, ExternalLoad) else "or ()"
         as_instance(loads, "loads", (tuple, list), error=ModelError, hint=f"a sequence of ExternalLoad; {hint}")
     for k, load in enumerate(loads):
