@@ -24,6 +24,7 @@ from __future__ import annotations
 import itertools
 import math
 import os
+import re
 from collections.abc import Callable, Mapping, Sequence
 from os import PathLike
 from pathlib import Path
@@ -31,10 +32,13 @@ from typing import Any
 
 import numpy as np
 
+from .._arrays import as_float
 from ..errors import ArgumentError, ArgumentTypeError
 from .._progress import progress_bar
 
 __all__ = [
+    "failure_summary",
+    "describe_failures",
     "sweep",
     "expand",
     "symmetric_metrics",
@@ -301,9 +305,11 @@ def symmetric_hexapod(params: Mapping[str, Any]):
     missing = [k for k in _GEOMETRY if p[k] is None]
     if missing:
         raise ModelError(f"symmetric_metrics: missing parameter(s) {', '.join(missing)}")
-    hexapod = Hexapod.symmetric(**{k: float(p[k]) for k in _GEOMETRY},
-                                platform=RigidBody.disc(mass=float(p["platform_mass"]), radius=float(p["platform_radius"])),
-                                name="symmetric")
+    geometry = {k: as_float(p[k], k, error=ModelError) for k in _GEOMETRY}  # named as in the sweep
+    geometry["platform_radius"] = as_float(p["platform_radius"], "platform_radius", error=ModelError, positive=True)
+    body = RigidBody.disc(mass=as_float(p["platform_mass"], "platform_mass", error=ModelError, positive=True),
+                          radius=geometry["platform_radius"])
+    hexapod = Hexapod.symmetric(**geometry, platform=body, name="symmetric")
     if p["payload_mass"]:
         hexapod = hexapod.with_payload(RigidBody.point_mass(float(p["payload_mass"]), (0.0, 0.0, float(p["payload_height"]))))
     L0 = hexapod.neutral_leg_lengths
@@ -380,6 +386,48 @@ def symmetric_metrics(params: Mapping[str, Any]) -> dict:
 
 #: Evaluators a sweep file can name (``evaluate = "symmetric"``) -> (function, parameters).
 EVALUATORS = {"symmetric": (symmetric_metrics, SYMMETRIC_PARAMETERS)}
+
+
+# -- failures ----------------------------------------------------------------------------
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def _cause(error: str) -> str:
+    """An error message with its numbers blanked: the geometries that failed for one reason
+    (``platform_radius: must be > 0 m, got -0.1`` and ``... got 0.0``) share it."""
+    return _NUMBER.sub("#", error)
+
+
+def failure_summary(table) -> list[dict]:
+    """The failed rows of a sweep table grouped by cause, most frequent first.
+
+    Returns
+    -------
+    list of dict
+        One per cause: ``count`` (rows that failed so), ``first_row`` (index of the first
+        such row), ``first_error`` (its ``error`` text) and ``cause`` (the text with numbers
+        blanked, ``#``).  Empty if no row failed.
+    """
+    failed = table.error[table.error.notna()]
+    groups: dict[str, dict] = {}
+    for row, error in failed.items():
+        key = _cause(str(error))
+        if key not in groups:
+            groups[key] = {"cause": key, "count": 0, "first_row": row, "first_error": str(error)}
+        groups[key]["count"] += 1
+    return sorted(groups.values(), key=lambda g: -g["count"])
+
+
+def describe_failures(table, limit: int = 3) -> str:
+    """One line: ``"4 of 6 geometries failed: 3 x <first error> (row 0); 1 x ..."``."""
+    causes = failure_summary(table)
+    if not causes:
+        return f"0 of {len(table)} geometries failed"
+    parts = [f"{c['count']} x {c['first_error']} (row {c['first_row']})" for c in causes[:limit]]
+    more = f"; and {len(causes) - limit} other cause(s)" if len(causes) > limit else ""
+    total = sum(c["count"] for c in causes)
+    return f"{total} of {len(table)} geometries failed: " + "; ".join(parts) + more
 
 
 # -- Pareto front ------------------------------------------------------------------------
