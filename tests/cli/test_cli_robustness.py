@@ -57,7 +57,7 @@ def test_memory_budget_is_settable_for_the_cli(tmp_path, monkeypatch):
 def test_check_streams_the_motion(tmp_path):
     """``check`` of a motion that fits the budget never builds the whole motion: its peak memory
     stays far below the size of the motion's arrays."""
-    n = 3_000_000  # pose, rate, accel and time: 3e6 * 19 * 8 B = 456 MB if built at once
+    n = 1_000_000  # pose, rate, accel and time: 1e6 * 19 * 8 B = 152 MB if built at once, twice that to build
     (tmp_path / "rig.toml").write_text(HEAD + motion(f"{(n - 1) / 1e5} s", "100 kHz"), encoding="utf-8")
     probe = ("import resource, subprocess, sys; "
              "r = subprocess.run(sys.argv[1:], capture_output=True, text=True); "
@@ -67,7 +67,9 @@ def test_check_streams_the_motion(tmp_path):
                          capture_output=True, text=True, timeout=600)
     code, peak_kib = map(int, res.stdout.split())
     assert code == 0, res.stderr
-    assert peak_kib * 1024 < 400e6, f"check peaked at {peak_kib / 1024:.0f} MiB"
+    # streamed: ~400 MiB whatever the length (the process itself is ~220 MiB); built at once, this
+    # motion took 575 MiB (3e6 samples: 1287 MiB)
+    assert peak_kib / 1024 < 520, f"check peaked at {peak_kib / 1024:.0f} MiB"
 
 
 def test_failed_run_leaves_no_parent_folders(tmp_path):

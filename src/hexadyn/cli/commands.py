@@ -230,15 +230,15 @@ def _in_config(config: Path, key: str, exc: Exception) -> CliError:
 def _analyse_chunks(cfg, config: Path, chunk: int):
     """Yield inverse-dynamics results over consecutive chunks of the motion.
 
-    A singular or unreachable sample is reported as if the whole motion had been run at once
-    (same sample index and time), prefixed with the config file.
+    The motion is built chunk by chunk too (:meth:`Config.motion_chunks`), so memory stays
+    bounded whatever its length.  A singular or unreachable sample is reported as if the whole
+    motion had been run at once (same sample index and time), prefixed with the config file.
     """
     from .. import ExternalLoad, inverse_dynamics
-    from ..errors import SingularPoseError, UnreachablePoseError
+    from ..errors import MemoryBudgetError, SingularPoseError, UnreachablePoseError
 
-    motion = cfg.motion
-    n = motion.n_samples
-    for start in range(0, n, chunk):
+    n = cfg.motion_samples
+    for start, piece in zip(range(0, n, chunk), cfg.motion_chunks(chunk)):
         stop = min(start + chunk, n)
         loads = [
             ld if ld.samples == 1 else ExternalLoad(ld.force[start:stop], ld.moment[start:stop] if ld.moment.shape[0] > 1 else ld.moment,
@@ -246,15 +246,17 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
             for ld in cfg.loads
         ]
         try:
-            yield inverse_dynamics(cfg.hexapod, motion[start:stop], loads=loads, gravity=cfg.gravity,
+            yield inverse_dynamics(cfg.hexapod, piece, loads=loads, gravity=cfg.gravity,
                                    max_condition=cfg.max_condition)
         except (SingularPoseError, UnreachablePoseError) as exc:
             if start:
                 try:
-                    inverse_dynamics(cfg.hexapod, motion, loads=cfg.loads, gravity=cfg.gravity,
+                    inverse_dynamics(cfg.hexapod, cfg.motion, loads=cfg.loads, gravity=cfg.gravity,
                                      max_condition=cfg.max_condition)
                 except (SingularPoseError, UnreachablePoseError) as full:
                     exc = full
+                except MemoryBudgetError:  # too long to run at once: the chunk's report stands
+                    pass
             raise _in_config(config, "motion", exc) from None
         except HexadynError as exc:
             raise _in_config(config, "load" if cfg.loads else "motion", exc) from None
@@ -309,7 +311,7 @@ def check_cmd(
 def _check_one(config: Path) -> None:
     cfg = _load(config)
     lines = [_describe(cfg)]
-    if cfg.motion is not None:
+    if cfg.spec.motion is not None:
         from ..dynamics.summary import LegSummary
 
         summary = LegSummary()
@@ -435,9 +437,9 @@ def run_cmd(
     formats = _formats(fmt) if plots else []
     _check_out(out, force)
     cfg = _load(config)
-    if cfg.motion is None:
+    if cfg.spec.motion is None:
         raise CliError(f"{config}: motion: missing; 'hexadyn run' needs a [motion] table (see docs/config.md)")
-    n = cfg.motion.n_samples
+    n = cfg.motion_samples
     stride = max(1, n // 20_000)
     keep: dict[str, list] = {"time": [], "leg_lengths": [], "leg_velocities": [], "leg_forces": [], "leg_stretch": []}
     summary = LegSummary()
