@@ -24,14 +24,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _kernels
-from .._arrays import as_batch
+from .._arrays import as_batch, as_float, as_instance
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
-from ..errors import ArgumentError, ModelError
+from ..errors import ArgumentError, ModelError, MotionError
 from ..kinematics.inverse import cond2, jacobian, leg_lengths, leg_vectors
 from ..kinematics.motion import Motion
 from ..kinematics.rotation import rpy_matrix
 from ..model.actuators import ActuatorLimits
-from ..model.hexapod import Hexapod
+from ..model.hexapod import Hexapod, as_hexapod, as_max_condition
 from ..model.loads import ExternalLoad
 
 __all__ = [
@@ -106,6 +106,21 @@ class JointLimits:
         return base, plat
 
 
+def design_args(hexapod, limits=None, joints=None, clearance=0.0, max_condition=None):
+    """The arguments every design analysis shares, checked at its boundary (names each one).
+
+    Returns ``(hexapod, limits, joints, clearance, max_condition)``; ``joints`` None becomes
+    the default :class:`JointLimits`.
+    """
+    hexapod = as_hexapod(hexapod)
+    if limits is not None:
+        as_instance(limits, "limits", ActuatorLimits, error=ModelError, hint="or None")
+    joints = JointLimits() if joints is None else as_instance(joints, "joints", JointLimits, error=ModelError)
+    clearance = as_float(clearance, "clearance", dim="length", ge=0)
+    max_condition = None if max_condition is None else as_max_condition(max_condition)
+    return hexapod, limits, joints, clearance, max_condition
+
+
 def stroke_bounds(hexapod: Hexapod, limits: ActuatorLimits | None) -> tuple[np.ndarray, np.ndarray]:
     """Shortest and longest leg lengths, (6,) each [m].
 
@@ -167,9 +182,9 @@ def feasible(
     ``clearance`` is the legs' capsule diameter [m] (0: unchecked); ``max_condition`` bounds
     :func:`scaled_condition_number` (None: unchecked; it is the costly part).
     """
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
     q, _ = as_batch(pose, (6,), "pose")
     lmin, lmax = stroke_bounds(hexapod, limits)
-    joints = joints or JointLimits()
     bc, pc = joints.cosines()
     n = q.shape[0]
     code = np.empty(n, np.int8)
@@ -202,6 +217,7 @@ def scaled_condition_number(hexapod: Hexapod, pose: ArrayLike, *, length_scale: 
     condition number no longer depends on the unit of length.  ``length_scale`` defaults to
     the platform's characteristic length: the mean distance of the platform joints from O'.
     """
+    hexapod = as_hexapod(hexapod)
     q, single = as_batch(pose, (6,), "pose")
     Lc = _length_scale(hexapod, length_scale)
     J = jacobian(hexapod, q)
@@ -254,6 +270,8 @@ def check_motion(
     Returns the first violating sample (earliest in time; at equal times the geometric
     limits first), its leg, the limit, the value and the bound.
     """
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
+    as_instance(motion, "motion", Motion, error=MotionError, hint="see Motion.at_rest for poses")
     feas = feasible(hexapod, motion.pose, limits, joints=joints, clearance=clearance, max_condition=max_condition)
     # the ratings are checked only before the first geometric violation: a rating broken
     # there is earlier, so it wins; otherwise the geometric violation is the first
