@@ -67,7 +67,7 @@ from ._platform_kernels import (
 )
 from .inverse import STANDARD_GRAVITY, gravity_vector
 from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, sample_count
-from ..errors import ArgumentError, ArgumentTypeError, ModelError
+from ..errors import ArgumentError, ArgumentTypeError, HexadynError, ModelError
 from .._kernels import rpy_batch as _rpy_batch
 from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, as_max_condition
 from ..model.loads import ExternalLoad
@@ -557,7 +557,13 @@ def forward_dynamics(
     cuts = sorted({t for tl in timed for t in (tl.start, tl.stop) if t0 < t < t1})
     out_t = _output_times(t0, t1, t_eval, sample_rate)
     solver = dict(method=method, rtol=rtol, atol=atol, max_step=max_step)
-    outputs, outcome = _integrate(model, forces, events, y0, [t0, *cuts, t1], out_t, solver)
+    try:
+        outputs, outcome = _integrate(model, forces, events, y0, [t0, *cuts, t1], out_t, solver)
+    except HexadynError:
+        raise
+    except (ValueError, ArithmeticError) as exc:  # scipy's integrator or its event search gave up
+        raise ArgumentError(f"leg_forces: the integration failed ({' '.join(str(exc).split())}); check the "
+                            "forces, their units and rtol/atol/max_step") from None
     return _result(model, *outputs, *outcome, method, rtol, atol)
 
 
