@@ -30,16 +30,6 @@ SCALAR_BOUND = 8.5e6
 SIMD_BOUND = 77e6
 
 
-def best_cpu(fn, repeat: int) -> float:
-    """Best CPU time of ``repeat`` calls [s]: on a shared machine, the time this process ran."""
-    best = np.inf
-    for _ in range(repeat):
-        t0 = time.process_time()
-        fn()
-        best = min(best, time.process_time() - t0)
-    return best
-
-
 def kernel_flops() -> dict[str, int]:
     """Operations per pose in the generated lane kernel (read with ast), plus sin/cos."""
     import ast
@@ -97,7 +87,7 @@ def main() -> None:
         ("fast path, forces+lengths+speeds, 1 thr",
          lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=full, parallel=False)),
     ]
-    rows = [(name, best_of(fn, reps), best_cpu(fn, reps)) for name, fn in cases]
+    rows = [(name, best_of(fn, reps), best_of(fn, reps, time.process_time)) for name, fn in cases]
     n_np = 2000
     t_np = best_of(lambda: [numpy_per_pose(hexapod, motion.pose[i], motion.pose_rate[i], motion.pose_accel[i])
                             for i in range(n_np)], 3) / n_np * n_big
