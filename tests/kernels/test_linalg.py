@@ -16,7 +16,7 @@ def random_matrices(n, seed=0):
 def test_inverse_and_determinant_match_numpy():
     for A in random_matrices(50):
         M = np.hstack([A, np.eye(6)])
-        det = _kernels.gauss_jordan(M, 0.0)
+        det = _kernels.gauss_jordan(M, 12, 0.0)
         assert det == pytest.approx(np.linalg.det(A), rel=1e-12)
         np.testing.assert_allclose(M[:, :6], np.eye(6), atol=1e-12)
         np.testing.assert_allclose(M[:, 6:], np.linalg.inv(A), rtol=1e-10, atol=1e-12)

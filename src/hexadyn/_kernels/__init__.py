@@ -9,7 +9,7 @@ output array is passed in and filled in place.  Each module is compiled with ``c
 
 Modules, bottom first:
 
-* ``linalg``: the one 6 x 6 elimination (:func:`linalg._elimination`, compiled per use) and what is read from
+* ``linalg``: the one 6 x 6 elimination (:func:`linalg.gauss_jordan`) and what is read from
   it: inverse, solve, determinant, 1-norm condition number;
 * ``geometry``: rotation matrix and its roll-pitch-yaw angles, body rates, leg rows, leg
   lengths and kinematics of a batch;

@@ -16,92 +16,73 @@ from numba import njit
 from ._jit import JIT
 
 
-def _elimination(ncols, full, inline="never"):
-    """The elimination of ``M (6, ncols)``, compiled for one ``ncols`` and one sweep.
+@njit(**JIT)
+def gauss_jordan(M, ncols, tiny, full=True):
+    """Gaussian elimination with partial pivoting of M (6, ncols), in place.
 
-    ``ncols`` and ``full`` are constants of each compiled copy (closure variables are frozen
-    at compile time), so every loop has a fixed trip count and the unused sweep is pruned:
-    one source, specialised per use.  ``inline="always"`` inlines the copy into its caller
-    (numba passes arrays as large structs, so a call in the forward-kinematics Newton loop
-    costs measurably); the forward sweep of :func:`solve` is inlined, which with the FK
-    kernel's small helpers inlined too restores the speed the FK had before the one
-    elimination replaced its own copy (about 15 % lost otherwise).
+    The pivoting (and so the determinant and the singularity test) is shared by two sweeps:
+    ``full`` (Gauss-Jordan) divides each pivot row by its pivot and clears the pivot column
+    from all other rows, so the left 6 x 6 block ends as the identity and columns
+    6 .. ncols - 1 hold ``A^-1 @ M[:, 6:]`` (with the identity there, the inverse);
+    ``full=False`` clears it only below the diagonal, leaving the upper triangle (pivots on
+    the diagonal), half the work for one right-hand side, which :func:`solve` back-substitutes.
+
+    Parameters
+    ----------
+    M : ndarray, shape (6, ncols), float64
+        ``[A | B]``, overwritten.
+    ncols : int
+        Number of columns of M used (6: determinant only; 7: one right-hand side; 12: inverse).
+    tiny : float
+        Absolute pivot threshold: a pivot whose magnitude is <= ``tiny`` (or not finite) counts
+        as zero.  ``0.0`` stops only at exactly singular matrices.
+    full : bool
+        Clear the pivot columns above the diagonal too (Gauss-Jordan).
+
+    Returns
+    -------
+    float
+        ``det A`` (the product of the pivots, sign from the row swaps), or exactly 0.0 if a
+        pivot was <= ``tiny``; M is then left part-reduced.  For the package's leg Jacobians
+        (entries ~1 and ~hexapod size) six pivots above ``tiny`` do not underflow.
+
+    Every loop has a fixed trip count, which lets the compiler unroll it; for several
+    right-hand sides this is faster than LU with separate substitutions.
     """
-
-    @njit(inline=inline, **JIT)
-    def eliminate(M, tiny):
-        """Gaussian elimination with partial pivoting of M (6, ncols), in place.
-
-        The pivoting (and so the determinant and the singularity test) is shared by two sweeps:
-        ``full`` (Gauss-Jordan) divides each pivot row by its pivot and clears the pivot column
-        from all other rows, so the left 6 x 6 block ends as the identity and columns
-        6 .. ncols - 1 hold ``A^-1 @ M[:, 6:]`` (with the identity there, the inverse);
-        ``full=False`` clears it only below the diagonal, leaving the upper triangle (pivots on
-        the diagonal), half the work for one right-hand side, which :func:`solve` back-substitutes.
-
-        Parameters
-        ----------
-        M : ndarray, shape (6, ncols), float64
-            ``[A | B]``, overwritten (ncols, fixed per copy: 6 determinant only, 7 one
-            right-hand side, 12 inverse).
-        tiny : float
-            Absolute pivot threshold: a pivot whose magnitude is <= ``tiny`` (or not finite) counts
-            as zero.  ``0.0`` stops only at exactly singular matrices.
-
-        Returns
-        -------
-        float
-            ``det A`` (the product of the pivots, sign from the row swaps), or exactly 0.0 if a
-            pivot was <= ``tiny``; M is then left part-reduced.  For the package's leg Jacobians
-            (entries ~1 and ~hexapod size) six pivots above ``tiny`` do not underflow.
-
-        Every loop has a fixed trip count, which lets the compiler unroll it; for several
-        right-hand sides this is faster than LU with separate substitutions.
-        """
-        det = 1.0
-        for k in range(6):
-            p = k
-            big = abs(M[k, k])
-            for i in range(k + 1, 6):
-                if abs(M[i, k]) > big:
-                    big = abs(M[i, k])
-                    p = i
-            if big <= tiny or not math.isfinite(big):
-                return 0.0
-            if p != k:
-                det = -det
-                for j in range(ncols):
-                    tmp = M[k, j]
-                    M[k, j] = M[p, j]
-                    M[p, j] = tmp
-            det *= M[k, k]
-            inv = 1.0 / M[k, k]
-            if full:
-                for j in range(ncols):
-                    M[k, j] *= inv
-                for i in range(6):
-                    if i != k:
-                        f = M[i, k]
-                        if f != 0.0:
-                            for j in range(ncols):
-                                M[i, j] -= f * M[k, j]
-            else:
-                for i in range(k + 1, 6):
-                    f = M[i, k] * inv
+    det = 1.0
+    for k in range(6):
+        p = k
+        big = abs(M[k, k])
+        for i in range(k + 1, 6):
+            if abs(M[i, k]) > big:
+                big = abs(M[i, k])
+                p = i
+        if big <= tiny or not math.isfinite(big):
+            return 0.0
+        if p != k:
+            det = -det
+            for j in range(ncols):
+                tmp = M[k, j]
+                M[k, j] = M[p, j]
+                M[p, j] = tmp
+        det *= M[k, k]
+        inv = 1.0 / M[k, k]
+        if full:
+            for j in range(ncols):
+                M[k, j] *= inv
+            for i in range(6):
+                if i != k:
+                    f = M[i, k]
                     if f != 0.0:
-                        for j in range(k, ncols):
+                        for j in range(ncols):
                             M[i, j] -= f * M[k, j]
-        return det
-
-    return eliminate
-
-
-#: [A | I] (6, 12) -> [I | A^-1]; returns det A (Gauss-Jordan, ``full``).
-gauss_jordan = _elimination(12, True)
-#: [A | b] (6, 7) -> upper triangle (forward sweep only), for :func:`solve`.
-_forward_sweep7 = _elimination(7, False, "always")
-#: A (6, 6) -> upper triangle, for :func:`determinant`.
-_forward_sweep6 = _elimination(6, False)
+        else:
+            for i in range(k + 1, 6):
+                f = M[i, k] * inv
+                if f != 0.0:
+                    for j in range(k, ncols):
+                        M[i, j] -= f * M[k, j]
+    return det
 
 
 @njit(**JIT)
@@ -132,7 +113,7 @@ def cond1(J, M):
             M[i, 6 + j] = 1.0 if i == j else 0.0
         if col > norm:
             norm = col
-    if gauss_jordan(M, 0.0) == 0.0:
+    if gauss_jordan(M, 12, 0.0) == 0.0:
         return np.inf
     return _inverse_cond1(norm, M)
 
@@ -153,7 +134,7 @@ def _invert_transpose(J, n, M):
             srow += abs(J[n, i, j])
         if srow > norm:
             norm = srow
-    if gauss_jordan(M, 0.0) == 0.0:
+    if gauss_jordan(M, 12, 0.0) == 0.0:
         return np.inf
     return _inverse_cond1(norm, M)
 
@@ -180,7 +161,7 @@ def _solve_wrenches(J, n, M, rhs, force_parts):
     return cond
 
 
-@njit(inline="always", **JIT)
+@njit(**JIT)
 def _load(J, A, rtol):
     """Copy J (6, 6) into A[:, :6]; return the absolute pivot threshold rtol * max |J_ij|."""
     big = 0.0
@@ -202,7 +183,7 @@ def solve(J, rhs, x, A, rtol):
     tiny = _load(J, A, rtol)
     for i in range(6):
         A[i, 6] = rhs[i]
-    det = _forward_sweep7(A, tiny)
+    det = gauss_jordan(A, 7, tiny, False)
     if det != 0.0:
         for i in range(5, -1, -1):
             acc = A[i, 6]
@@ -215,4 +196,4 @@ def solve(J, rhs, x, A, rtol):
 @njit(**JIT)
 def determinant(J, A, rtol):
     """det J (J (6, 6); A (6, >= 6) scratch); 0.0 if a pivot is below rtol * max |J_ij|."""
-    return _forward_sweep6(A, _load(J, A, rtol))
+    return gauss_jordan(A, 6, _load(J, A, rtol), False)
