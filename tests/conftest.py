@@ -77,3 +77,21 @@ def _numpy_errors():
 
 
 __all__ = ["hexadyn", "symmetric_hexapod", "random_body", "random_poses", "random_rotation"]
+
+
+def random_hexapod(rng) -> Hexapod:
+    """A random, fully asymmetric 6-6 hexapod with a random platform body and payload."""
+    base = symmetric_hexapod(
+        base_radius=rng.uniform(0.2, 0.6),
+        platform_radius=rng.uniform(0.1, 0.35),
+        base_spacing=rng.uniform(0.1, 0.8),
+        platform_spacing=rng.uniform(0.1, 0.8),
+        neutral_height=rng.uniform(0.3, 0.7),
+    )
+    # break every symmetry: jitter all joints by up to 2 cm
+    return Hexapod(
+        base_joints=base.base_joints + rng.uniform(-0.02, 0.02, (6, 3)),
+        platform_joints=base.platform_joints + rng.uniform(-0.02, 0.02, (6, 3)),
+        platform=random_body(rng),
+        neutral_pose=base.neutral_pose,
+    ).with_payload(random_body(rng))

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import reference
-from conftest import random_body, random_poses, symmetric_hexapod
+from conftest import random_body, random_hexapod, random_poses, symmetric_hexapod
 from hexadyn import (
     ExternalLoad,
     Hexapod,
@@ -21,28 +21,11 @@ from hexadyn import (
 )
 
 
-def _random_hexapod(rng):
-    base = symmetric_hexapod(
-        base_radius=rng.uniform(0.2, 0.6),
-        platform_radius=rng.uniform(0.1, 0.35),
-        base_spacing=rng.uniform(0.1, 0.8),
-        platform_spacing=rng.uniform(0.1, 0.8),
-        neutral_height=rng.uniform(0.3, 0.7),
-    )
-    # break every symmetry: jitter all joints by up to 2 cm
-    return Hexapod(
-        base_joints=base.base_joints + rng.uniform(-0.02, 0.02, (6, 3)),
-        platform_joints=base.platform_joints + rng.uniform(-0.02, 0.02, (6, 3)),
-        platform=random_body(rng),
-        neutral_pose=base.neutral_pose,
-    ).with_payload(random_body(rng))
-
-
 @settings(max_examples=40, deadline=None)
 @given(st.integers(0, 2**32 - 1))
 def test_agrees_with_plain_reference_on_random_geometries(seed):
     rng = np.random.default_rng(seed)
-    hexapod = _random_hexapod(rng)
+    hexapod = random_hexapod(rng)
     n = 8
     q = random_poses(rng, hexapod, n, trans=0.03, rot=0.15)
     qd = rng.normal(0, 1, (n, 6))
@@ -64,7 +47,7 @@ def test_agrees_with_plain_reference_on_random_geometries(seed):
 @given(st.integers(1, 30), st.integers(0, 2**32 - 1))
 def test_batch_equals_per_sample_loop(n, seed):
     rng = np.random.default_rng(seed)
-    hexapod = _random_hexapod(rng)
+    hexapod = random_hexapod(rng)
     q = random_poses(rng, hexapod, n, trans=0.03, rot=0.15)
     qd, qdd = rng.normal(size=(n, 6)), rng.normal(size=(n, 6))
     load_rows = rng.normal(size=(n, 3))

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from numba import njit
 
-from conftest import random_body, random_poses, symmetric_hexapod
+from conftest import random_body, random_hexapod, random_poses, symmetric_hexapod
 from hexadyn import (
     ExternalLoad,
     FeedForward,
@@ -41,22 +41,6 @@ def _close(fast, ref):
     assert np.all(err <= RTOL * scale), f"worst relative error {np.max(err / scale):.3g}"
 
 
-def _random_hexapod(rng):
-    base = symmetric_hexapod(
-        base_radius=rng.uniform(0.2, 0.6),
-        platform_radius=rng.uniform(0.1, 0.35),
-        base_spacing=rng.uniform(0.1, 0.8),
-        platform_spacing=rng.uniform(0.1, 0.8),
-        neutral_height=rng.uniform(0.3, 0.7),
-    )
-    return Hexapod(
-        base_joints=base.base_joints + rng.uniform(-0.02, 0.02, (6, 3)),
-        platform_joints=base.platform_joints + rng.uniform(-0.02, 0.02, (6, 3)),
-        platform=random_body(rng),
-        neutral_pose=base.neutral_pose,
-    ).with_payload(random_body(rng))
-
-
 def _random_loads(rng, n, per_sample):
     loads = [
         ExternalLoad(force=rng.normal(0, 30, 3), moment=rng.normal(0, 3, 3), point=rng.uniform(-0.1, 0.1, 3)),
@@ -72,7 +56,7 @@ def _random_loads(rng, n, per_sample):
 
 
 def _random_case(rng, n, per_sample=False):
-    hexapod = _random_hexapod(rng)
+    hexapod = random_hexapod(rng)
     q = random_poses(rng, hexapod, n)
     motion = Motion(np.arange(n) * 1e-3, q, rng.normal(0, 1.0, (n, 6)), rng.normal(0, 10.0, (n, 6)))
     gravity = rng.normal(0, 9.81, 3) if rng.random() < 0.5 else rng.uniform(0, 20)
@@ -118,7 +102,7 @@ def test_parallel_path_equals_serial_bit_for_bit(seed):
 
 
 def test_massive_legs_take_the_full_path(rng):
-    hexapod = _random_hexapod(rng).with_legs(LegModel(cylinder_mass=1.5, cylinder_com=0.06, cylinder_inertia=3e-3,
+    hexapod = random_hexapod(rng).with_legs(LegModel(cylinder_mass=1.5, cylinder_com=0.06, cylinder_inertia=3e-3,
                                                       piston_mass=0.7, piston_com=0.08, piston_inertia=1.5e-3))
     q = random_poses(rng, hexapod, 20)
     motion = Motion(np.arange(20.0), q, rng.normal(size=(20, 6)), rng.normal(size=(20, 6)))
