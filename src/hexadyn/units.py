@@ -14,7 +14,7 @@ from functools import lru_cache
 from os import PathLike
 from pathlib import Path
 
-from .errors import optional_import
+from .errors import ArgumentError, optional_import
 
 __all__ = ["DIMENSIONS", "si", "si_pose", "to_si", "unit_factor", "split_column", "read_columns", "ColumnError"]
 
@@ -67,15 +67,15 @@ def unit_factor(unit: str, dimension: str) -> float:
     pint = optional_import("pint", "a quantity with a unit ('90 mm')")
 
     if dimension not in DIMENSIONS:
-        raise ValueError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
+        raise ArgumentError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
     ureg = _registry()
     try:
         q = ureg.Quantity(1.0, unit.strip() or "dimensionless")
         return float(q.to(DIMENSIONS[dimension] or "dimensionless").magnitude)
     except pint.DimensionalityError:
-        raise ValueError(f"unit {unit!r} is not {_a(dimension)} (expected something convertible to {DIMENSIONS[dimension] or '1'})") from None
+        raise ArgumentError(f"unit {unit!r} is not {_a(dimension)} (expected something convertible to {DIMENSIONS[dimension] or '1'})") from None
     except (pint.UndefinedUnitError, AttributeError, TypeError, ValueError, AssertionError, SyntaxError):
-        raise ValueError(f"unknown unit {unit!r} (expected {_a(dimension)}, e.g. {DIMENSIONS[dimension] or '1'})") from None
+        raise ArgumentError(f"unknown unit {unit!r} (expected {_a(dimension)}, e.g. {DIMENSIONS[dimension] or '1'})") from None
 
 
 def _is_quantity(value) -> bool:
@@ -125,7 +125,7 @@ def si(value, dimension: str, name: str, *, error: type[Exception] | None = None
     2.0
     """
     if dimension not in DIMENSIONS:
-        raise ValueError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
+        raise ArgumentError(f"unknown dimension {dimension!r}; valid: {', '.join(DIMENSIONS)}")
     if isinstance(value, (list, tuple)) and _holds_quantity(value):
         return [si(v, dimension, f"{name}[{k}]", error=error) for k, v in enumerate(value)]
     if not _is_quantity(value):
@@ -206,17 +206,21 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     pint = optional_import("pint", "a quantity with a unit ('90 mm')")
 
     if isinstance(value, bool):
-        raise ValueError(f"expected {_a(dimension)}, got the boolean {value!r}")
+        raise ArgumentError(f"expected {_a(dimension)}, got the boolean {value!r}")
     if isinstance(value, (int, float)):
         factor = 1.0 if default_unit is None else unit_factor(default_unit, dimension)
-        return float(value) * factor
+        try:
+            return float(value) * factor
+        except OverflowError:
+            raise ArgumentError(f"expected {_a(dimension)}, got an integer of {len(str(value))} digits, "
+                                "too large for a float") from None
     if not isinstance(value, str):
-        raise ValueError(f"expected a number or a string such as '90 mm', got {value!r}")
+        raise ArgumentError(f"expected a number or a string such as '90 mm', got {value!r}")
     ureg = _registry()
     try:
         q = ureg.Quantity(value.strip())
     except (pint.UndefinedUnitError, AttributeError, TypeError, ValueError, AssertionError, SyntaxError, pint.errors.DefinitionSyntaxError):
-        raise ValueError(f"cannot read {value!r} as {_a(dimension)} (write e.g. '90 mm', '30 deg', '0.5 Hz')") from None
+        raise ArgumentError(f"cannot read {value!r} as {_a(dimension)} (write e.g. '90 mm', '30 deg', '0.5 Hz')") from None
     if isinstance(q, (int, float)):
         return to_si(float(q), dimension, default_unit=default_unit)
     if q.dimensionless and default_unit is not None and str(q.units) == "dimensionless":
@@ -225,7 +229,7 @@ def to_si(value: float | int | str, dimension: str, *, default_unit: str | None 
     try:
         return float(q.to(target).magnitude)
     except pint.DimensionalityError:
-        raise ValueError(f"{value!r} is not {_a(dimension)} (its unit {q.units:~} has dimension {q.dimensionality}; expected {target})") from None
+        raise ArgumentError(f"{value!r} is not {_a(dimension)} (its unit {q.units:~} has dimension {q.dimensionality}; expected {target})") from None
 
 
 def split_column(header: str) -> tuple[str, str]:
@@ -248,7 +252,7 @@ def split_column(header: str) -> tuple[str, str]:
 HEADER_SI = {"time": "s", "length": "m", "angle": "rad", "force": "N", "moment": "N_m"}
 
 
-class ColumnError(ValueError):
+class ColumnError(ArgumentError):
     """A CSV table cannot be read into SI columns; the message names the file and the column.
 
     ``about`` says what is at fault: ``"file"`` (the file or a column of it) or ``"units"``

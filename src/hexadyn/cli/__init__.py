@@ -3,19 +3,66 @@
 :func:`main` is the console-script entry.  Every error hexadyn raises on purpose
 (:class:`~hexadyn.errors.HexadynError`, including :class:`~hexadyn.io.config.ConfigError`) and
 every operating-system error becomes one line on stderr, ``hexadyn: error: ...``, and exit
-status 2; ``--debug`` shows the traceback instead.  Commands live in
-:mod:`hexadyn.cli.commands`.
+status 2; ``--debug`` shows the traceback instead.  Ctrl-C prints one line and exits 130; a
+closed output pipe (``hexadyn check ... | head -1``) ends quietly with status 141 (128 +
+SIGPIPE), as Unix tools do.  Commands live in :mod:`hexadyn.cli.commands`.
 """
 
 from __future__ import annotations
 
 import os
+import signal
 import sys
+import threading
+from contextlib import contextmanager
 
-__all__ = ["main", "EXIT_USAGE"]
+__all__ = ["main", "EXIT_USAGE", "EXIT_INTERRUPTED", "EXIT_PIPE"]
 
 #: Exit status of every bad input (as click uses for usage errors).
 EXIT_USAGE = 2
+#: Exit status after Ctrl-C (128 + SIGINT).
+EXIT_INTERRUPTED = 130
+#: Exit status when stdout is a pipe whose reader has gone (128 + SIGPIPE).
+EXIT_PIPE = 128 + 13
+INTERRUPTED = "hexadyn: interrupted; no output was left behind"
+
+
+class _Interrupted(BaseException):
+    """Ctrl-C, raised by our SIGINT handler.  Not a KeyboardInterrupt, so that typer does not
+    turn it into a silent exit status; a BaseException, so that every ``finally`` and every
+    clean-up of temporary outputs still runs."""
+
+
+@contextmanager
+def _interrupts():
+    """While the command runs, Ctrl-C raises :class:`_Interrupted` (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        raise _Interrupted()
+
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _pipe_closed() -> bool:
+    """True if click/typer met a closed stdout pipe (they then wrap the streams so)."""
+    return type(sys.stdout).__name__ == "PacifyFlushWrapper"
+
+
+def _exit_quietly_on_closed_pipe():
+    """Leave with the conventional status; point stdout at /dev/null so the final flush is silent."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.__stdout__.fileno())
+    except (OSError, AttributeError, ValueError):
+        pass
+    sys.exit(EXIT_PIPE)
 
 
 def _one_line(text: str) -> str:
@@ -94,6 +141,24 @@ def _exit_internal(exc: Exception) -> None:
 def main(argv: list[str] | None = None) -> None:
     """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
     _file_backend()
+    with _interrupts():
+        try:
+            _main(argv)
+        except _Interrupted:
+            print(INTERRUPTED, file=sys.stderr)
+            sys.exit(EXIT_INTERRUPTED)
+        except KeyboardInterrupt:  # Ctrl-C outside our handler (another thread's, say)
+            print(INTERRUPTED, file=sys.stderr)
+            sys.exit(EXIT_INTERRUPTED)
+        except BrokenPipeError:
+            _exit_quietly_on_closed_pipe()
+        except SystemExit:
+            if _pipe_closed():
+                _exit_quietly_on_closed_pipe()
+            raise
+
+
+def _main(argv: list[str] | None) -> None:
     from ..errors import HexadynError
 
     try:
@@ -124,15 +189,14 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(exc.exit_code)
     except aborts:
         print("hexadyn: aborted", file=sys.stderr)
-        sys.exit(130)
-    except KeyboardInterrupt:
-        print("hexadyn: interrupted; no output was left behind", file=sys.stderr)
-        sys.exit(130)
+        sys.exit(EXIT_INTERRUPTED)
     except HexadynError as exc:
         if debug:
             raise
         print(f"hexadyn: error: {_one_line(exc)}", file=sys.stderr)
         sys.exit(EXIT_USAGE)
+    except BrokenPipeError:
+        raise
     except OSError as exc:
         if debug:
             raise
@@ -144,6 +208,12 @@ def main(argv: list[str] | None = None) -> None:
         words = [a for a in args if not a.startswith("-")]
         _exit_if_missing_extra(exc, f"hexadyn {words[0]}" if words else "hexadyn")
         _exit_internal(exc)
+    except MemoryError as exc:
+        if debug:
+            raise
+        print(f"hexadyn: error: out of memory ({_one_line(exc) or 'MemoryError'}); lower the sample rate or the "
+              "duration, or lower HEXADYN_MEMORY_BUDGET so that such requests are refused up front", file=sys.stderr)
+        sys.exit(EXIT_USAGE)
     except Exception as exc:  # a bug: still one line, but say how to get the traceback
         if debug:
             raise

@@ -7,11 +7,7 @@ that need them, so ``hexadyn --version`` and ``hexadyn presets`` start fast.
 from __future__ import annotations
 
 import json
-import os
-import shutil
 import sys
-import tempfile
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -19,12 +15,9 @@ import typer
 
 from .._progress import progress_bar
 from ..errors import HexadynError
+from .outputs import CliError, _check_out, _names, output_folder, written_line
 
 __all__ = ["app", "CliError", "output_folder"]
-
-
-class CliError(HexadynError, ValueError):
-    """A bad command-line argument (an output folder in the way, a bad option value)."""
 
 
 app = typer.Typer(
@@ -65,62 +58,6 @@ def _root(
 
 
 # -- helpers -----------------------------------------------------------------------------
-
-
-def _check_out(out: Path, force: bool) -> Path:
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise CliError(f"--out {out}: exists and is not a folder")
-    if out.is_dir() and any(out.iterdir()) and not force:
-        raise CliError(f"--out {out}: folder exists and is not empty; pass --force to overwrite its files")
-    return out
-
-
-@contextmanager
-def output_folder(out: Path, force: bool):
-    """Yield a temporary sibling folder; on success move its files into ``out``.
-
-    A new (or empty) ``out`` is created by renaming the temporary folder; with ``--force`` an
-    existing folder gets each file replaced atomically (other files are kept).  On failure the
-    temporary folder is removed and ``out`` is untouched.
-    """
-    out = _check_out(out, force)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
-    try:
-        yield tmp
-        _publish_modes(tmp)
-        if out.is_dir() and not any(out.iterdir()):
-            out.rmdir()
-        if not out.exists():
-            os.rename(tmp, out)
-        else:
-            for f in sorted(tmp.iterdir()):
-                os.replace(f, out / f.name)
-            tmp.rmdir()
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-
-
-def _publish_modes(folder: Path) -> None:
-    """Give the folder the mode the umask allows (mkdtemp makes it private)."""
-    from .._files import umask
-
-    folder.chmod(0o777 & ~umask())
-
-
-def written_line(out: Path, names, started: float | None = None) -> str:
-    """The last line of a command that wrote files: how many, where, how long, which."""
-    import time
-
-    names = sorted(names)
-    took = f" in {time.perf_counter() - started:.2f} s" if started is not None else ""
-    return f"wrote {len(names)} file{'s' if len(names) != 1 else ''} to {out}{took}: {', '.join(names)}"
-
-
-def _names(folder: Path) -> list[str]:
-    return sorted(p.name for p in Path(folder).iterdir())
 
 
 def _load(config: Path):
@@ -167,22 +104,23 @@ def _in_config(config: Path, key: str, exc: Exception, cfg=None) -> CliError:
 def _analyse_chunks(cfg, config: Path, chunk: int):
     """Yield inverse-dynamics results over consecutive chunks of the motion.
 
-    A singular or unreachable sample is reported as if the whole motion had been run at once
-    (same sample index and time), prefixed with the config file; so is a singular pose
-    crossed between samples (the guard runs on each chunk and the sample before it).  A grid
-    too coarse for the motion gets one warning line on stderr.
+    The motion is built chunk by chunk too (:meth:`Config.motion_slice`), so memory stays
+    bounded whatever its length.  A singular or unreachable sample is reported as if the whole
+    motion had been run at once (same sample index and time), prefixed with the config file;
+    so is a singular pose crossed between samples (the guard runs on each chunk and the
+    sample before it).  A grid too coarse for the motion gets one warning line on stderr.
     """
     import numpy as np
 
     from .. import ExternalLoad, inverse_dynamics
     from ..dynamics.inverse import _inverse_dynamics
-    from ..errors import SingularPoseError, UnreachablePoseError
+    from ..errors import MemoryBudgetError, SingularPoseError, UnreachablePoseError
     from ..kinematics.sampling import undersampling_message
     from ..kinematics.singular import check_crossings
 
-    motion = cfg.motion
-    n = motion.n_samples
-    if (message := undersampling_message(motion)) is not None:
+    n = cfg.motion_samples
+    whole = cfg.continuous_motion
+    if (message := undersampling_message(whole)) is not None:
         typer.echo(f"hexadyn: warning: {config}: motion: {message}", err=True)
     previous = None  # Jacobian and condition number of the last sample of the previous chunk
     for start in range(0, n, chunk):
@@ -193,22 +131,25 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
             for ld in cfg.loads
         ]
         try:
-            res = _inverse_dynamics(cfg.hexapod, motion[start:stop], loads, cfg.gravity, cfg.max_condition,
-                                    "raise", guard=False)
-            if motion.is_continuous:
+            piece = cfg.motion_slice(max(start - 1, 0), stop)  # with the sample before, for the guard
+            res = _inverse_dynamics(cfg.hexapod, piece[1:] if start else piece, loads, cfg.gravity,
+                                    cfg.max_condition, "raise", guard=False)
+            if piece.is_continuous:
                 J, c = res.jacobian, res.condition_number
                 if previous is not None:
                     J, c = np.concatenate([previous[0], J]), np.concatenate([previous[1], c])
-                check_crossings(cfg.hexapod, motion[max(start - 1, 0):stop], cfg.max_condition, screen=(J, c))
+                check_crossings(cfg.hexapod, piece, cfg.max_condition, screen=(J, c))
                 previous = (J[-1:], c[-1:])
             yield res
         except (SingularPoseError, UnreachablePoseError) as exc:
             if start:
                 try:
-                    inverse_dynamics(cfg.hexapod, motion, loads=cfg.loads, gravity=cfg.gravity,
+                    inverse_dynamics(cfg.hexapod, cfg.motion, loads=cfg.loads, gravity=cfg.gravity,
                                      max_condition=cfg.max_condition)
                 except (SingularPoseError, UnreachablePoseError) as full:
                     exc = full
+                except MemoryBudgetError:  # too long to run at once: the chunk's report stands
+                    pass
             raise _in_config(config, "motion", exc, cfg) from None
         except HexadynError as exc:
             raise _in_config(config, "load" if cfg.loads else "motion", exc) from None
@@ -219,7 +160,7 @@ def _summary(cfg):
     from ..dynamics.inverse import Analysis, gravity_vector
     from ..dynamics.summary import LegSummary
 
-    motion = cfg.motion
+    motion = cfg.continuous_motion
     if not motion.is_continuous:
         return LegSummary()
     return LegSummary(Analysis(cfg.hexapod, motion, tuple(cfg.loads), gravity_vector(cfg.gravity), float(cfg.max_condition)))
@@ -282,7 +223,7 @@ def _check_one(config: Path) -> None:
         return
     cfg = _load(config)
     lines = [_describe(cfg)]
-    if cfg.motion is not None:
+    if cfg.spec.motion is not None:
         summary = _summary(cfg)
         for res in _analyse_chunks(cfg, config, CHUNK):
             summary.add(res)
@@ -406,9 +347,9 @@ def run_cmd(
     formats = _formats(fmt) if plots else []
     _check_out(out, force)
     cfg = _load(config)
-    if cfg.motion is None:
+    if cfg.spec.motion is None:
         raise CliError(f"{config}: motion: missing; 'hexadyn run' needs a [motion] table (see docs/config.md)")
-    n = cfg.motion.n_samples
+    n = cfg.motion_samples
     stride = max(1, n // 20_000)
     keep: dict[str, list] = {"time": [], "leg_lengths": [], "leg_velocities": [], "leg_forces": [], "leg_stretch": []}
     summary = _summary(cfg)

@@ -158,6 +158,10 @@ def sweep_cmd(
             client.close()
     elapsed = _time.perf_counter() - started
     objectives = spec.minimize + spec.maximize
+    failed = int(table.error.notna().sum())
+    if len(table) and failed == len(table):
+        why = sw.describe_failures(table).replace(f"{failed} of {len(table)} geometries", f"all {failed} geometries", 1)
+        raise CliError(f"{sweep_file}: {why}")
     missing = [c for c in objectives if c not in table.columns]
     if missing:
         raise CliError(f"{sweep_file}: sweep.pareto: no column(s) {', '.join(missing)} in the table; "
@@ -185,12 +189,17 @@ def sweep_cmd(
                                              f"{'max ' + ', '.join(spec.maximize) if spec.maximize else ''})").figure,
                         tmp / "pareto.png")
             written.append("pareto.png")
-    failed = int(table.error.notna().sum())
     typer.echo(f"swept {len(table)} geometries in {elapsed:.2f} s ({backend}); {failed} failed"
                + (f"; {int(table.pareto.sum())} on the Pareto front" if objectives else ""))
     if failed:
         first = table[table.error.notna()].iloc[0]
         typer.echo(f"  first failure (row {first.name}): {first.error}")
+        causes = sw.failure_summary(table)
+        typer.echo(f"  {failed} of {len(table)} geometries failed, by cause (the table has one error row each):")
+        for cause in causes[:10]:
+            typer.echo(f"    {cause['count']} x {cause['first_error']} (first: row {cause['first_row']})")
+        if len(causes) > 10:
+            typer.echo(f"    ... and {len(causes) - 10} other causes (see the error column)")
     typer.echo(written_line(out, written))
 
 

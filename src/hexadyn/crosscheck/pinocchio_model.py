@@ -28,6 +28,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation
 
+from .._arrays import as_array, as_float
+from ..errors import ModelError, ShapeError
+
 __all__ = [
     "STANDARD_GRAVITY",
     "build_model",
@@ -59,12 +62,9 @@ def _pinocchio():
 
 def _gravity(gravity: float | ArrayLike) -> np.ndarray:
     """Gravity in base components [m/s^2], shape (3,): a scalar points along -z."""
-    if np.ndim(gravity) == 0:
-        return np.array([0.0, 0.0, -float(gravity)])
-    g = np.array(gravity, dtype=np.float64)
-    if g.shape != (3,):
-        raise ValueError(f"gravity: expected a number or shape (3,), got shape {g.shape}")
-    return g
+    if np.ndim(gravity) == 0 and not isinstance(gravity, (str, bytes)):
+        return np.array([0.0, 0.0, -as_float(gravity, "gravity", dim="acceleration")])
+    return as_array(gravity, (3,), "gravity", dim="acceleration")
 
 
 def _motion_arrays(motion) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -72,7 +72,7 @@ def _motion_arrays(motion) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     qd = np.atleast_2d(np.asarray(motion.pose_rate, dtype=np.float64))
     qdd = np.atleast_2d(np.asarray(motion.pose_accel, dtype=np.float64))
     if not (q.shape == qd.shape == qdd.shape and q.shape[1:] == (6,)):
-        raise ValueError(
+        raise ShapeError(
             f"motion: pose, pose_rate, pose_accel must be (N, 6), got {q.shape}, {qd.shape}, {qdd.shape}"
         )
     return q, qd, qdd
@@ -258,7 +258,7 @@ def _load_rows(array: np.ndarray, n: int, what: str) -> np.ndarray:
     if arr.shape[0] == 1:
         return np.broadcast_to(arr, (n, 3))
     if arr.shape != (n, 3):
-        raise ValueError(f"{what}: expected (3,), (1, 3) or ({n}, 3), got {arr.shape}")
+        raise ShapeError(f"{what}: expected (3,), (1, 3) or ({n}, 3), got {arr.shape}")
     return arr
 
 
@@ -273,7 +273,7 @@ def _local_loads(loads: Sequence, R: np.ndarray) -> np.ndarray:
             f = np.einsum("nji,nj->ni", R, f)
             m = np.einsum("nji,nj->ni", R, m)
         elif load.frame != "platform":
-            raise ValueError(f"load frame: expected 'base' or 'platform', got {load.frame!r}")
+            raise ModelError(f"load frame: expected 'base' or 'platform', got {load.frame!r}")
         point = np.asarray(load.point, dtype=np.float64)
         out[:, :3] += f
         out[:, 3:] += m + np.cross(point, f)

@@ -22,7 +22,7 @@ from ..kinematics.motion import Motion
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
 from ..model.rigid_body import RigidBody
-from .feasibility import stroke_bounds
+from .feasibility import design_args, stroke_bounds
 from . import _display
 from ..model._display import Displayed
 
@@ -72,8 +72,9 @@ def payload_capacity(
     are affine in the payload mass m, ``F = F0 + m F1``, so the largest m with
     ``|F| <= limits.force`` for every leg and sample is found in closed form.
     """
+    hexapod, limits, _, _, _ = design_args(hexapod, limits)
     if limits is None or limits.force is None:
-        raise ModelError("payload_capacity: needs ActuatorLimits(force=...)")
+        raise ModelError("payload_capacity: needs ActuatorLimits(force=...) as limits")
     motion = Motion.at_rest(hexapod.neutral_pose) if motion is None else motion
     F0 = _actuator_force(hexapod, motion, loads, gravity)
     F1 = _actuator_force(hexapod.with_payload(RigidBody.point_mass(1.0, com)), motion, loads, gravity) - F0

@@ -24,16 +24,16 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _kernels
-from .._arrays import as_batch
+from .._arrays import as_batch, as_float, as_instance
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..dynamics.summary import LegSummary
-from ..errors import ModelError, _plain
+from ..errors import ArgumentError, ModelError, MotionError, _plain
 from ..kinematics.inverse import cond2, implausible, jacobian, leg_lengths, leg_vectors
 from ..kinematics.motion import Motion
 from ..kinematics.rotation import rpy_matrix
 from ..kinematics.singular import find_crossing
 from ..model.actuators import ActuatorLimits
-from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
 from ..units import si, si_pose
 from ..model.loads import ExternalLoad
 
@@ -109,6 +109,21 @@ class JointLimits:
         return base, plat
 
 
+def design_args(hexapod, limits=None, joints=None, clearance=0.0, max_condition=None):
+    """The arguments every design analysis shares, checked at its boundary (names each one).
+
+    Returns ``(hexapod, limits, joints, clearance, max_condition)``; ``joints`` None becomes
+    the default :class:`JointLimits`.
+    """
+    hexapod = as_hexapod(hexapod)
+    if limits is not None:
+        as_instance(limits, "limits", ActuatorLimits, error=ModelError, hint="or None")
+    joints = JointLimits() if joints is None else as_instance(joints, "joints", JointLimits, error=ModelError)
+    clearance = as_float(clearance, "clearance", dim="length", ge=0)
+    max_condition = check_max_condition(max_condition, optional=True)
+    return hexapod, limits, joints, clearance, max_condition
+
+
 def stroke_bounds(hexapod: Hexapod, limits: ActuatorLimits | None) -> tuple[np.ndarray, np.ndarray]:
     """Shortest and longest leg lengths, (6,) each [m].
 
@@ -170,11 +185,9 @@ def feasible(
     ``clearance`` is the legs' capsule diameter [m] (0: unchecked); ``max_condition`` bounds
     :func:`scaled_condition_number` (None: unchecked; it is the costly part).
     """
-    max_condition = check_max_condition(max_condition, optional=True)
-    clearance = si(clearance, "length", "clearance")
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
     q, _ = as_batch(si_pose(pose, "pose"), (6,), "pose")
     lmin, lmax = stroke_bounds(hexapod, limits)
-    joints = joints or JointLimits()
     bc, pc = joints.cosines()
     n = q.shape[0]
     code = np.empty(n, np.int8)
@@ -207,6 +220,7 @@ def scaled_condition_number(hexapod: Hexapod, pose: ArrayLike, *, length_scale: 
     condition number no longer depends on the unit of length.  ``length_scale`` defaults to
     the platform's characteristic length: the mean distance of the platform joints from O'.
     """
+    hexapod = as_hexapod(hexapod)
     q, single = as_batch(pose, (6,), "pose")
     Lc = _length_scale(hexapod, length_scale)
     J = jacobian(hexapod, q)
@@ -218,7 +232,7 @@ def scaled_condition_number(hexapod: Hexapod, pose: ArrayLike, *, length_scale: 
 def _length_scale(hexapod: Hexapod, length_scale: float | None) -> float:
     Lc = float(np.linalg.norm(hexapod.platform_joints, axis=1).mean()) if length_scale is None else float(length_scale)
     if not Lc > 0:
-        raise ValueError(f"length_scale: must be > 0 m, got {_plain(length_scale)}")
+        raise ArgumentError(f"length_scale: must be > 0 m, got {_plain(length_scale)}")
     return Lc
 
 
@@ -263,6 +277,8 @@ def check_motion(
     "singular" violation at the sample before it, and the speed and force ratings are
     checked against the continuous-time peaks (:class:`~hexadyn.dynamics.summary.LegSummary`).
     """
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
+    as_instance(motion, "motion", Motion, error=MotionError, hint="see Motion.at_rest for poses")
     feas = feasible(hexapod, motion.pose, limits, joints=joints, clearance=clearance, max_condition=max_condition)
     # the ratings are checked only before the first geometric violation: a rating broken
     # there is earlier, so it wins; otherwise the geometric violation is the first

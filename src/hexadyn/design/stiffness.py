@@ -28,7 +28,7 @@ from .._arrays import as_batch
 from ..dynamics.inverse import STANDARD_GRAVITY, gravity_vector
 from ..dynamics.modes import mass_matrix, modes, natural_frequencies
 from ..dynamics.stiffness import _stiffness_parts, stiffness_matrix
-from ..errors import ModelError
+from ..errors import ArgumentError, ArgumentTypeError, ModelError
 from ..kinematics.motion import Motion
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import MAX_CONDITION, Hexapod
@@ -41,7 +41,7 @@ __all__ = ["stiffness_eigenvalues", "StiffnessTrace", "stiffness_along_motion", 
 def _scale(hexapod: Hexapod, length_scale: float | None) -> float:
     ell = float(np.linalg.norm(hexapod.platform_joints, axis=1).mean()) if length_scale is None else float(length_scale)
     if not ell > 0:
-        raise ValueError(f"length_scale: must be > 0 m, got {length_scale!r}")
+        raise ArgumentError(f"length_scale: must be > 0 m, got {length_scale!r}")
     return ell
 
 
@@ -144,7 +144,7 @@ def stiffness_along_motion(
     platform stopped at that pose); ``loads`` may have one row per sample.
     """
     if not isinstance(motion, Motion):
-        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
+        raise ArgumentTypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
     f, s = _both(hexapod, motion.pose, length_scale, loads, gravity)
     return StiffnessTrace(motion.time, f, s, _scale(hexapod, length_scale))
 
@@ -183,7 +183,7 @@ def stiffness_map(
     workspace's orientation; only feasible points are evaluated.
     """
     if axis not in ("x", "y", "z"):
-        raise ValueError(f"axis: expected the normal of the slice, x, y or z, got {axis!r}")
+        raise ArgumentError(f"axis: expected the normal of the slice, x, y or z, got {axis!r}")
     k = "xyz".index(axis)
     iu, iv = [j for j in range(3) if j != k]
     u, v, mask = workspace.slice(axis, value, resolution)

@@ -24,6 +24,7 @@ from __future__ import annotations
 import itertools
 import math
 import os
+import re
 from collections.abc import Callable, Mapping, Sequence
 from os import PathLike
 from pathlib import Path
@@ -32,9 +33,13 @@ from typing import Any
 import numpy as np
 
 from ..errors import optional_import
+from .._arrays import as_float
+from ..errors import ArgumentError, ArgumentTypeError
 from .._progress import progress_bar
 
 __all__ = [
+    "failure_summary",
+    "describe_failures",
     "sweep",
     "expand",
     "symmetric_metrics",
@@ -64,13 +69,13 @@ def expand(parameters) -> list[dict]:
             if isinstance(v, (str, bytes)) or not isinstance(v, (Sequence, np.ndarray)):
                 v = [v]
             if len(v) == 0:
-                raise ValueError(f"parameters[{k!r}]: empty list of values")
+                raise ArgumentError(f"parameters[{k!r}]: empty list of values")
             values.append(list(v))
         return [dict(zip(keys, combo)) for combo in itertools.product(*values)]
     out = []
     for k, p in enumerate(parameters):
         if not isinstance(p, Mapping):
-            raise TypeError(f"parameters[{k}]: expected a dict of parameter values, got {type(p).__name__}")
+            raise ArgumentTypeError(f"parameters[{k}]: expected a dict of parameter values, got {type(p).__name__}")
         out.append(dict(p))
     return out
 
@@ -80,7 +85,7 @@ def _evaluate_one(evaluate: Callable, params: dict, fixed: dict) -> dict:
     try:
         metrics = evaluate({**fixed, **params})
         if not isinstance(metrics, Mapping):
-            raise TypeError(f"evaluate must return a dict of metrics, got {type(metrics).__name__}")
+            raise ArgumentTypeError(f"evaluate must return a dict of metrics, got {type(metrics).__name__}")
         return dict(metrics)
     except Exception as exc:  # one bad geometry must not end the sweep
         return {"error": f"{type(exc).__name__}: {' '.join(str(exc).split())}"}
@@ -101,7 +106,7 @@ def _table(sets: list[dict], results: list[dict]):
         mkeys.update(dict.fromkeys(k for k in r if k != "error"))
     clash = [k for k in mkeys if k in pkeys]
     if clash:
-        raise ValueError(f"evaluate returned metric(s) named like parameters: {', '.join(clash)}")
+        raise ArgumentError(f"evaluate returned metric(s) named like parameters: {', '.join(clash)}")
     columns = list(pkeys) + list(mkeys) + ["error"]
     rows = [{**p, **{k: r.get(k, np.nan) for k in mkeys}, "error": r.get("error")} for p, r in zip(sets, results)]
     frame = pd.DataFrame(rows, columns=columns)
@@ -158,11 +163,11 @@ def sweep(
         metrics are NaN).
     """
     if backend not in BACKENDS:
-        raise ValueError(f"backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
+        raise ArgumentError(f"backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
     if workers is not None and (not isinstance(workers, int) or workers < 1):
-        raise ValueError(f"workers: expected a positive integer, got {workers!r}")
+        raise ArgumentError(f"workers: expected a positive integer, got {workers!r}")
     if chunksize is not None and (not isinstance(chunksize, int) or chunksize < 1):
-        raise ValueError(f"chunksize: expected a positive integer, got {chunksize!r}")
+        raise ArgumentError(f"chunksize: expected a positive integer, got {chunksize!r}")
     sets = expand(parameters)
     fixed = dict(fixed or {})
     n = len(sets)
@@ -304,9 +309,11 @@ def symmetric_hexapod(params: Mapping[str, Any]):
     missing = [k for k in _GEOMETRY if p[k] is None]
     if missing:
         raise ModelError(f"symmetric_metrics: missing parameter(s) {', '.join(missing)}")
-    hexapod = Hexapod.symmetric(**{k: float(p[k]) for k in _GEOMETRY},
-                                platform=RigidBody.disc(mass=float(p["platform_mass"]), radius=float(p["platform_radius"])),
-                                name="symmetric")
+    geometry = {k: as_float(p[k], k, error=ModelError) for k in _GEOMETRY}  # named as in the sweep
+    geometry["platform_radius"] = as_float(p["platform_radius"], "platform_radius", error=ModelError, positive=True)
+    body = RigidBody.disc(mass=as_float(p["platform_mass"], "platform_mass", error=ModelError, positive=True),
+                          radius=geometry["platform_radius"])
+    hexapod = Hexapod.symmetric(**geometry, platform=body, name="symmetric")
     if p["payload_mass"]:
         hexapod = hexapod.with_payload(RigidBody.point_mass(float(p["payload_mass"]), (0.0, 0.0, float(p["payload_height"]))))
     L0 = hexapod.neutral_leg_lengths
@@ -398,6 +405,48 @@ def symmetric_metrics(params: Mapping[str, Any]) -> dict:
 EVALUATORS = {"symmetric": (symmetric_metrics, SYMMETRIC_PARAMETERS)}
 
 
+# -- failures ----------------------------------------------------------------------------
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def _cause(error: str) -> str:
+    """An error message with its numbers blanked: the geometries that failed for one reason
+    (``platform_radius: must be > 0 m, got -0.1`` and ``... got 0.0``) share it."""
+    return _NUMBER.sub("#", error)
+
+
+def failure_summary(table) -> list[dict]:
+    """The failed rows of a sweep table grouped by cause, most frequent first.
+
+    Returns
+    -------
+    list of dict
+        One per cause: ``count`` (rows that failed so), ``first_row`` (index of the first
+        such row), ``first_error`` (its ``error`` text) and ``cause`` (the text with numbers
+        blanked, ``#``).  Empty if no row failed.
+    """
+    failed = table.error[table.error.notna()]
+    groups: dict[str, dict] = {}
+    for row, error in failed.items():
+        key = _cause(str(error))
+        if key not in groups:
+            groups[key] = {"cause": key, "count": 0, "first_row": row, "first_error": str(error)}
+        groups[key]["count"] += 1
+    return sorted(groups.values(), key=lambda g: -g["count"])
+
+
+def describe_failures(table, limit: int = 3) -> str:
+    """One line: ``"4 of 6 geometries failed: 3 x <first error> (row 0); 1 x ..."``."""
+    causes = failure_summary(table)
+    if not causes:
+        return f"0 of {len(table)} geometries failed"
+    parts = [f"{c['count']} x {c['first_error']} (row {c['first_row']})" for c in causes[:limit]]
+    more = f"; and {len(causes) - limit} other cause(s)" if len(causes) > limit else ""
+    total = sum(c["count"] for c in causes)
+    return f"{total} of {len(table)} geometries failed: " + "; ".join(parts) + more
+
+
 # -- Pareto front ------------------------------------------------------------------------
 
 
@@ -412,7 +461,7 @@ def pareto_front(table, minimize: Sequence[str] = (), maximize: Sequence[str] = 
 
     minimize, maximize = list(minimize), list(maximize)
     if not minimize and not maximize:
-        raise ValueError("pareto_front: give at least one column to minimize or maximize")
+        raise ArgumentError("pareto_front: give at least one column to minimize or maximize")
     frame = table if isinstance(table, pd.DataFrame) else pd.DataFrame(table)
     missing = [c for c in minimize + maximize if c not in frame.columns]
     if missing:
@@ -457,5 +506,5 @@ def write_table(table, path: str | PathLike) -> Path:
         with atomic_path(p) as tmp:
             table.to_parquet(tmp, index=False)
     else:
-        raise ValueError(f"write_table: {p}: expected a .csv or .parquet file name")
+        raise ArgumentError(f"write_table: {p}: expected a .csv or .parquet file name")
     return p

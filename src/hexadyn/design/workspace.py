@@ -20,13 +20,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import ModelError
+from .._arrays import as_int, check_memory
+from ..errors import ArgumentError, ModelError
 from ..kinematics.motion import AXES, axis_index
 from ..kinematics.rotation import rpy_matrix
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
 from .bisection import bisect_limit, failing
-from .feasibility import JointLimits, feasible, stroke_bounds
+from .feasibility import JointLimits, design_args, feasible, stroke_bounds
 from . import _display
 from ..model._display import Displayed
 
@@ -154,8 +155,12 @@ def workspace_volume(
     """
     from scipy.stats import qmc
 
-    if replicates < 2:
-        raise ValueError(f"replicates: need at least 2 for an error estimate, got {replicates}")
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
+    replicates = as_int(replicates, "replicates", ge=2, le=10**6)
+    samples = as_int(samples, "samples", ge=replicates, le=2**40)
+    check_memory(samples * 8 * 24, f"a workspace estimate of {samples} sample points", "lower samples")
+    seed = as_int(seed, "seed", ge=0)
+    keep_points = as_int(keep_points, "keep_points", ge=0)
     rpy = np.asarray(orientation, dtype=float)
     lmin, lmax = stroke_bounds(hexapod, limits)
     lo, hi = _position_box(hexapod, rpy, lmax)

@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch
-from ..errors import SingularPoseError, UnreachablePoseError
+from ..errors import ArgumentError, ArgumentTypeError, SingularPoseError, UnreachablePoseError
 from ..model.hexapod import Hexapod
 from ..kinematics.rotation import euler_rate_matrix, rpy_matrix
 
@@ -123,7 +123,7 @@ def _initial_state(hexapod, initial_pose, initial_velocity, initial_twist):
     pose = as_array(initial_pose, (6,), "initial_pose")
     R = rpy_matrix(pose[3:])
     if initial_velocity is not None and initial_twist is not None:
-        raise TypeError("give initial_velocity (pose rates) or initial_twist, not both")
+        raise ArgumentTypeError("give initial_velocity (pose rates) or initial_twist, not both")
     if initial_twist is not None:
         twist = as_array(initial_twist, (6,), "initial_twist")
     elif initial_velocity is not None:
@@ -175,7 +175,7 @@ def _force_table(times, forces, interpolation):
         from scipy.interpolate import CubicSpline
 
         if m < 4:
-            raise ValueError(f"interpolation='cubic' needs at least 4 force samples, got {m}")
+            raise ArgumentError(f"interpolation='cubic' needs at least 4 force samples, got {m}")
         return np.ascontiguousarray(CubicSpline(times, forces, axis=0).c), 3
-    raise ValueError(f"interpolation: expected 'previous', 'linear' or 'cubic', got {interpolation!r}")
+    raise ArgumentError(f"interpolation: expected 'previous', 'linear' or 'cubic', got {interpolation!r}")
 

@@ -35,9 +35,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .inverse import STANDARD_GRAVITY, gravity_vector, inverse_dynamics, leg_forces
-from .._arrays import per_leg
-from ..errors import ModelError, _plain, optional_import
-from ..model.hexapod import Hexapod
+from .._arrays import as_float, as_instance, as_int, per_leg
+from ..errors import ArgumentError, ArgumentTypeError, ModelError, _plain, optional_import
+from ..model.hexapod import Hexapod, as_hexapod
 from ..kinematics.inverse import leg_kinematics
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import AXES, POSE_COLUMNS, Motion
@@ -80,7 +80,7 @@ class PIDController:
     def __post_init__(self):
         for name, unit in (("kp", "N/m"), ("kd", "N s/m"), ("ki", "N/(m s)")):
             object.__setattr__(self, name, _per_leg(getattr(self, name), f"PIDController.{name}", unit, allow_none=False))
-        if self.feedforward not in ("full", "gravity", "none"):
+        if not (isinstance(self.feedforward, str) and self.feedforward in ("full", "gravity", "none")):
             raise ModelError(f"PIDController.feedforward: expected 'full', 'gravity' or 'none', got {self.feedforward!r}")
 
 
@@ -98,9 +98,7 @@ class ServoActuator:
         if self.speed_limit is not None and self.force_limit is None:
             raise ModelError("ServoActuator.speed_limit: needs force_limit too (the force-speed envelope starts at it)")
         if self.bandwidth is not None:
-            bw = float(self.bandwidth)
-            if not (np.isfinite(bw) and bw > 0):
-                raise ModelError(f"ServoActuator.bandwidth: must be > 0 Hz, got {_plain(self.bandwidth)}")
+            bw = as_float(self.bandwidth, "ServoActuator.bandwidth", dim="frequency", error=ModelError, gt=0)
             object.__setattr__(self, "bandwidth", bw)
 
     @property
@@ -254,7 +252,12 @@ def simulate_tracking(
     """
     from ._platform_kernels import _legs_state, _rk4_period  # numba loads here, not at import
 
-    substeps = _check_tracking(motion, substeps, length_noise, velocity_noise)
+    hexapod = as_hexapod(hexapod)
+    as_instance(controller, "controller", PIDController, error=ModelError)
+    as_instance(actuator, "actuator", ServoActuator, error=ModelError)
+    if seed is not None:
+        seed = as_int(seed, "seed", ge=0)
+    substeps, length_noise, velocity_noise = _check_tracking(motion, substeps, length_noise, velocity_noise)
     g = gravity_vector(gravity)
     loads = tuple(loads)
     timed = tuple(TimedLoad(ld) for ld in loads) + _timed(disturbances)
@@ -307,18 +310,19 @@ def simulate_tracking(
 
 
 def _check_tracking(motion, substeps, length_noise, velocity_noise) -> int:
-    """The arguments of :func:`simulate_tracking` checked; returns ``substeps`` as an int."""
+    """The arguments of :func:`simulate_tracking` checked: ``(substeps, length_noise, velocity_noise)``."""
     if not isinstance(motion, Motion):
-        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
+        raise ArgumentTypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
     if motion.n_samples < 2:
-        raise ValueError("motion: needs at least 2 samples (the control instants)")
-    substeps = int(substeps)
-    if substeps < 1:
-        raise ValueError(f"substeps: must be >= 1, got {substeps}")
-    for name, v in (("length_noise", length_noise), ("velocity_noise", velocity_noise)):
-        if not (np.isfinite(v) and v >= 0):
-            raise ValueError(f"{name}: must be >= 0, got {_plain(v)}")
-    return substeps
+        raise ArgumentError("motion: needs at least 2 samples (the control instants)")
+    substeps = as_int(substeps, "substeps", ge=1, le=MAX_SUBSTEPS)
+    length_noise = as_float(length_noise, "length_noise", dim="length", ge=0)
+    velocity_noise = as_float(velocity_noise, "velocity_noise", dim="speed", ge=0)
+    return substeps, length_noise, velocity_noise
+
+
+#: Most Runge-Kutta steps per control period (each costs a few microseconds per sample).
+MAX_SUBSTEPS = 10_000
 
 
 def _feedforward(hexapod, motion, mode, loads, g) -> np.ndarray:

@@ -14,7 +14,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from ..errors import ShapeError
+from ..errors import ArgumentError, ArgumentTypeError, ShapeError
 from ..kinematics.inverse import cond2, kinematics_arrays, raise_singular, unreachable_error
 from ..model.hexapod import Hexapod
 from ..model.loads import ExternalLoad, stack_loads
@@ -170,16 +170,16 @@ def check_outputs(outputs, out) -> tuple[frozenset, Mapping]:
     names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
     for name in names:
         if name not in OUTPUTS:
-            raise ValueError(f"outputs: unknown {name!r}; choose from {OUTPUTS}")
+            raise ArgumentError(f"outputs: unknown {name!r}; choose from {OUTPUTS}")
     if "leg_forces" not in names:
-        raise ValueError("outputs: must include 'leg_forces'")
+        raise ArgumentError("outputs: must include 'leg_forces'")
     if out is None:
         out = {}
     elif isinstance(out, np.ndarray):
         out = {"leg_forces": out}
     elif not isinstance(out, Mapping):
-        raise TypeError(f"out: expected a mapping of output name to array, got {type(out).__name__}")
+        raise ArgumentTypeError(f"out: expected a mapping of output name to array, got {type(out).__name__}")
     for name in out:
         if name not in names:
-            raise ValueError(f"out: {name!r} is not one of the requested outputs {names}")
+            raise ArgumentError(f"out: {name!r} is not one of the requested outputs {names}")
     return frozenset(names), out

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import ModelError, MotionError, ShapeError
+from ..errors import ArgumentError, ArgumentTypeError, ModelError, MotionError, ShapeError
 from ..kinematics.inverse import raise_singular, unreachable_error
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
@@ -86,7 +86,7 @@ class FeedForward:
     def __init__(self, hexapod: Hexapod, *, gravity: float | ArrayLike = STANDARD_GRAVITY, loads: Sequence[ExternalLoad] = (),
                  max_condition: float = MAX_CONDITION):
         if not isinstance(hexapod, Hexapod):
-            raise TypeError(f"hexapod: expected a hexadyn.Hexapod, got {type(hexapod).__name__}")
+            raise ArgumentTypeError(f"hexapod: expected a hexadyn.Hexapod, got {type(hexapod).__name__}")
         if hexapod.legs is not None:
             raise ModelError("FeedForward: the hexapod has legs with mass; FeedForward covers massless legs, "
                              "use hexadyn.leg_forces for legs with inertia")
@@ -96,7 +96,7 @@ class FeedForward:
                              "inverse_dynamics over the motion")
         max_condition = float(max_condition)
         if not max_condition > 1.0:
-            raise ValueError(f"max_condition: must be > 1, got {max_condition!r}")
+            raise ArgumentError(f"max_condition: must be > 1, got {max_condition!r}")
         self.hexapod = hexapod
         self.gravity = gravity_vector(gravity)
         self.max_condition = max_condition

@@ -38,7 +38,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from enum import Enum
 from functools import cached_property
 from os import PathLike
 from typing import Literal
@@ -54,10 +53,11 @@ from ._forward_setup import (
     quaternion_to_rotation,
     rotation_to_quaternion,
 )
+from ._forward_events import SimulationStatus, _StopEvents
 from .inverse import STANDARD_GRAVITY, gravity_vector
-from .._arrays import as_array
-from ..errors import ModelError, _plain, optional_import
-from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
+from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, sample_count
+from ..errors import ArgumentError, ArgumentTypeError, HexadynError, ModelError, _plain, optional_import
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
 from ..model.loads import ExternalLoad
 from ..kinematics.motion import POSE_COLUMNS
 from . import _display
@@ -72,19 +72,6 @@ __all__ = [
     "rotation_to_quaternion",
     "quaternion_to_rotation",
 ]
-
-
-class SimulationStatus(str, Enum):
-    """How a simulation ended."""
-
-    #: Reached the end of ``t_span``.
-    COMPLETED = "completed"
-    #: A leg reached one of its length limits (``event_leg`` says which).
-    LEG_LIMIT = "leg_limit"
-    #: The leg Jacobian's condition number reached ``max_condition``.
-    SINGULAR = "singular"
-    #: The integrator failed (``message`` says why).
-    FAILED = "failed"
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,7 +91,8 @@ class TimedLoad:
             raise ModelError(f"TimedLoad.load: expected an ExternalLoad, got {type(self.load).__name__}")
         if self.load.samples != 1:
             raise ModelError("TimedLoad.load: force and moment must be constant (3,) in a simulation")
-        start, stop = float(self.start), float(self.stop)
+        start = as_float(self.start, "TimedLoad.start", dim="time", error=ModelError, allow_inf=True)
+        stop = as_float(self.stop, "TimedLoad.stop", dim="time", error=ModelError, allow_inf=True)
         if not stop > start:
             raise ModelError(f"TimedLoad: stop ({_plain(stop)} s) must come after start ({_plain(start)} s)")
         object.__setattr__(self, "start", start)
@@ -296,7 +284,7 @@ class _FunctionForces:
         state = PlatformState(y[:3].copy(), m.R.copy(), y[7:].copy(), m.L.copy(), m.Ld.copy())
         F = np.asarray(self.fn(t, state), dtype=float)
         if F.shape != (6,) or not np.all(np.isfinite(F)):
-            raise ValueError(f"leg_forces(t={t:.6g}, state) must return 6 finite forces [N], got {_plain(F)}")
+            raise ArgumentError(f"leg_forces(t={t:.6g}, state) must return 6 finite forces [N], got {_plain(F)}")
         return F
 
     def rhs(self, model: _Model, active: np.ndarray):
@@ -310,17 +298,15 @@ def _leg_force_source(leg_forces, force_times, interpolation, t0, model):
     """The leg forces argument of :func:`forward_dynamics`, checked: a function or samples."""
     if callable(leg_forces):
         return _FunctionForces(leg_forces, model)
-    arr = np.asarray(leg_forces, dtype=float)
-    if arr.shape == (6,):
+    arr, single = as_batch(leg_forces, (6,), "leg_forces", dim="force")
+    if single:
         ftimes = np.array([t0])
-        arr = arr[None]
     else:
-        arr = as_array(arr, (arr.shape[0] if arr.ndim == 2 else -1, 6), "leg_forces")
         if force_times is None:
-            raise TypeError("leg_forces: sampled forces (M, 6) need force_times (M,) [s]")
+            raise ArgumentTypeError("leg_forces: sampled forces (M, 6) need force_times (M,) [s]")
         ftimes = as_array(force_times, (arr.shape[0],), "force_times")
         if np.any(np.diff(ftimes) <= 0):
-            raise ValueError("force_times: must be strictly increasing")
+            raise ArgumentError("force_times: must be strictly increasing")
     return _SampledForces(ftimes, arr, interpolation)
 
 
@@ -344,99 +330,31 @@ def _call_forces(forces, model, t, y):
     return np.array(forces(t, y), dtype=float)
 
 
-# -- events ------------------------------------------------------------------------------
-
-
-class _StopEvents:
-    """The terminal events of a run, for :func:`scipy.integrate.solve_ivp`: a leg reaching its
-    length limits (``hexapod.leg_limits``), the pose becoming singular (``max_condition``)."""
-
-    def __init__(self, hexapod: Hexapod, model: _Model, y0: np.ndarray, max_condition: float | None):
-        from ._platform_kernels import _det_state, _leg_margin, _singular_margin
-
-        self.functions = []
-        self.max_condition = max_condition
-        a, b = model.a, model.b
-        self.a, self.b = a, b
-        limits = hexapod.leg_limits
-        if limits is not None:
-            lo, hi = np.ascontiguousarray(limits[:, 0]), np.ascontiguousarray(limits[:, 1])
-            self.lo, self.hi = lo, hi
-
-            def leg_limit(t, y):
-                return _leg_margin(y, a, b, lo, hi)
-
-            leg_limit.terminal = True
-            leg_limit.direction = -1
-            self.functions.append(leg_limit)
-        if max_condition is not None and np.isfinite(max_condition):
-            logmax = math.log(max_condition)
-            self.logmax = logmax
-
-            # min of the condition margin and of det J / det J(t0): a fast motion may cross the
-            # singularity within one step, between two samples of the condition number, but det J
-            # changes sign there, which cannot be missed
-            det0 = _det_state(y0, a, b)
-
-            def singular(t, y):
-                return _singular_margin(y, a, b, logmax, det0)
-
-            singular.terminal = True
-            singular.direction = -1
-            self.functions.append(singular)
-
-    def located(self, sol, t_start: float):
-        """(status, message, event_time, event_leg, state) of the event that stopped ``sol``,
-        a solve_ivp solution with dense output of the segment begun at ``t_start``."""
-        from ._platform_kernels import _cond_margin
-
-        which = [i for i, te in enumerate(sol.t_events) if te.size]
-        ev = self.functions[which[0]]
-        event_time = float(sol.t_events[which[0]][0])
-        ye = sol.y_events[which[0]][0]
-        if ev.__name__ == "leg_limit":
-            return self._leg_limit(event_time, ye)
-        if _cond_margin(np.ascontiguousarray(ye), self.a, self.b, self.logmax) > 1e-9:
-            # det J changed sign: go back to where the condition number hit the limit
-            from scipy.optimize import brentq
-
-            def margin(t):
-                return _cond_margin(np.ascontiguousarray(sol.sol(t)), self.a, self.b, self.logmax)
-
-            ta = sol.t[-2] if sol.t.size > 1 else t_start
-            if margin(ta) > 0:
-                event_time = brentq(margin, ta, event_time, xtol=1e-12)
-                ye = sol.sol(event_time)
-        message = f"the pose became singular (condition number {self.max_condition:.3g}) at t = {event_time:.6g} s"
-        return SimulationStatus.SINGULAR, message, event_time, None, ye
-
-    def _leg_limit(self, event_time, ye):
-        from ._platform_kernels import _legs_state
-
-        lo, hi = self.lo, self.hi
-        Lbuf, Ldbuf, Rbuf, Jbuf = np.empty(6), np.empty(6), np.empty((3, 3)), np.empty((6, 6))
-        _legs_state(ye, self.a, self.b, Rbuf, Lbuf, Ldbuf, Jbuf)
-        margin = np.minimum(Lbuf - lo, hi - Lbuf)
-        event_leg = int(np.argmin(margin)) + 1
-        side = "minimum" if (Lbuf - lo)[event_leg - 1] < (hi - Lbuf)[event_leg - 1] else "maximum"
-        message = f"leg {event_leg} reached its {side} length {Lbuf[event_leg - 1]:.6g} m at t = {event_time:.6g} s"
-        return SimulationStatus.LEG_LIMIT, message, event_time, event_leg, ye
-
-
 # -- the integrator ----------------------------------------------------------------------
+
+
+#: Smallest relative tolerance scipy's integrators accept (100 machine epsilons).
+MIN_RTOL = 100 * np.finfo(float).eps
+#: Most integration steps ``max_step`` may force over ``t_span``.
+MAX_STEPS = 1e8
+#: Bytes per output time of a simulation: state (13), pose, rates, leg lengths and speeds,
+#: forces and their parts, with a margin.
+_BYTES_PER_OUTPUT = 8 * 64
 
 
 def _output_times(t0: float, t1: float, t_eval, sample_rate: float) -> np.ndarray:
     """``t_eval`` checked, or ``t0, t0 + 1/sample_rate, ..., t1`` [s]."""
     if t_eval is None:
+        sample_count(t1 - t0, sample_rate, bytes_per_sample=_BYTES_PER_OUTPUT, names=("t_span", "sample_rate"),
+                     hint="lower sample_rate, or pass t_eval")
         n_out = int(math.floor((t1 - t0) * float(sample_rate) * (1 + 1e-12))) + 1
         out_t = t0 + np.arange(n_out) / float(sample_rate)
         if out_t[-1] < t1 - 1e-12 * max(1.0, abs(t1)):
             out_t = np.append(out_t, t1)
         return out_t
-    out_t = np.asarray(t_eval, dtype=float)
+    out_t = as_array(t_eval, (None,), "t_eval", dim="time")
     if out_t.ndim != 1 or np.any(np.diff(out_t) < 0) or out_t[0] < t0 or out_t[-1] > t1:
-        raise ValueError("t_eval: must be sorted and within t_span")
+        raise ArgumentError("t_eval: must be sorted and within t_span")
     return out_t
 
 
@@ -540,9 +458,18 @@ def forward_dynamics(
     UnreachablePoseError, SingularPoseError
         If the initial pose is already outside the limits or singular.
     """
-    t0, t1 = (float(v) for v in t_span)
-    if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
-        raise ValueError(f"t_span: expected (t0, t1) with t1 > t0, got {_plain(t_span)}")
+    hexapod = as_hexapod(hexapod)
+    t0, t1 = (float(v) for v in as_array(t_span, (2,), "t_span", dim="time"))
+    if not t1 > t0:
+        raise ArgumentError(f"t_span: expected (t0, t1) with t1 > t0, got {_plain(t_span)}")
+    interpolation = as_choice(interpolation, "interpolation", ("previous", "linear", "cubic"))
+    rtol = as_float(rtol, "rtol", ge=MIN_RTOL)
+    atol = as_float(atol, "atol", ge=1e-200)
+    max_step = as_float(max_step, "max_step", dim="time", ge=(t1 - t0) / MAX_STEPS, allow_inf=True)
+    sample_rate = as_float(sample_rate, "sample_rate", dim="frequency", positive=True)
+    max_condition = check_max_condition(max_condition, optional=True)
+    if not isinstance(method, str):
+        as_instance(method, "method", str, hint="a scipy.integrate.solve_ivp method name such as 'DOP853'")
     g = gravity_vector(gravity)
     timed = _timed(loads)
     model = _Model(hexapod, timed, g)
@@ -554,7 +481,13 @@ def forward_dynamics(
     cuts = sorted({t for tl in timed for t in (tl.start, tl.stop) if t0 < t < t1})
     out_t = _output_times(t0, t1, t_eval, sample_rate)
     solver = dict(method=method, rtol=rtol, atol=atol, max_step=max_step)
-    outputs, outcome = _integrate(model, forces, events, y0, [t0, *cuts, t1], out_t, solver)
+    try:
+        outputs, outcome = _integrate(model, forces, events, y0, [t0, *cuts, t1], out_t, solver)
+    except HexadynError:
+        raise
+    except (ValueError, ArithmeticError) as exc:  # scipy's integrator or its event search gave up
+        raise ArgumentError(f"leg_forces: the integration failed ({' '.join(str(exc).split())}); check the "
+                            "forces, their units and rtol/atol/max_step") from None
     return _result(model, *outputs, *outcome, method, rtol, atol)
 
 

@@ -26,12 +26,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _kernels
-from .._arrays import as_array, as_batch
-from ..errors import HexadynError, ModelError, _plain, optional_import
-from ..units import si
+from .._arrays import as_array, as_batch, as_choice, as_float, check_memory
+from ..errors import ArgumentError, ModelError, MotionTypeError, ShapeError, optional_import
 from ..model.actuators import Actuator
 from .actuation import ActuatorResult, actuator_demand
-from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, kinematics_arrays, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
 from .fast import LegForceResult, check_outputs, solve_lean
@@ -59,23 +58,10 @@ _WRENCH_COLUMNS = ("fx_N", "fy_N", "fz_N", "mx_N_m", "my_N_m", "mz_N_m")
 
 
 def gravity_vector(gravity: float | ArrayLike) -> np.ndarray:
-    """Gravity acceleration in base components [m/s^2]: a magnitude points along -z.
-
-    A pint Quantity (scalar or (3,)) is converted to m/s^2.
-    """
-    gravity = si(gravity, "acceleration", "gravity")
-    if np.ndim(gravity) == 0:
-        try:
-            g = float(gravity)
-        except (TypeError, ValueError):
-            raise ModelError(f"gravity: expected a number in m/s^2 or a (3,) vector, got {_plain(gravity)}") from None
-        if not np.isfinite(g):
-            raise ModelError(f"gravity: must be finite, got {_plain(gravity)}")
-        return np.array([0.0, 0.0, -g])
-    try:
-        return as_array(gravity, (3,), "gravity")
-    except HexadynError as exc:
-        raise ModelError(str(exc)) from None
+    """Gravity acceleration in base components [m/s^2]: a magnitude points along -z."""
+    if np.ndim(gravity) == 0 and not isinstance(gravity, (str, bytes)):
+        return np.array([0.0, 0.0, -as_float(gravity, "gravity", dim="acceleration", error=ModelError)])
+    return as_array(gravity, (3,), "gravity", dim="acceleration", error=ModelError)
 
 
 @dataclass(frozen=True, eq=False, repr=False)
@@ -328,10 +314,11 @@ def inverse_dynamics(
     >>> round(float(forces @ vertical), 4)
     39.2266
     """
+    hexapod = as_hexapod(hexapod)
     if not isinstance(motion, Motion):
-        raise TypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}; see Motion.at_rest for poses")
-    if on_singular not in ("raise", "nan"):
-        raise ValueError(f"on_singular: expected 'raise' or 'nan', got {on_singular!r}")
+        raise MotionTypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}; see Motion.at_rest for poses")
+    on_singular = as_choice(on_singular, "on_singular", ("raise", "nan"))
+    max_condition = check_max_condition(max_condition)
     warn_if_undersampled(motion)
     if outputs is not None:
         result = _fast(hexapod, motion, loads, gravity_vector(gravity), max_condition, on_singular, outputs, out,
@@ -341,7 +328,7 @@ def inverse_dynamics(
         return result
     if out is not None or parallel is not None:
         name = "out" if out is not None else "parallel"
-        raise ValueError(f"{name}: needs outputs= (out= and parallel= belong to the fast path)")
+        raise ArgumentError(f"{name}: needs outputs= (out= and parallel= belong to the fast path)")
     return _inverse_dynamics(hexapod, motion, loads, gravity, max_condition, on_singular, guard=True)
 
 
@@ -433,7 +420,7 @@ class Analysis:
     @property
     def span(self) -> tuple[float, float]:
         """First and last time of the motion [s]."""
-        return float(self.motion.time[0]), float(self.motion.time[-1])
+        return self.motion.span
 
     def __call__(self, times) -> InverseDynamicsResult:
         m = self.motion.at(times)
@@ -463,6 +450,11 @@ def _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time, name
                          time, name)
 
 
+#: Bytes the kernel's outputs take per sample: L, L', L'', J, wrench and force parts, forces,
+#: condition numbers (97 floats), and with massive legs their 54 leg terms.
+_BYTES_PER_SAMPLE = {False: 8 * 97, True: 8 * (97 + 54)}
+
+
 def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condition, on_singular, time, name):
     """Run the kernel on validated arrays, then the reachability and singularity checks.
 
@@ -477,6 +469,8 @@ def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condit
     lf, lm, lp, lplat = packed_loads
     body = hexapod.moving_body
     has_legs = hexapod.legs is not None
+    check_memory(n * _BYTES_PER_SAMPLE[has_legs], f"the inverse dynamics of {n} samples",
+                 "pass the motion in chunks (motion[i:j]), or lower its sample rate")
     legs = hexapod.legs.as_array() if has_legs else np.zeros((6, 6))
     leg_q = np.empty((3, n if has_legs else 0, 6, 3))
     L, Ld, Ldd, J = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6, 6))
@@ -541,12 +535,14 @@ def task_space_dynamics(
     and without gravity or loads; ``h`` the wrench at the given twist and zero acceleration.
     All 7 N evaluations run in one batched kernel call.
     """
+    hexapod = as_hexapod(hexapod)
     pos, single = as_batch(position, (3,), "position", dim="length")
     Rm, _ = as_batch(rotation, (3, 3), "rotation")
     tw, _ = as_batch(twist, (6,), "twist")
     n = pos.shape[0]
     if not (Rm.shape[0] == tw.shape[0] == n):
-        raise ValueError(f"position, rotation and twist must have the same N, got {n}, {Rm.shape[0]}, {tw.shape[0]}")
+        raise ShapeError(f"position, rotation and twist must have the same N, got {n}, {Rm.shape[0]}, {tw.shape[0]}")
+    max_condition = check_max_condition(max_condition)
     g = gravity_vector(gravity)
     # samples [0, n): the bias; [n (k + 1), n (k + 2)): unit acceleration e_k, zero twist
     pose7 = np.tile(np.concatenate([pos, Rm.reshape(n, 9)], axis=1), (7, 1))
@@ -555,7 +551,6 @@ def task_space_dynamics(
     twa7 = np.zeros((7 * n, 6))
     for k in range(6):
         twa7[n * (k + 1):n * (k + 2), k] = 1.0
-    loads = tuple(loads)
     lf, lm, lp, lplat = stack_loads(loads, n)
     if lf.shape[1] > 1:  # per-sample loads apply to the bias samples only
         lf = np.concatenate([lf, np.zeros((lf.shape[0], 6 * n, 3))], axis=1)
@@ -589,7 +584,9 @@ def leg_forces(
     unreachable poses) without building the full result; rates and accelerations default to
     zero (statics).
     """
+    hexapod = as_hexapod(hexapod)
     q, qd, qdd = _motion_arrays(pose, pose_rate, pose_accel)
+    max_condition = check_max_condition(max_condition)
     forces = _solve(hexapod, q, qd, qdd, loads, gravity_vector(gravity), max_condition, "raise", None,
                     "pose")[6]
     return forces[0] if np.ndim(pose) == 1 else forces

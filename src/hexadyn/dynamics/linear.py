@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array
-from ..errors import HexadynError, ModelError
+from ..errors import ArgumentError, HexadynError, ModelError
 from ..kinematics.rotation import euler_rate_matrix, rpy_matrix
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
@@ -106,12 +106,12 @@ class LinearModel:
 def _names(value, allowed, what):
     names = (value,) if isinstance(value, str) else tuple(value)
     if not names:
-        raise ValueError(f"{what}: give at least one of {', '.join(allowed)}")
+        raise ArgumentError(f"{what}: give at least one of {', '.join(allowed)}")
     for name in names:
         if name not in allowed:
-            raise ValueError(f"{what}: unknown {name!r}; expected one of {', '.join(allowed)}")
+            raise ArgumentError(f"{what}: unknown {name!r}; expected one of {', '.join(allowed)}")
     if len(set(names)) != len(names):
-        raise ValueError(f"{what}: {names!r} names one twice")
+        raise ArgumentError(f"{what}: {names!r} names one twice")
     return names
 
 
@@ -158,7 +158,7 @@ def linearize(
     if "base_motion" in ins:
         improper = [o for o in outs if o == "leg_velocities" or (o == "leg_forces" and np.any(c > 0))]
         if improper:
-            raise ValueError(f"outputs: {improper[0]!r} with base_motion inputs depends on the base velocity s' "
+            raise ArgumentError(f"outputs: {improper[0]!r} with base_motion inputs depends on the base velocity s' "
                              "(not a proper state-space model); use pose, twist or leg_lengths")
     K_e, K_g, J, F_hold, k = _stiffness_parts(hexapod, q[None], loads, g, max_condition)
     K = (K_e + K_g if geometric else K_e)[0]

@@ -14,7 +14,7 @@ from collections.abc import Iterable, Iterator, Sequence
 
 from numpy.typing import ArrayLike
 
-from ..errors import ModelError, MotionError, SingularPoseError, UnreachablePoseError
+from ..errors import ArgumentTypeError, ModelError, MotionError, SingularPoseError, UnreachablePoseError
 from ..kinematics.motion import Motion
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
@@ -71,7 +71,7 @@ def _stream(hexapod, motion_chunks, options) -> Iterator:
     last_time = None
     for i, chunk in enumerate(motion_chunks):
         if not isinstance(chunk, Motion):
-            raise TypeError(f"motion_chunks[{i}]: expected a hexadyn.Motion, got {type(chunk).__name__}")
+            raise ArgumentTypeError(f"motion_chunks[{i}]: expected a hexadyn.Motion, got {type(chunk).__name__}")
         if last_time is not None and not chunk.time[0] > last_time:
             raise MotionError(f"motion_chunks[{i}]: time must keep increasing across chunks; it starts at "
                               f"t = {chunk.time[0]!r} s, after t = {last_time!r} s")

@@ -47,6 +47,8 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from .._arrays import as_choice, as_float
+
 __all__ = ["to_mjcf", "write_mjcf", "effective_legs", "DEFAULT_TIMESTEP"]
 
 #: Default integration step [s].
@@ -130,10 +132,8 @@ def to_mjcf(
     from ..dynamics.inverse import STANDARD_GRAVITY, gravity_vector
     from ..kinematics.rotation import rpy_matrix
 
-    if joint not in ("universal", "ball"):
-        raise ValueError(f"joint: expected 'universal' or 'ball', got {joint!r}")
-    if not (np.isfinite(timestep) and timestep > 0):
-        raise ValueError(f"timestep: must be a positive number of seconds, got {timestep!r}")
+    joint = as_choice(joint, "joint", ("universal", "ball"))
+    timestep = as_float(timestep, "timestep", dim="time", positive=True)
     g = gravity_vector(STANDARD_GRAVITY if gravity is None else gravity)
     solref = (2.0 * timestep, 1.0) if solref is None else tuple(solref)
     legs = effective_legs(hexapod, min_mass=min_mass, min_inertia=min_inertia)

@@ -13,6 +13,7 @@ import numpy as np
 
 from .._files import write_dataframe, write_text
 from ..dynamics.modes import MOTION_NAMES, SHAPE_COLUMNS
+from ..errors import ArgumentError
 
 __all__ = ["modal_summary", "write_modal_outputs"]
 
@@ -31,7 +32,7 @@ def modal_summary(result, trace=None) -> dict:
     """JSON-ready summary of a single-pose :class:`~hexadyn.ModalResult` (and optionally a
     :class:`~hexadyn.design.StiffnessTrace` along a motion)."""
     if not result.single:
-        raise ValueError("result: modal_summary takes the modes of one pose")
+        raise ArgumentError("result: modal_summary takes the modes of one pose")
     modes = []
     for j in range(6):
         modes.append({

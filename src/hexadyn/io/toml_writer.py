@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import re
+from ..errors import ArgumentTypeError
 from collections.abc import Mapping
 from typing import Any
 
@@ -51,7 +52,7 @@ def _scalar(v: Any) -> str:
         return repr(v)
     if isinstance(v, str):
         return _string(v)
-    raise TypeError(f"cannot write {type(v).__name__} {v!r} to TOML")
+    raise ArgumentTypeError(f"cannot write {type(v).__name__} {v!r} to TOML")
 
 
 def _inline(v: Any) -> str:

@@ -36,10 +36,10 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_array, as_batch
+from .._arrays import as_array, as_batch, as_bool, as_float, as_int
 from .. import _kernels
-from ..errors import HexadynError, ShapeError, _plain, optional_import
-from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
+from ..errors import ArgumentError, HexadynError, ShapeError, _plain, optional_import
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
 from .motion import POSE_COLUMNS
 from . import _display
 from ..model._display import Displayed
@@ -68,7 +68,11 @@ class FKStatus(IntEnum):
     OUTSIDE_LIMITS = 5
 
 
-class ForwardKinematicsError(HexadynError, ArithmeticError):
+#: Most Newton iterations a sample may be given (each takes microseconds; a million is minutes).
+MAX_ITERATIONS = 1_000_000
+
+
+class ForwardKinematicsError(ArgumentError, ArithmeticError):
     """Raised by :meth:`ForwardKinematicsResult.check` when a sample did not converge.
 
     Attributes
@@ -232,7 +236,7 @@ def forward_kinematics(
     >>> fk.status.name, bool(np.allclose(fk.pose, pose, atol=1e-12))
     ('CONVERGED', True)
     """
-    max_condition = check_max_condition(max_condition)
+    hexapod = as_hexapod(hexapod)
     lengths, single = as_batch(leg_lengths, (6,), "leg_lengths", dim="length")
     n = lengths.shape[0]
     if np.any(lengths <= 0):
@@ -244,12 +248,10 @@ def forward_kinematics(
         g, _ = as_batch(guess, (6,), "guess")
         if g.shape[0] not in (1, n):
             raise ShapeError(f"guess: expected shape (6,) or ({n}, 6) (one per sample), got {np.shape(guess)}")
-    tol = float(tol)
-    max_iter = int(max_iter)
-    if not (np.isfinite(tol) and tol > 0):
-        raise ValueError(f"tol: must be a positive number of m, got {_plain(tol)}")
-    if max_iter < 1:
-        raise ValueError(f"max_iter: must be >= 1, got {_plain(max_iter)}")
+    tol = as_float(tol, "tol", dim="length", gt=0)
+    max_iter = as_int(max_iter, "max_iter", ge=1, le=MAX_ITERATIONS)
+    max_condition = check_max_condition(max_condition)
+    sequential = as_bool(sequential, "sequential")
     size = hexapod.size
     pos = np.empty((n, 3))
     R = np.empty((n, 3, 3))

@@ -25,9 +25,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _kernels
-from .._arrays import as_batch
-from ..errors import HexadynError, MotionError, SingularPoseError, UnreachablePoseError
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from .._arrays import as_batch, as_choice, rewrap
+from ..errors import HexadynError, MotionError, MotionTypeError, SingularPoseError, UnreachablePoseError
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod
 from ..units import si_pose
 from .motion import Motion
 from .rotation import euler_rate_matrix, rpy_matrix
@@ -50,6 +50,7 @@ def _poses(pose: ArrayLike, name: str = "pose", kind: str = "pose") -> tuple[np.
 
 def leg_vectors(hexapod: Hexapod, pose: ArrayLike) -> np.ndarray:
     """Leg vectors ``l_i = p + Rot a_i - b_i`` [m], shape (6, 3) or (N, 6, 3), base frame."""
+    hexapod = as_hexapod(hexapod)
     q, single = _poses(pose)
     R = rpy_matrix(q[:, 3:])
     l = q[:, None, :3] + np.einsum("nij,kj->nki", R, hexapod.platform_joints) - hexapod.base_joints
@@ -58,6 +59,7 @@ def leg_vectors(hexapod: Hexapod, pose: ArrayLike) -> np.ndarray:
 
 def leg_lengths(hexapod: Hexapod, pose: ArrayLike) -> np.ndarray:
     """Leg lengths ``|l_i|`` [m], shape (6,) or (N, 6)."""
+    hexapod = as_hexapod(hexapod)
     q, single = _poses(pose)
     out = np.empty((q.shape[0], 6))
     _kernels.lengths_batch(q, hexapod.platform_joints, hexapod.base_joints, out)
@@ -77,13 +79,13 @@ def jacobian(hexapod: Hexapod, pose: ArrayLike, *, wrt: Literal["twist", "pose"]
         of the leg lengths with respect to (x, y, z, roll, pitch, yaw); it is the twist
         Jacobian times ``blockdiag(I, Rot @ E)`` (E from paper Eq. 10).
     """
+    hexapod = as_hexapod(hexapod)
+    wrt = as_choice(wrt, "wrt", ("twist", "pose"))
     q, single = _poses(pose)
     J = kinematics_arrays(hexapod, q)[3]
     if wrt == "pose":
         RE = rpy_matrix(q[:, 3:]) @ euler_rate_matrix(q[:, 3:])
         J = np.concatenate([J[:, :, :3], J[:, :, 3:] @ RE], axis=2)
-    elif wrt != "twist":
-        raise ValueError(f"wrt: expected 'twist' or 'pose', got {wrt!r}")
     return J[0] if single else J
 
 
@@ -92,6 +94,7 @@ def condition_number(hexapod: Hexapod, pose: ArrayLike) -> np.ndarray | float:
 
     ``inf`` where the pose is exactly singular.
     """
+    hexapod = as_hexapod(hexapod)
     q, single = _poses(pose)
     c = cond2(jacobian(hexapod, q))
     return float(c[0]) if single else c
@@ -189,6 +192,7 @@ def leg_kinematics(
     LegKinematics
         Batch of N (a single pose gives N = 1).
     """
+    hexapod = as_hexapod(hexapod)
     q, qd, qdd = _motion_arrays(motion, pose_rate, pose_accel)
     L, Ld, Ldd, J = kinematics_arrays(hexapod, q, qd, qdd)
     return LegKinematics(q, L, Ld, Ldd, J, hexapod.neutral_leg_lengths)
@@ -197,14 +201,14 @@ def leg_kinematics(
 def _motion_arrays(motion, pose_rate=None, pose_accel=None):
     if isinstance(motion, Motion):
         if pose_rate is not None or pose_accel is not None:
-            raise TypeError("pose_rate and pose_accel come with the Motion; do not pass them too")
+            raise MotionTypeError("pose_rate and pose_accel come with the Motion; do not pass them too")
         return motion.pose, motion.pose_rate, motion.pose_accel
     try:
         q, _ = _poses(motion)
         qd = np.zeros_like(q) if pose_rate is None else _poses(pose_rate, "pose_rate", "rate")[0]
         qdd = np.zeros_like(q) if pose_accel is None else _poses(pose_accel, "pose_accel", "accel")[0]
     except HexadynError as exc:
-        raise MotionError(str(exc)) from None
+        raise rewrap(exc, MotionError) from None
     if not (q.shape == qd.shape == qdd.shape):
         raise MotionError(f"pose, pose_rate and pose_accel must have the same shape, got {q.shape}, {qd.shape}, {qdd.shape}")
     return q, qd, qdd

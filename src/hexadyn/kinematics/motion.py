@@ -14,8 +14,8 @@ from os import PathLike
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_array, as_batch
-from ..errors import HexadynError, MotionError, _plain
+from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, check_memory, sample_count
+from ..errors import ArgumentError, MotionError, MotionTypeError, _plain
 from ..units import _is_quantity, si, si_pose
 
 __all__ = ["Motion", "Sinusoid", "AXES", "AXIS_ALIASES", "POSE_COLUMNS", "POSE_UNITS"]
@@ -79,19 +79,14 @@ class Sinusoid:
     offset: float = 0.0
 
     def __post_init__(self):
+        # amplitude and offset are a length or an angle, depending on the axis (checked by
+        # check_axis once the axis is known); a Quantity's kind is noted here
         kinds = {}
-        for name in ("amplitude", "frequency", "phase", "offset"):
-            value = getattr(self, name)
-            value, kinds[name] = _sinusoid_si(value, name)
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise MotionError(f"Sinusoid.{name}: expected a number, got {_plain(value)}") from None
-            if not np.isfinite(value):
-                raise MotionError(f"Sinusoid.{name}: must be finite, got {_plain(value)}")
+        for name, low in (("amplitude", None), ("frequency", 0.0), ("phase", None), ("offset", None)):
+            value, kinds[name] = _sinusoid_si(getattr(self, name), name)
+            value = as_float(value, f"Sinusoid.{name}", unit="Hz" if name == "frequency" else None,
+                             error=MotionError, ge=low)
             object.__setattr__(self, name, value)
-        if self.frequency < 0:
-            raise MotionError(f"Sinusoid.frequency: must be >= 0 Hz, got {_plain(self.frequency)}")
         object.__setattr__(self, "_kinds", kinds)
 
     def check_axis(self, axis: str) -> None:
@@ -138,19 +133,13 @@ class Motion:
     definition: object = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
-        try:
-            time = np.array(si(self.time, "time", "time", error=MotionError), dtype=np.float64)
-            if time.ndim != 1 or time.size == 0:
-                raise MotionError(f"time: expected shape (N,) with N >= 1, got {time.shape}")
-            n = time.size
-            time = as_array(time, (n,), "time")
-            pose = as_array(si_pose(self.pose, "pose", error=MotionError), (n, 6), "pose")
-            rate = as_array(si_pose(self.pose_rate, "pose_rate", "rate", error=MotionError), (n, 6), "pose_rate")
-            accel = as_array(si_pose(self.pose_accel, "pose_accel", "accel", error=MotionError), (n, 6), "pose_accel")
-        except MotionError:
-            raise
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
+        time = as_array(self.time, (None,), "time", dim="time", error=MotionError)
+        n = time.size
+        pose = as_array(si_pose(self.pose, "pose", error=MotionError), (n, 6), "pose", error=MotionError)
+        rate = as_array(si_pose(self.pose_rate, "pose_rate", "rate", error=MotionError), (n, 6), "pose_rate",
+                        error=MotionError)
+        accel = as_array(si_pose(self.pose_accel, "pose_accel", "accel", error=MotionError), (n, 6), "pose_accel",
+                         error=MotionError)
         if n > 1:
             dt = np.diff(time)
             if np.any(dt <= 0):
@@ -181,7 +170,7 @@ class Motion:
         """
         size = int(size)
         if size < 1:
-            raise ValueError(f"size: must be >= 1, got {size}")
+            raise ArgumentError(f"size: must be >= 1, got {size}")
         return (self[start:start + size] for start in range(0, len(self), size))
 
     def __getitem__(self, index) -> "Motion":
@@ -192,6 +181,16 @@ class Motion:
                       definition=self.definition)
 
     # -- continuous time -------------------------------------------------------------------
+    @property
+    def span(self) -> tuple[float, float]:
+        """First and last sample time [s]."""
+        return float(self.time[0]), float(self.time[-1])
+
+    @property
+    def max_step(self) -> float:
+        """Longest step between consecutive samples [s] (0 for a single sample)."""
+        return float(np.diff(self.time).max()) if self.time.size > 1 else 0.0
+
     @property
     def is_continuous(self) -> bool:
         """True if the motion is defined between its samples (:meth:`at` works)."""
@@ -233,11 +232,7 @@ class Motion:
 
         ``pose`` is (6,) or (N, 6); ``time`` defaults to 0, 1, 2, ... s.
         """
-        try:
-            batch, _ = as_batch(si_pose(pose, "pose", error=MotionError), (6,), "pose")
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
-        time = si(time, "time", "time", error=MotionError)
+        batch, _ = as_batch(si_pose(pose, "pose", error=MotionError), (6,), "pose", error=MotionError)
         t = np.arange(batch.shape[0], dtype=float) if time is None else time
         zeros = np.zeros_like(batch)
         return cls(t, batch, zeros, zeros)
@@ -272,27 +267,24 @@ class Motion:
             motion starts at rest (zero velocity and acceleration) and the derivatives stay
             continuous; the offsets are not faded.
         """
-        base = np.asarray(getattr(neutral, "neutral_pose", neutral), dtype=float)
-        try:
-            base = as_array(base, (6,), "neutral pose")
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
-        duration, sample_rate = si(duration, "time", "duration", error=MotionError), si(sample_rate, "frequency", "sample_rate", error=MotionError)
-        time, fade_in = si(time, "time", "time", error=MotionError), si(fade_in, "time", "fade_in", error=MotionError)
-        t = _time_grid(duration, sample_rate, time)
-        fade_in = float(fade_in)
-        if not np.isfinite(fade_in) or fade_in < 0:
-            raise MotionError(f"fade_in: must be >= 0 s, got {_plain(fade_in)}")
+        base = as_array(getattr(neutral, "neutral_pose", neutral), (6,), "neutral", error=MotionError)
+        if not isinstance(components, Mapping):
+            as_instance(components, "components", Mapping, error=MotionError,
+                        hint="a mapping such as {'surge': Sinusoid(0.09, 0.5)}")
         terms = []
         for axis, axis_terms in components.items():
             j = axis_index(axis)
-            if isinstance(axis_terms, Sinusoid):
-                axis_terms = (axis_terms,)
+            axis_terms = (axis_terms,) if isinstance(axis_terms, Sinusoid) else axis_terms
+            if isinstance(axis_terms, (str, bytes)) or not isinstance(axis_terms, (tuple, list)):
+                as_instance(axis_terms, f"components[{axis!r}]", (Sinusoid, list, tuple), error=MotionError,
+                            hint="one Sinusoid or a sequence of them")
             for term in axis_terms:
                 if not isinstance(term, Sinusoid):
-                    raise MotionError(f"components[{axis!r}]: expected Sinusoid terms, got {term!r}")
+                    raise MotionTypeError(f"components[{axis!r}]: expected Sinusoid terms, got {term!r:.60}")
                 term.check_axis(axis)
                 terms.append((j, term))
+        fade_in = as_float(fade_in, "fade_in", dim="time", error=MotionError, ge=0)
+        t = _time_grid(duration, sample_rate, time)
         definition = _Sinusoids(base, tuple(terms), fade_in)
         return cls(t, *definition.evaluate(t), definition=definition)
 
@@ -332,14 +324,13 @@ class Motion:
         """
         from scipy.interpolate import make_interp_spline, make_smoothing_spline
 
-        t = np.asarray(si(time, "time", "time", error=MotionError), dtype=float)
-        if t.ndim != 1:
-            raise MotionError(f"time: expected shape (N,), got {t.shape}")
-        try:
-            t = as_array(t, t.shape, "time")
-            q = as_array(si_pose(pose, "pose", error=MotionError), (t.size, 6), "pose")
-        except HexadynError as exc:
-            raise MotionError(str(exc)) from None
+        t = as_array(time, (None,), "time", dim="time", error=MotionError)
+        q = as_array(si_pose(pose, "pose", error=MotionError), (t.size, 6), "pose", error=MotionError)
+        method = as_choice(method, "method", ("quintic", "cubic", "smoothing"), error=MotionError)
+        if smoothing is not None:
+            if method != "smoothing":
+                raise MotionError(f"smoothing is only used with method='smoothing', not {method!r}")
+            smoothing = as_float(smoothing, "smoothing", error=MotionError, ge=0)
         if t.size > 1 and np.any(np.diff(t) <= 0):
             i = int(np.argmax(np.diff(t) <= 0)) + 1
             raise MotionError(f"time: must be strictly increasing; sample {i} (t = {_plain(t[i])} s) does not come after sample {i - 1}")
@@ -348,16 +339,22 @@ class Motion:
             k = 5 if method == "quintic" else 3
             if t.size < k + 1:
                 raise MotionError(f"method={method!r} needs at least {k + 1} samples, got {t.size}")
-            if smoothing is not None:
-                raise MotionError(f"smoothing is only used with method='smoothing', not {method!r}")
-            definition = _Splines((make_interp_spline(t, q, k=k, axis=0),))
-            return cls(t, *definition.evaluate(t), definition=definition)
-        if method == "smoothing":
+            try:
+                splines = (make_interp_spline(t, q, k=k, axis=0),)
+            except (ValueError, np.linalg.LinAlgError) as exc:
+                raise MotionError(f"method={method!r}: no interpolating spline through these samples ({exc})") from None
+        else:  # "smoothing"
             if t.size < 5:
                 raise MotionError(f"method='smoothing' needs at least 5 samples, got {t.size}")
-            definition = _Splines(tuple(make_smoothing_spline(t, q[:, j], lam=smoothing) for j in range(6)))
-            return cls(t, *definition.evaluate(t), definition=definition)
-        raise MotionError(f"method: expected 'quintic', 'cubic' or 'smoothing', got {method!r}")
+            splines = []
+            for j in range(6):
+                try:
+                    splines.append(make_smoothing_spline(t, q[:, j], lam=smoothing))
+                except (ValueError, np.linalg.LinAlgError) as exc:
+                    raise MotionError(f"method='smoothing', smoothing={smoothing!r}: no smoothing spline through "
+                                      f"column {AXES[j]} ({exc})") from None
+        definition = _Splines(tuple(splines))
+        return cls(t, *definition.evaluate(t), definition=definition)
 
     @classmethod
     def from_csv(
@@ -389,24 +386,25 @@ class Motion:
             raise MotionError(f"{path}: {exc}") from None
 
 
+#: Bytes per sample that building a motion takes: time, pose, rate and acceleration, and the
+#: temporaries of their computation (about as much again).
+MOTION_BYTES_PER_SAMPLE = 8 * (1 + 18) * 2
+
+
 def _time_grid(duration, sample_rate, time) -> np.ndarray:
     if time is not None:
         if duration is not None or sample_rate is not None:
             raise MotionError("give either time, or duration and sample_rate, not both")
-        t = np.asarray(time, dtype=float)
-        if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
-            raise MotionError(f"time: expected a finite 1-D array of sample times in s, got shape {t.shape}")
-        return np.ascontiguousarray(t)
+        t = as_array(time, (None,), "time", dim="time", error=MotionError)
+        check_memory(t.size * MOTION_BYTES_PER_SAMPLE, f"a motion of {t.size} samples (time)",
+                     "build it in chunks of time, or sample it more coarsely")
+        return t
     if duration is None or sample_rate is None:
         raise MotionError("give duration [s] and sample_rate [Hz] (or explicit time samples)")
-    duration = float(duration)
-    sample_rate = float(sample_rate)
-    if not (np.isfinite(duration) and duration > 0):
-        raise MotionError(f"duration: must be > 0 s, got {_plain(duration)}")
-    if not (np.isfinite(sample_rate) and sample_rate > 0):
-        raise MotionError(f"sample_rate: must be > 0 Hz, got {_plain(sample_rate)}")
-    n = int(round(duration * sample_rate)) + 1
-    return np.arange(n) / sample_rate
+    n = sample_count(duration, sample_rate, bytes_per_sample=MOTION_BYTES_PER_SAMPLE, error=MotionError,
+                     hint="lower the sample rate or the duration, or build the motion in chunks of time "
+                          "(Motion.sinusoidal(..., time=...))")
+    return np.arange(n) / as_float(sample_rate, "sample_rate", dim="frequency", error=MotionError)
 
 
 class _Sinusoids:
@@ -429,22 +427,33 @@ class _Sinusoids:
         yd = np.zeros((n, 6))
         ydd = np.zeros((n, 6))
         offset = np.zeros(6)
-        for j, term in self.terms:
-            w = 2.0 * np.pi * term.frequency
-            arg = w * t + term.phase
-            y[:, j] += term.amplitude * np.sin(arg)
-            yd[:, j] += term.amplitude * w * np.cos(arg)
-            ydd[:, j] -= term.amplitude * w * w * np.sin(arg)
-            offset[j] += term.offset
-        fade_in = self.fade_in
-        if fade_in > 0:
-            s = np.clip(t / fade_in, 0.0, 1.0)[:, None]
-            inside = (t < fade_in)[:, None]
-            g = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
-            gd = np.where(inside, 30.0 * s**2 * (1.0 - s) ** 2 / fade_in, 0.0)
-            gdd = np.where(inside, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / fade_in**2, 0.0)
-            y, yd, ydd = g * y, gd * y + g * yd, gdd * y + 2.0 * gd * yd + g * ydd
-        return self.base + offset + y, yd, ydd
+        with np.errstate(over="ignore", invalid="ignore"):  # huge inputs: refused below, by axis
+            for j, term in self.terms:
+                w = 2.0 * np.pi * term.frequency
+                arg = w * t + term.phase
+                y[:, j] += term.amplitude * np.sin(arg)
+                yd[:, j] += term.amplitude * w * np.cos(arg)
+                ydd[:, j] -= term.amplitude * w * w * np.sin(arg)
+                offset[j] += term.offset
+            fade_in = self.fade_in
+            if fade_in > 0:
+                s = np.clip(t / fade_in, 0.0, 1.0)[:, None]
+                inside = (t < fade_in)[:, None]
+                g = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
+                gd = np.where(inside, 30.0 * s**2 * (1.0 - s) ** 2 / fade_in, 0.0)
+                gdd = np.where(inside, 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / fade_in / fade_in, 0.0)
+                y, yd, ydd = g * y, gd * y + g * yd, gdd * y + 2.0 * gd * yd + g * ydd
+            pose = self.base + offset + y
+        for arr, what in ((pose, "pose"), (yd, "rate"), (ydd, "acceleration")):
+            bad = ~np.isfinite(arr).all(axis=0)
+            if bad.any():
+                j = int(np.argmax(bad))
+                terms = [term for k, term in self.terms if k == j]
+                raise MotionError(
+                    f"components[{AXES[j]!r}]: the {what} overflows (not finite) with "
+                    + ", ".join(f"amplitude {term.amplitude:g}, frequency {term.frequency:g} Hz" for term in terms)
+                    + "; check the values and their units")
+        return pose, yd, ydd
 
 
 class _Splines:

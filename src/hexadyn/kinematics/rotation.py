@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..errors import ArgumentError
 from .. import _kernels
 from .._arrays import as_batch
 
@@ -84,7 +85,7 @@ def matrix_to_rpy(matrix: ArrayLike) -> np.ndarray:
     bad = ~(err <= 1e-6) | (np.linalg.det(batch) < 0) if batch.shape[0] else np.zeros(0, dtype=bool)
     if np.any(bad):
         k = int(np.argmax(bad))
-        raise ValueError(f"matrix: sample {k} is not a rotation matrix (|R^T R - I| = {err[k]:.3g}, "
+        raise ArgumentError(f"matrix: sample {k} is not a rotation matrix (|R^T R - I| = {err[k]:.3g}, "
                          f"det = {np.linalg.det(batch[k]):.6g})")
     out = np.empty((batch.shape[0], 3))
     _kernels.rpy_batch(batch, out)
@@ -114,7 +115,7 @@ def _rates(angles, rates, accels):
     r, _ = as_batch(rates, (3,), "rates")
     c, _ = as_batch(np.zeros_like(r) if accels is None else accels, (3,), "accels")
     if not (a.shape == r.shape == c.shape):
-        raise ValueError(f"angles, rates and accels must have the same shape, got {a.shape}, {r.shape}, {c.shape}")
+        raise ArgumentError(f"angles, rates and accels must have the same shape, got {a.shape}, {r.shape}, {c.shape}")
     wb = np.empty_like(a)
     ab = np.empty_like(a)
     _kernels.body_rates_batch(a, r, c, wb, ab)
@@ -156,7 +157,7 @@ def euler_rates_from_body_velocity(angles: ArrayLike, omega_body: ArrayLike) -> 
     ct = np.cos(a[:, 1])
     if np.any(np.abs(ct) < 1e-12):
         i = int(np.argmax(np.abs(ct) < 1e-12))
-        raise ValueError(f"sample {i}: pitch = {a[i, 1]:.6g} rad is +-pi/2; Euler rates are undefined there")
+        raise ArgumentError(f"sample {i}: pitch = {a[i, 1]:.6g} rad is +-pi/2; Euler rates are undefined there")
     E = euler_rate_matrix(a)
     out = np.linalg.solve(E, w[..., None])[..., 0]
     return out[0] if single else out

@@ -35,7 +35,7 @@ def samples_per_period(motion: Motion) -> float | None:
         return None
     if f <= 0 or motion.n_samples < 2:
         return math.inf
-    return float(1.0 / (f * np.diff(motion.time).max()))
+    return float(1.0 / (f * motion.max_step))
 
 
 def resolves(motion: Motion) -> bool:
@@ -52,7 +52,7 @@ def scan_times(motion: Motion) -> np.ndarray | None:
     """
     if resolves(motion):
         return None
-    t0, t1 = float(motion.time[0]), float(motion.time[-1])
+    t0, t1 = motion.span
     n = int(math.ceil((t1 - t0) * motion.max_frequency * SCAN_DENSITY)) + 1
     return np.linspace(t0, t1, n)
 

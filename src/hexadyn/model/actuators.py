@@ -36,9 +36,9 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_limits, per_leg_pairs
+from .._arrays import as_float, as_limits, per_leg_pairs
 from .._arrays import per_leg as _per_leg
-from ..errors import ModelError, _plain
+from ..errors import ArgumentError, ModelError, _plain
 from ..units import si
 
 __all__ = [
@@ -215,12 +215,12 @@ class HydraulicCylinder(_PerLeg):
         if x.ndim == 0:
             x = np.full(6, float(x))
         if x.shape[-1:] != (6,) or x.ndim > 2:
-            raise ValueError(f"position: expected a number, (6,) or (N, 6) [m], got shape {x.shape}")
+            raise ArgumentError(f"position: expected a number, (6,) or (N, 6) [m], got shape {x.shape}")
         tol = 1e-9 * s
         if not np.all(np.isfinite(x)) or np.any(x < -tol) or np.any(x > s + tol):
             bad = np.argwhere(~((x >= -tol) & (x <= s + tol)))[0]
             leg = int(bad[-1])
-            raise ValueError(f"position: leg {leg + 1} piston position {float(x[tuple(bad)]):.6g} m is outside the stroke "
+            raise ArgumentError(f"position: leg {leg + 1} piston position {float(x[tuple(bad)]):.6g} m is outside the stroke "
                              f"[0, {float(s[leg]):.6g}] m")
         return np.clip(x, 0.0, s), s
 
@@ -312,13 +312,7 @@ class ActuatorLimits:
             value = getattr(self, f.name)
             if value is None or f.name == "stroke":
                 continue
-            value = si(value, _LIMIT_DIMS[f.name], f"ActuatorLimits.{f.name}")
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise ModelError(f"ActuatorLimits.{f.name}: expected a number, got {_plain(value)}") from None
-            if not (np.isfinite(value) and value > 0):
-                raise ModelError(f"ActuatorLimits.{f.name}: must be a positive finite number, got {_plain(value)}")
+            value = as_float(value, f"ActuatorLimits.{f.name}", dim=_LIMIT_DIMS[f.name], error=ModelError, positive=True)
             object.__setattr__(self, f.name, value)
 
 

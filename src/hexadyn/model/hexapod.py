@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -10,14 +11,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _kernels
-from .._arrays import as_array, as_limits
-from ..errors import HexadynError, ModelError
+from .._arrays import as_array, as_float, as_instance, as_limits
+from ..errors import ModelError, _plain
 from ..units import si, si_pose
 from .rigid_body import RigidBody
 from .legs import LegModel
 from .actuators import Actuator
 
-__all__ = ["Hexapod", "MAX_CONDITION"]
+__all__ = ["Hexapod", "MAX_CONDITION", "as_hexapod", "check_max_condition"]
 
 #: Default largest 2-norm condition number of the leg Jacobian accepted as non-singular.
 MAX_CONDITION = 1e6
@@ -31,12 +32,11 @@ def check_max_condition(value, name: str = "max_condition", *, optional: bool = 
     """
     if value is None and optional:
         return None
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ModelError(f"{name}: expected a number > 1 (a condition number), got {value!r}") from None
+    nan = isinstance(value, float) and value != value  # refused below, as not > 1
+    x = math.nan if nan else as_float(value, name, error=ModelError, allow_inf=True)
     if not x > 1.0:
-        raise ModelError(f"{name}: must be > 1 (a condition number is at least 1; the default is {MAX_CONDITION:g}), got {value!r}")
+        raise ModelError(f"{name}: must be > 1 (a condition number is at least 1; the default is {MAX_CONDITION:g}), "
+                         f"got {_plain(value)}")
     return x
 
 _POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -93,32 +93,29 @@ class Hexapod:
     name: str = "custom"
 
     def __post_init__(self):
-        try:
-            b = as_array(self.base_joints, (6, 3), "base_joints", dim="length")
-            a = as_array(self.platform_joints, (6, 3), "platform_joints", dim="length")
-            pose = as_array(si_pose(self.neutral_pose, "neutral_pose"), (6,), "neutral_pose")
-        except HexadynError as exc:
-            raise ModelError(str(exc)) from None
-        if not isinstance(self.platform, RigidBody):
-            raise ModelError(f"platform: expected a RigidBody, got {type(self.platform).__name__}")
+        b = as_array(self.base_joints, (6, 3), "base_joints", dim="length", error=ModelError)
+        a = as_array(self.platform_joints, (6, 3), "platform_joints", dim="length", error=ModelError)
+        pose = as_array(si_pose(self.neutral_pose, "neutral_pose"), (6,), "neutral_pose", error=ModelError)
+        as_instance(self.platform, "platform", RigidBody, error=ModelError)
+        if isinstance(self.payloads, RigidBody) or not isinstance(self.payloads, (tuple, list)):
+            as_instance(self.payloads, "payloads", (tuple, list), error=ModelError, hint="a tuple of RigidBody")
         payloads = tuple(self.payloads)
         for k, body in enumerate(payloads):
-            if not isinstance(body, RigidBody):
-                raise ModelError(f"payloads[{k}]: expected a RigidBody, got {type(body).__name__}")
+            as_instance(body, f"payloads[{k}]", RigidBody, error=ModelError)
         _check_distinct(b, "base_joints")
         _check_distinct(a, "platform_joints")
-        limits = None if self.leg_limits is None else as_limits(si(self.leg_limits, "length", "leg_limits"))
+        limits = None if self.leg_limits is None else as_limits(self.leg_limits)
         legs = self.legs
         if legs is not None and not isinstance(legs, LegModel):
             if isinstance(legs, (list, tuple)):
                 legs = LegModel.per_leg(legs)
             else:
-                raise ModelError(f"legs: expected a LegModel (or six of them), got {type(legs).__name__}")
+                as_instance(legs, "legs", LegModel, error=ModelError, hint="or six of them")
         if legs is not None and legs.massless:
             legs = None  # massless legs are the default model; store them one way only
         object.__setattr__(self, "legs", legs)
-        if self.actuator is not None and not isinstance(self.actuator, Actuator):
-            raise ModelError(f"actuator: expected an Actuator, got {type(self.actuator).__name__}")
+        if self.actuator is not None:
+            as_instance(self.actuator, "actuator", Actuator, error=ModelError)
         for arr in (a, b, pose) + (() if limits is None else (limits,)):
             arr.flags.writeable = False
         object.__setattr__(self, "base_joints", b)
@@ -192,8 +189,7 @@ class Hexapod:
     # -- derived copies --------------------------------------------------------------------
     def with_payload(self, body: RigidBody) -> "Hexapod":
         """A copy carrying ``body`` (mass, COM and inertia in the platform frame) as well."""
-        if not isinstance(body, RigidBody):
-            raise ModelError(f"payload: expected a RigidBody, got {type(body).__name__}")
+        as_instance(body, "payload", RigidBody, error=ModelError)
         return dataclasses.replace(self, payloads=(*self.payloads, body))
 
     def with_neutral_pose(self, pose: ArrayLike) -> "Hexapod":
@@ -203,7 +199,7 @@ class Hexapod:
     def with_neutral_height(self, height: float) -> "Hexapod":
         """A copy whose neutral pose has O' at ``height`` [m] above O."""
         pose = self.neutral_pose.copy()
-        pose[2] = si(height, "length", "height")
+        pose[2] = as_float(height, "height", dim="length", error=ModelError)
         return dataclasses.replace(self, neutral_pose=pose)
 
     def with_legs(self, legs: LegModel | None) -> "Hexapod":
@@ -243,10 +239,13 @@ class Hexapod:
         deg, leg ``2k+2`` from the base pair at ``120(k+1)`` deg to the same platform pair.
         ``base_z`` and ``platform_z`` [m] offset the joint planes from O and O'.
         """
-        base_radius, platform_radius = si(base_radius, "length", "base_radius"), si(platform_radius, "length", "platform_radius")
-        base_spacing, platform_spacing = si(base_spacing, "angle", "base_spacing"), si(platform_spacing, "angle", "platform_spacing")
-        neutral_height = si(neutral_height, "length", "neutral_height")
-        base_z, platform_z = si(base_z, "length", "base_z"), si(platform_z, "length", "platform_z")
+        base_radius = as_float(base_radius, "base_radius", dim="length", error=ModelError, positive=True)
+        platform_radius = as_float(platform_radius, "platform_radius", dim="length", error=ModelError, positive=True)
+        base_spacing = as_float(base_spacing, "base_spacing", dim="angle", error=ModelError)
+        platform_spacing = as_float(platform_spacing, "platform_spacing", dim="angle", error=ModelError)
+        neutral_height = as_float(neutral_height, "neutral_height", dim="length", error=ModelError)
+        base_z = as_float(base_z, "base_z", dim="length", error=ModelError)
+        platform_z = as_float(platform_z, "platform_z", dim="length", error=ModelError)
         k = np.arange(3)
         beta = np.empty(6)
         alpha = np.empty(6)
@@ -311,3 +310,11 @@ def _check_distinct(joints: np.ndarray, name: str) -> None:
     i, j = np.unravel_index(np.argmin(d), d.shape)
     if d[i, j] <= 1e-9 * scale:
         raise ModelError(f"{name}: joints of legs {min(i, j) + 1} and {max(i, j) + 1} coincide at {joints[i].tolist()} m")
+
+
+def as_hexapod(value, name: str = "hexapod") -> Hexapod:
+    """``value`` if it is a :class:`Hexapod`; else a TypeError-family error naming ``name``."""
+    if isinstance(value, Hexapod):
+        return value
+    return as_instance(value, name, Hexapod, hint="build one with Hexapod(...), Hexapod.symmetric(...) or "
+                                                   "hexadyn.presets")

@@ -8,7 +8,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_array, as_batch
+from .._arrays import as_array, as_batch, as_instance, rewrap
 from ..errors import HexadynError, ModelError
 
 __all__ = ["ExternalLoad"]
@@ -56,9 +56,9 @@ class ExternalLoad:
             moment, _ = as_batch(self.moment, (3,), "moment", dim="moment")
             point = as_array(self.point, (3,), "point", dim="length")
         except HexadynError as exc:
-            raise ModelError(f"ExternalLoad {self.name!r}: {exc}" if self.name else f"ExternalLoad: {exc}") from None
-        if self.frame not in ("base", "platform"):
-            raise ModelError(f"ExternalLoad: frame must be 'base' or 'platform', got {self.frame!r}")
+            raise rewrap(exc, ModelError, f"ExternalLoad {self.name!r}: " if self.name else "ExternalLoad: ") from None
+        if not (isinstance(self.frame, str) and self.frame in ("base", "platform")):
+            raise ModelError(f"ExternalLoad: frame must be 'base' or 'platform', got {self.frame!r:.60}")
         if force.shape[0] > 1 and moment.shape[0] > 1 and force.shape[0] != moment.shape[0]:
             raise ModelError(
                 f"ExternalLoad: force has {force.shape[0]} rows but moment has {moment.shape[0]}; "
@@ -91,10 +91,16 @@ def stack_loads(loads, n_samples: int):
     M is 1 when every load is constant, else ``n_samples``; a load whose row count is neither
     1 nor ``n_samples`` is an error naming it.
     """
-    loads = tuple(loads)
+    try:
+        iterable = not isinstance(loads, (str, bytes, dict, ExternalLoad))
+        loads = tuple(loads) if iterable else loads
+    except TypeError:
+        iterable = False
+    if not iterable:
+        hint = "wrap a single load in a list: loads=[load]" if isinstance(loads, ExternalLoad) else "or ()"
+        as_instance(loads, "loads", (tuple, list), error=ModelError, hint=f"a sequence of ExternalLoad; {hint}")
     for k, load in enumerate(loads):
-        if not isinstance(load, ExternalLoad):
-            raise ModelError(f"loads[{k}]: expected an ExternalLoad, got {type(load).__name__}")
+        as_instance(load, f"loads[{k}]", ExternalLoad, error=ModelError)
         if load.samples not in (1, n_samples):
             label = f" ({load.name})" if load.name else ""
             raise ModelError(

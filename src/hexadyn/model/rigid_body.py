@@ -7,9 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_array
-from ..units import si
-from ..errors import HexadynError, ModelError, _plain
+from .._arrays import as_array, as_float, as_instance
+from ..errors import ModelError
 
 __all__ = ["RigidBody"]
 
@@ -45,17 +44,9 @@ class RigidBody:
     name: str = ""
 
     def __post_init__(self):
-        try:
-            mass = float(si(self.mass, "mass", "mass"))
-        except (TypeError, ValueError):
-            raise ModelError(f"mass: expected a number in kg, got {_plain(self.mass)}") from None
-        if not np.isfinite(mass) or mass <= 0.0:
-            raise ModelError(f"mass: must be a positive finite number of kg, got {_plain(self.mass)}")
-        try:
-            com = as_array(self.com, (3,), "com", dim="length")
-            inertia = as_array(self.inertia, (3, 3), "inertia", dim="inertia")
-        except HexadynError as exc:
-            raise ModelError(str(exc)) from None
+        mass = as_float(self.mass, "mass", dim="mass", error=ModelError, positive=True)
+        com = as_array(self.com, (3,), "com", dim="length", error=ModelError)
+        inertia = as_array(self.inertia, (3, 3), "inertia", dim="inertia", error=ModelError)
         _check_inertia(inertia, "inertia")
         inertia = 0.5 * (inertia + inertia.T)
         com.flags.writeable = False
@@ -72,22 +63,22 @@ class RigidBody:
         A true point mass has a singular inertia tensor, which :class:`RigidBody` refuses; this
         factory uses a tiny isotropic inertia instead, far below any physical effect.
         """
-        mass = si(mass, "mass", "mass")
-        return cls(mass=mass, com=com, inertia=np.eye(3) * 1e-12 * float(mass), name=name)
+        mass = as_float(mass, "mass", dim="mass", error=ModelError, positive=True)
+        return cls(mass=mass, com=com, inertia=np.eye(3) * 1e-12 * mass, name=name)
 
     @classmethod
     def disc(cls, mass: float, radius: float, com: ArrayLike = (0.0, 0.0, 0.0), name: str = "") -> "RigidBody":
         """Thin disc in the platform x-y plane: I_xx = I_yy = m r^2 / 4, I_zz = m r^2 / 2."""
-        mass, radius = si(mass, "mass", "mass"), si(radius, "length", "radius")
-        i = float(mass) * float(radius) ** 2
+        mass = as_float(mass, "mass", dim="mass", error=ModelError, positive=True)
+        radius = as_float(radius, "radius", dim="length", error=ModelError, positive=True)
+        i = mass * radius * radius
         return cls(mass=mass, com=com, inertia=np.diag([i / 4.0, i / 4.0, i / 2.0]), name=name)
 
     @classmethod
     def box(cls, mass: float, size: ArrayLike, com: ArrayLike = (0.0, 0.0, 0.0), name: str = "") -> "RigidBody":
         """Solid cuboid with edge lengths ``size = (sx, sy, sz)`` [m] along platform axes."""
-        sx, sy, sz = as_array(size, (3,), "size", dim="length")
-        mass = si(mass, "mass", "mass")
-        k = float(mass) / 12.0
+        sx, sy, sz = as_array(size, (3,), "size", dim="length", error=ModelError, gt=0)
+        k = as_float(mass, "mass", dim="mass", error=ModelError, positive=True) / 12.0
         return cls(mass=mass, com=com, inertia=np.diag([k * (sy**2 + sz**2), k * (sx**2 + sz**2), k * (sx**2 + sy**2)]), name=name)
 
     # -- algebra ---------------------------------------------------------------------------
@@ -98,6 +89,8 @@ class RigidBody:
 
     def combine(self, *others: "RigidBody", name: str | None = None) -> "RigidBody":
         """The single rigid body made of this one and ``others`` fixed together."""
+        for k, body in enumerate(others):
+            as_instance(body, f"others[{k}]", RigidBody, error=ModelError)
         bodies = (self, *others)
         mass = sum(b.mass for b in bodies)
         com = sum(b.mass * b.com for b in bodies) / mass

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import ArgumentError
 from ..dynamics.inverse import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics
 from ..kinematics.motion import AXES, Motion, Sinusoid
 
@@ -75,7 +76,7 @@ def _case(key: str) -> Case:
 def case_motion(hexapod, case: Case, *, samples_per_period: int = SAMPLES_PER_PERIOD) -> Motion:
     """One period of the case's sinusoid about ``hexapod``'s neutral pose, both ends sampled."""
     if int(samples_per_period) < 2:
-        raise ValueError(f"samples_per_period: must be >= 2, got {samples_per_period!r}")
+        raise ArgumentError(f"samples_per_period: must be >= 2, got {samples_per_period!r}")
     return Motion.sinusoidal(
         hexapod, {case.axis: Sinusoid(case.amplitude, case.frequency)},
         duration=1.0 / case.frequency, sample_rate=int(samples_per_period) * case.frequency,

@@ -14,6 +14,8 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ArgumentError
+
 __all__ = ["DesignPlot", "plot_workspace_slice", "plot_condition_map", "plot_envelope", "envelope_figure",
            "plot_pareto", "BINDING_MARKERS"]
 
@@ -48,7 +50,7 @@ def _axes(ax):
 
 def _plane(axis: str) -> tuple[int, int, int]:
     if axis not in ("x", "y", "z"):
-        raise ValueError(f"axis: expected the normal of the slice, x, y or z, got {axis!r}")
+        raise ArgumentError(f"axis: expected the normal of the slice, x, y or z, got {axis!r}")
     k = "xyz".index(axis)
     u, v = [j for j in range(3) if j != k]
     return k, u, v
@@ -129,9 +131,9 @@ def plot_envelope(envelope, *, quantity: str = "amplitude", kind: str = "transla
     selects the translational (mm) or rotational (deg) axes.
     """
     if quantity not in _QUANTITIES:
-        raise ValueError(f"quantity: expected one of {', '.join(_QUANTITIES)}, got {quantity!r}")
+        raise ArgumentError(f"quantity: expected one of {', '.join(_QUANTITIES)}, got {quantity!r}")
     if kind not in ("translation", "rotation"):
-        raise ValueError(f"kind: expected translation or rotation, got {kind!r}")
+        raise ArgumentError(f"kind: expected translation or rotation, got {kind!r}")
     table = getattr(envelope, "table", envelope)
     column, label, tunit, runit = _QUANTITIES[quantity]
     unit, factor = (runit, float(np.degrees(1.0))) if kind == "rotation" else (tunit, 1e3)

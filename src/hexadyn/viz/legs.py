@@ -14,6 +14,9 @@ from typing import Any
 
 import numpy as np
 
+from .._arrays import as_choice
+from ..errors import ShapeError
+
 __all__ = ["PlotHandle", "plot_legs", "plot_leg_time_series", "new_figure", "save_figure", "coinciding_legs",
            "leg_legend", "legend_outside", "plain_log_axis", "LEG_STYLES", "QUANTITIES", "AXIS_LABELS"]
 
@@ -82,14 +85,12 @@ def plot_legs(abscissa: np.ndarray, values: np.ndarray, *, quantity: str, agains
     ax : matplotlib Axes, optional
         Drawn into if given, else a new figure is made.
     """
-    if quantity not in QUANTITIES:
-        raise ValueError(f"quantity: expected one of {', '.join(QUANTITIES)}, got {quantity!r}")
-    if against not in AXIS_LABELS:
-        raise ValueError(f"against: expected one of {', '.join(AXIS_LABELS)}, got {against!r}")
+    quantity = as_choice(quantity, "quantity", tuple(QUANTITIES))
+    against = as_choice(against, "against", tuple(AXIS_LABELS))
     values = np.asarray(values, dtype=float)
     abscissa = np.asarray(abscissa, dtype=float)
     if values.ndim != 2 or values.shape[1] != 6 or abscissa.shape != values.shape[:1]:
-        raise ValueError(f"expected abscissa (N,) and values (N, 6), got {abscissa.shape} and {values.shape}")
+        raise ShapeError(f"expected abscissa (N,) and values (N, 6), got {abscissa.shape} and {values.shape}")
     if ax is None:
         _, axes = new_figure()
         ax = axes[0, 0]
@@ -212,8 +213,7 @@ def plot_leg_time_series(result, quantity: str, *, ax=None, title: str | None = 
     ``time``, ``leg_lengths``, ``leg_velocities``, ``leg_forces``, ``leg_stretch``) against time."""
     data = {"length": result.leg_lengths, "stretch": result.leg_stretch,
             "speed": result.leg_velocities, "force": result.leg_forces}
-    if quantity not in data:
-        raise ValueError(f"quantity: expected one of {', '.join(data)}, got {quantity!r}")
+    quantity = as_choice(quantity, "quantity", tuple(data))
     return plot_legs(result.time, data[quantity], quantity=quantity, against="time", ax=ax, title=title)
 
 

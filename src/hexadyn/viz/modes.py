@@ -11,6 +11,7 @@ import numpy as np
 
 from ..kinematics.rotation import rpy_matrix
 from .legs import PlotHandle, new_figure
+from ..errors import ArgumentError
 
 __all__ = ["mode_joint_displacements", "plot_mode_shapes", "plot_lowest_frequency", "mode_shape_animation"]
 
@@ -41,7 +42,7 @@ def plot_mode_shapes(hexapod, result, *, amplitude: float | None = None, title: 
     (default 15 % of the hexapod's size); titles give the frequency and the dominant motion.
     """
     if not result.single:
-        raise ValueError("result: plot_mode_shapes draws the modes of one pose; index a batch first (modes(hexapod, pose))")
+        raise ArgumentError("result: plot_mode_shapes draws the modes of one pose; index a batch first (modes(hexapod, pose))")
     amplitude = 0.15 * hexapod.size if amplitude is None else float(amplitude)
     fig, _ = new_figure(2, 3, width=4.2, height=4.0)
     for ax in fig.axes:
@@ -112,7 +113,7 @@ def mode_shape_animation(hexapod, result, *, amplitude: float | None = None, pha
     import plotly.graph_objects as go
 
     if not result.single:
-        raise ValueError("result: mode_shape_animation animates the modes of one pose")
+        raise ArgumentError("result: mode_shape_animation animates the modes of one pose")
     amplitude = 0.15 * hexapod.size if amplitude is None else float(amplitude)
     B = hexapod.base_joints * 1e3
     ring_b = np.vstack([B, B[:1]])

@@ -18,7 +18,8 @@ from ...errors import HexadynError
 from .columns import _read_columns
 from .errors import ConfigError, _located, _strip_owner, _wrap
 from .schema import _AXIS_KEYS, ActuatorSpec, ConfigSpec, DesignSpec, HexapodSpec, LoadSpec, MotionSpec
-from .settings import Config, DesignSettings
+from ..._arrays import sample_count
+from .settings import Config, DesignSettings, _SinusoidalMotion
 from .simulation import _build_simulation
 
 def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str]) -> Config:
@@ -29,11 +30,11 @@ def _build(spec: ConfigSpec, where: str, lines, base: Path, units: dict[str, str
     gravity = np.array(spec.gravity if spec.gravity is not None else (0.0, 0.0, -STANDARD_GRAVITY))
     motion = None
     if spec.motion is not None:
-        motion = _build_motion(spec.motion, hexapod, where, lines, base)
+        motion = _build_motion(spec.motion, hexapod, where, lines, base, lazy=spec.simulation is None)
     loads = _build_loads(spec.load, motion, where, lines, base)
     return Config(
         path=Path(where) if where != "<config>" else None,
-        hexapod=hexapod, motion=motion, loads=tuple(loads), gravity=gravity,
+        hexapod=hexapod, _motion=motion, loads=tuple(loads), gravity=gravity,
         max_condition=spec.analysis.max_condition, spec=spec, source="\n".join(lines),
         design=_build_design(spec.design, hexapod, where, lines),
         simulation=_build_simulation(spec.simulation, motion, loads, where, lines, base),
@@ -190,7 +191,7 @@ def _build_design(d: DesignSpec, hexapod, where, lines) -> DesignSettings:
                           orientation=tuple(d.orientation))
 
 
-def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path):
+def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path, lazy: bool = False):
     """The ``[motion]`` table: sums of sinusoids, or sampled poses from a CSV file."""
     from ...kinematics.motion import AXES, Motion, Sinusoid
 
@@ -201,6 +202,12 @@ def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path):
                 terms = getattr(m, key)
                 if terms:
                     comps[_AXIS_KEYS[key]] = [Sinusoid(t.amplitude, t.frequency, t.phase, t.offset) for t in terms]
+            if lazy:  # built when used (or streamed in chunks: Config.motion_chunks)
+                n = sample_count(m.duration, m.sample_rate, names=("motion.duration", "motion.sample_rate"))
+                built = _SinusoidalMotion(hexapod.neutral_pose, comps, float(m.sample_rate), n, float(m.fade_in))
+                built.build(0, min(n, 2))  # the checks of the whole motion, on its first and last samples
+                built.build(n - 1, n)
+                return built
             return Motion.sinusoidal(hexapod, comps, duration=m.duration, sample_rate=m.sample_rate, fade_in=m.fade_in)
         dims = {"time": "time", **{a: ("length" if a in ("x", "y", "z") else "angle") for a in AXES}}
         cols = _read_columns(m.file, m.units, dims, where, lines, "motion", base, required=tuple(dims),

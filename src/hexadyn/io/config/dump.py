@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from ...errors import ArgumentError
 from .schema import SCHEMA_VERSION
 
 __all__ = ["dump_config"]
@@ -60,7 +61,7 @@ def dump_config(hexapod, *, gravity=None, motion: dict | None = None, loads=(), 
         out = []
         for ld in loads:
             if ld.samples != 1:
-                raise ValueError(f"dump_config: load {ld.name!r} varies in time; only constant loads can be written")
+                raise ArgumentError(f"dump_config: load {ld.name!r} varies in time; only constant loads can be written")
             out.append({"name": ld.name, "force": floats(ld.force[0]), "moment": floats(ld.moment[0]),
                         "point": floats(ld.point), "frame": ld.frame})
         doc["load"] = out

@@ -12,6 +12,7 @@ from typing import Annotated, Any
 
 from pydantic import AfterValidator, BeforeValidator, ValidationInfo
 
+from ...errors import ArgumentError
 from ...units import _a, to_si
 from .errors import _show
 
@@ -46,7 +47,7 @@ def _units(info: ValidationInfo) -> dict[str, str]:
 def _quantity(value: Any, dim: str, units: dict[str, str]) -> float:
     """A number (in ``units[dim]``, else SI) or a string with a unit, as a finite SI float."""
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-        raise ValueError(f"expected {_a(dim)} (a number or a string such as {_EXAMPLES[dim]}), got {_show(value)}")
+        raise ArgumentError(f"expected {_a(dim)} (a number or a string such as {_EXAMPLES[dim]}), got {_show(value)}")
     if isinstance(value, str):
         try:
             value = float(value)
@@ -54,10 +55,13 @@ def _quantity(value: Any, dim: str, units: dict[str, str]) -> float:
             pass
     default = units.get(dim)
     if dim == "dimensionless" and isinstance(value, str):
-        raise ValueError(f"expected a plain number, got {value!r}")
-    x = to_si(value, dim, default_unit=default) if dim != "dimensionless" else float(value)
+        raise ArgumentError(f"expected a plain number, got {value!r}")
+    try:
+        x = to_si(value, dim, default_unit=default) if dim != "dimensionless" else float(value)
+    except OverflowError:
+        raise ArgumentError(f"expected a {dim}, got an integer of {len(str(value))} digits, too large for a float") from None
     if not math.isfinite(x):
-        raise ValueError(f"must be a finite {dim}, got {_show(value)}")
+        raise ArgumentError(f"must be a finite {dim}, got {_show(value)}")
     return x
 
 
@@ -71,13 +75,13 @@ def _q(dim: str):
 def _vec(dims: tuple[str, ...], what: str):
     def validate(value: Any, info: ValidationInfo) -> tuple[float, ...]:
         if not isinstance(value, list) or len(value) != len(dims):
-            raise ValueError(f"expected {len(dims)} values ({what}), got {_show(value)}")
+            raise ArgumentError(f"expected {len(dims)} values ({what}), got {_show(value)}")
         out = []
         for k, (item, dim) in enumerate(zip(value, dims)):
             try:
                 out.append(_quantity(item, dim, _units(info)))
             except ValueError as exc:
-                raise ValueError(f"[{k}]: {exc}") from None
+                raise ArgumentError(f"[{k}]: {exc}") from None
         return tuple(out)
 
     return BeforeValidator(validate)
@@ -86,17 +90,17 @@ def _vec(dims: tuple[str, ...], what: str):
 def _mat(rows: int, cols: int, dim: str, what: str):
     def validate(value: Any, info: ValidationInfo) -> tuple[tuple[float, ...], ...]:
         if not isinstance(value, list) or len(value) != rows:
-            raise ValueError(f"expected {rows} rows ({what}), got {_show(value)}")
+            raise ArgumentError(f"expected {rows} rows ({what}), got {_show(value)}")
         out = []
         for i, row in enumerate(value):
             if not isinstance(row, list) or len(row) != cols:
-                raise ValueError(f"[{i}]: expected {cols} values per row, got {_show(row)}")
+                raise ArgumentError(f"[{i}]: expected {cols} values per row, got {_show(row)}")
             r = []
             for j, item in enumerate(row):
                 try:
                     r.append(_quantity(item, dim, _units(info)))
                 except ValueError as exc:
-                    raise ValueError(f"[{i}][{j}]: {exc}") from None
+                    raise ArgumentError(f"[{i}][{j}]: {exc}") from None
             out.append(tuple(r))
         return tuple(out)
 
@@ -121,7 +125,7 @@ def _inertia(value: Any, info: ValidationInfo):
         return tuple(tuple(d[i] if i == j else 0.0 for j in range(3)) for i in range(3))
     if isinstance(value, list) and len(value) == 3:
         return _mat(3, 3, "inertia", "a 3 x 3 tensor").func(value, info)
-    raise ValueError(f"expected 3 principal moments [Ixx, Iyy, Izz] or a 3 x 3 tensor, got {_show(value)}")
+    raise ArgumentError(f"expected 3 principal moments [Ixx, Iyy, Izz] or a 3 x 3 tensor, got {_show(value)}")
 
 
 def _gravity(value: Any, info: ValidationInfo):
@@ -136,7 +140,7 @@ def _limits(value: Any, info: ValidationInfo):
         return _vec(("length",) * 2, "min, max").func(value, info)
     if isinstance(value, list) and len(value) == 6:
         return _mat(6, 2, "length", "(min, max) per leg").func(value, info)
-    raise ValueError(f"expected [min, max] for every leg, or 6 rows [min, max], got {_show(value)}")
+    raise ArgumentError(f"expected [min, max] for every leg, or 6 rows [min, max], got {_show(value)}")
 
 
 def _dead_volume(value: Any, info: ValidationInfo):
@@ -146,7 +150,7 @@ def _dead_volume(value: Any, info: ValidationInfo):
     if isinstance(value, list) and len(value) == 6:
         return _mat(6, 2, "volume", "(cap, rod) per leg").func(value, info)
     if isinstance(value, list):
-        raise ValueError(f"expected one volume, [cap, rod], or 6 rows [cap, rod], got {_show(value)}")
+        raise ArgumentError(f"expected one volume, [cap, rod], or 6 rows [cap, rod], got {_show(value)}")
     return _quantity(value, "volume", _units(info))
 
 
@@ -205,7 +209,7 @@ def in_range(*, gt: float | None = None, ge: float | None = None, le: float | No
             elif le is not None and not x <= le:
                 rule = f"<= {le:g}{u}"
             if rule is not None:
-                raise ValueError(f"{at}must be {rule}{f' ({why})' if why else ''}, got {x:g}{u}")
+                raise ArgumentError(f"{at}must be {rule}{f' ({why})' if why else ''}, got {x:g}{u}")
         return value
 
     return AfterValidator(check)
@@ -224,4 +228,4 @@ def _sim_forces(value: Any, info: ValidationInfo):
     try:
         return (_quantity(value, "force", _units(info)),) * 6
     except ValueError as exc:
-        raise ValueError(f"expected \"inverse_dynamics\", a force or a list of 6 forces ({exc})") from None
+        raise ArgumentError(f"expected \"inverse_dynamics\", a force or a list of 6 forces ({exc})") from None

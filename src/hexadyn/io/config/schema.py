@@ -10,8 +10,11 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, model_validator
 
+from ..._arrays import sample_count
+from ...kinematics.motion import MOTION_BYTES_PER_SAMPLE
+from ...errors import ArgumentError
 from ...units import unit_factor
 from .quantities import (
     Angle, AngularSpeed, Flow, Force, Frequency, Gravity, Inertia, Joints, Length, Limits, Mass, Number, Pose6,
@@ -91,9 +94,9 @@ class HexapodSpec(_Section):
         from ...model import presets
 
         if self.preset is not None and self.preset not in presets.PRESETS:
-            raise ValueError(f"unknown preset {self.preset!r}; valid presets: {', '.join(sorted(presets.PRESETS))}")
+            raise ArgumentError(f"unknown preset {self.preset!r}; valid presets: {', '.join(sorted(presets.PRESETS))}")
         if self.neutral_height is not None and self.neutral_pose is not None:
-            raise ValueError("give neutral_height or neutral_pose, not both")
+            raise ArgumentError("give neutral_height or neutral_pose, not both")
         if self.preset is None:
             missing = [k for k in ("base_joints", "platform_joints", "platform") if getattr(self, k) is None]
             if self.neutral_height is None and self.neutral_pose is None:
@@ -101,7 +104,7 @@ class HexapodSpec(_Section):
             if self.platform is not None:
                 missing += [f"platform.{k}" for k in ("mass", "inertia") if getattr(self.platform, k) is None]
             if missing:
-                raise ValueError(f"without a preset, give {', '.join(missing)}")
+                raise ArgumentError(f"without a preset, give {', '.join(missing)}")
         return self
 
 
@@ -158,7 +161,7 @@ class ActuatorSpec(_Section):
     @model_validator(mode="after")
     def _one_drive(self):
         if self.hydraulic is not None and self.electric is not None:
-            raise ValueError("give [actuator.hydraulic] or [actuator.electric], not both")
+            raise ArgumentError("give [actuator.hydraulic] or [actuator.electric], not both")
         return self
 
 
@@ -222,28 +225,47 @@ class MotionSpec(_Section):
     smoothing: Number | None = None
     relative: bool = False
 
+    @field_validator("duration", "sample_rate")
+    @classmethod
+    def _positive(cls, v, info):
+        if v is not None and not v > 0:
+            unit = "s" if info.field_name == "duration" else "Hz"
+            raise ArgumentError(f"must be > 0 {unit}, got {v:g} {unit}")
+        return v
+
+    @field_validator("fade_in")
+    @classmethod
+    def _not_negative(cls, v):
+        if not v >= 0:
+            raise ArgumentError(f"must be >= 0 s, got {v:g} s")
+        return v
+
     @model_validator(mode="after")
     def _one_kind(self):
         axes = [k for k in _AXIS_KEYS if getattr(self, k) is not None]
         seen: dict[str, str] = {}
         for k in axes:
             if _AXIS_KEYS[k] in seen:
-                raise ValueError(f"{seen[_AXIS_KEYS[k]]} and {k} both set the {_AXIS_KEYS[k]} axis; keep one")
+                raise ArgumentError(f"{seen[_AXIS_KEYS[k]]} and {k} both set the {_AXIS_KEYS[k]} axis; keep one")
             seen[_AXIS_KEYS[k]] = k
         if self.file is not None:
             if axes:
-                raise ValueError(f"give sinusoids ({', '.join(axes)}) or a file, not both")
+                raise ArgumentError(f"give sinusoids ({', '.join(axes)}) or a file, not both")
             if self.duration is not None or self.sample_rate is not None:
-                raise ValueError("duration and sample_rate come from the file's time column; remove them")
+                raise ArgumentError("duration and sample_rate come from the file's time column; remove them")
         else:
             if not axes:
-                raise ValueError("give at least one axis (surge, sway, heave, roll, pitch, yaw) or a file of poses")
+                raise ArgumentError("give at least one axis (surge, sway, heave, roll, pitch, yaw) or a file of poses")
             missing = [k for k in ("duration", "sample_rate") if getattr(self, k) is None]
             if missing:
-                raise ValueError(f"sinusoidal motion needs {' and '.join(missing)}")
+                raise ArgumentError(f"sinusoidal motion needs {' and '.join(missing)}")
             for k in ("units", "smoothing"):
                 if getattr(self, k) is not None:
-                    raise ValueError(f"{k} is only used with a file of poses")
+                    raise ArgumentError(f"{k} is only used with a file of poses")
+            # refused here, before anything is allocated (the motion's arrays against the budget)
+            sample_count(self.duration, self.sample_rate, bytes_per_sample=MOTION_BYTES_PER_SAMPLE,
+                         names=("motion.duration", "motion.sample_rate"),
+                         hint="lower motion.sample_rate or motion.duration")
         return self
 
 
@@ -259,16 +281,23 @@ class LoadSpec(_Section):
     @model_validator(mode="after")
     def _one_kind(self):
         if self.file is not None and (self.force is not None or self.moment is not None):
-            raise ValueError("give a constant force/moment or a file, not both")
+            raise ArgumentError("give a constant force/moment or a file, not both")
         if self.file is None and self.force is None and self.moment is None:
-            raise ValueError("give force and/or moment, or a file of force/moment columns")
+            raise ArgumentError("give force and/or moment, or a file of force/moment columns")
         if self.file is None and self.units is not None:
-            raise ValueError("units is only used with a file")
+            raise ArgumentError("units is only used with a file")
         return self
 
 
 class AnalysisSpec(_Section):
     max_condition: Annotated[Number, in_range(**_COND)] = 1e6
+
+    @field_validator("max_condition")
+    @classmethod
+    def _above_one(cls, v):
+        if not v > 1:
+            raise ArgumentError(f"must be > 1 (every condition number is >= 1), got {v:g}")
+        return v
 
 
 _DESIGN_AXES = ("x", "y", "z", "roll", "pitch", "yaw", "surge", "sway", "heave")
@@ -298,15 +327,15 @@ class DesignSpec(_Section):
     def _valid(self):
         bad = [a for a in self.axes if a not in _DESIGN_AXES]
         if bad:
-            raise ValueError(f"axes: unknown axis {bad[0]!r}; valid: x, y, z, roll, pitch, yaw (or surge, sway, heave)")
+            raise ArgumentError(f"axes: unknown axis {bad[0]!r}; valid: x, y, z, roll, pitch, yaw (or surge, sway, heave)")
         if not self.frequencies or any(not f > 0 for f in self.frequencies):
-            raise ValueError(f"frequencies: expected a non-empty list of positive frequencies, got {list(self.frequencies)}")
+            raise ArgumentError(f"frequencies: expected a non-empty list of positive frequencies, got {list(self.frequencies)}")
         if self.workspace_samples < 16:
-            raise ValueError(f"workspace_samples: expected at least 16, got {self.workspace_samples}")
+            raise ArgumentError(f"workspace_samples: expected at least 16, got {self.workspace_samples}")
         if self.clearance < 0:
-            raise ValueError(f"clearance: must be >= 0 m, got {self.clearance}")
+            raise ArgumentError(f"clearance: must be >= 0 m, got {self.clearance}")
         if self.max_condition is not None and not self.max_condition > 1:
-            raise ValueError(f"max_condition: must be > 1, got {self.max_condition}")
+            raise ArgumentError(f"max_condition: must be > 1, got {self.max_condition}")
         return self
 
 
@@ -374,6 +403,17 @@ class SimulationSpec(_Section):
     atol: Annotated[Number, in_range(gt=0)] = 1e-10
     max_step: Annotated[Time, in_range(gt=0, unit="s")] | None = None
 
+    @model_validator(mode="after")
+    def _size(self):
+        if self.kind == "forward" and self.sample_rate is not None:
+            span = self.duration if self.duration is not None else (
+                self.t_span[1] - self.t_span[0] if self.t_span is not None else None)
+            if span is not None and span > 0:
+                sample_count(span, self.sample_rate, bytes_per_sample=8 * 64,
+                             names=("simulation.duration", "simulation.sample_rate"),
+                             hint="lower simulation.sample_rate or the simulated time")
+        return self
+
 
 class ConfigSpec(_Section):
     schema_version: int
@@ -394,5 +434,5 @@ class ConfigSpec(_Section):
     @classmethod
     def _version(cls, data):
         if isinstance(data, dict) and "schema_version" in data and data["schema_version"] != SCHEMA_VERSION:
-            raise ValueError(f"schema_version {data['schema_version']!r} is not supported; this hexadyn reads schema_version = {SCHEMA_VERSION}")
+            raise ArgumentError(f"schema_version {data['schema_version']!r} is not supported; this hexadyn reads schema_version = {SCHEMA_VERSION}")
         return data

@@ -45,7 +45,7 @@ class Config:
 
     path: Path | None
     hexapod: Any
-    motion: Any
+    _motion: Any  # a Motion, None, or a _SinusoidalMotion built on first use
     loads: tuple
     gravity: np.ndarray
     max_condition: float
@@ -98,13 +98,57 @@ class Config:
         text = ("driven by " + "; ".join(parts)) if parts else ""
         return "; ".join([t for t in [text, *hints] if t])
 
+    @property
+    def motion(self):
+        """The :class:`~hexadyn.Motion` (None without ``[motion]``); a sinusoidal motion is built
+        on first use, so that ``hexadyn check`` can stream it in chunks instead."""
+        m = self._motion
+        if isinstance(m, _SinusoidalMotion):
+            m = m.build()
+            object.__setattr__(self, "_motion", m)
+        return m
+
+    @property
+    def motion_samples(self) -> int:
+        """Number of samples of the motion (0 without one), without building it."""
+        m = self._motion
+        if m is None:
+            return 0
+        return m.n if isinstance(m, _SinusoidalMotion) else m.n_samples
+
+    @property
+    def continuous_motion(self):
+        """The motion as an :class:`~hexadyn.dynamics.inverse.Analysis` needs it (evaluable at
+        any time of its span, with its sample grid's span and step), without building all its
+        samples where it can: a sinusoidal motion without loads given per sample."""
+        m = self._motion
+        if isinstance(m, _SinusoidalMotion) and all(ld.samples == 1 for ld in self.loads):
+            return m
+        return self.motion
+
+    def motion_slice(self, start: int, stop: int):
+        """Samples ``start:stop`` of the motion as a Motion, built alone for a sinusoidal one."""
+        m = self._motion
+        return m.build(start, stop) if isinstance(m, _SinusoidalMotion) else m[start:stop]
+
+    def motion_chunks(self, size: int):
+        """The motion in consecutive pieces of at most ``size`` samples (Motion objects whose
+        samples are those of :attr:`motion`), built one at a time for a sinusoidal motion."""
+        m = self._motion
+        if isinstance(m, _SinusoidalMotion):
+            for start in range(0, m.n, size):
+                yield m.build(start, min(start + size, m.n))
+            return
+        for start in range(0, m.n_samples, size):
+            yield m[start:start + size]
+
     def describe_motion(self) -> str:
         """One line saying what the motion is."""
         m = self.spec.motion
         if m is None:
             return "none"
         if m.file is not None:
-            return f"sampled poses from {m.file} ({self.motion.n_samples} samples, {m.method} spline)"
+            return f"sampled poses from {m.file} ({self.motion_samples} samples, {m.method} spline)"
         parts = []
         for key in _AXIS_KEYS:
             for term in getattr(m, key) or ():
@@ -112,7 +156,56 @@ class Config:
                 amp = f"{np.rad2deg(term.amplitude):.6g} deg" if angular else f"{term.amplitude * 1e3:.6g} mm"
                 parts.append(f"{key} {amp} at {term.frequency:.6g} Hz")
         return (f"{' + '.join(parts)}; {m.duration:.6g} s at {m.sample_rate:.6g} Hz "
-                f"({self.motion.n_samples} samples)" + (f", fade-in {m.fade_in:.6g} s" if m.fade_in else ""))
+                f"({self.motion_samples} samples)" + (f", fade-in {m.fade_in:.6g} s" if m.fade_in else ""))
+
+
+@dataclass(frozen=True, eq=False)
+class _SinusoidalMotion:
+    """What a sinusoidal ``[motion]`` needs to build itself, whole or a slice of its samples."""
+
+    neutral: np.ndarray
+    components: dict
+    sample_rate: float
+    n: int
+    fade_in: float
+
+    @property
+    def time(self) -> np.ndarray:
+        """The sample times ``0, 1/sample_rate, ...`` [s] (what the whole motion has)."""
+        return np.arange(self.n) / self.sample_rate
+
+    def build(self, start: int = 0, stop: int | None = None):
+        from ...kinematics.motion import Motion
+
+        stop = self.n if stop is None else stop
+        t = np.arange(start, stop) / self.sample_rate
+        return Motion.sinusoidal(self.neutral, self.components, time=t, fade_in=self.fade_in)
+
+    # what an Analysis and the sampling checks read of a motion, without its samples
+    is_continuous = True
+
+    @property
+    def n_samples(self) -> int:
+        return self.n
+
+    @property
+    def span(self) -> tuple[float, float]:
+        return 0.0, (self.n - 1) / self.sample_rate
+
+    @property
+    def max_step(self) -> float:
+        return 1.0 / self.sample_rate if self.n > 1 else 0.0
+
+    @property
+    def max_frequency(self) -> float:
+        return self.build(0, 1).max_frequency
+
+    def at(self, time):
+        """The motion at any times of its span, as a :class:`~hexadyn.Motion` (see Motion.at)."""
+        from ...kinematics.motion import Motion
+
+        ends = np.unique([0.0, self.span[1]])
+        return Motion.sinusoidal(self.neutral, self.components, time=ends, fade_in=self.fade_in).at(time)
 
 
 @dataclass(frozen=True, eq=False)

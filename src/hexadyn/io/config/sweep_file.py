@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
 
+from ...errors import ArgumentError
 from ...design.sweep import _GEOMETRY, BACKENDS, EVALUATORS, expand
 from ...units import _a, to_si
 from .errors import ConfigError, _located
@@ -180,21 +181,21 @@ def _convert(v, dim: str):
     if dim == "name":
         items = v if isinstance(v, list) else [v]
         if not all(isinstance(x, str) for x in items):
-            raise ValueError(f"expected a name or a list of names, got {v!r}")
+            raise ArgumentError(f"expected a name or a list of names, got {v!r}")
         return tuple(items) if isinstance(v, list) else v
     if dim == "count":
         if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-            raise ValueError(f"expected a positive integer, got {v!r}")
+            raise ArgumentError(f"expected a positive integer, got {v!r}")
         return v
     if isinstance(v, list):
         return tuple(_convert(x, dim) for x in v)
     if isinstance(v, bool) or not isinstance(v, (int, float, str)):
-        raise ValueError(f"expected {_a(dim)} (a number or a string with a unit), got {v!r}")
+        raise ArgumentError(f"expected {_a(dim)} (a number or a string with a unit), got {v!r}")
     if dim == "dimensionless":
         if isinstance(v, str):
-            raise ValueError(f"expected a plain number, got {v!r}")
+            raise ArgumentError(f"expected a plain number, got {v!r}")
         return float(v)
     x = to_si(v, dim)
     if not math.isfinite(x):
-        raise ValueError(f"must be finite, got {v!r}")
+        raise ArgumentError(f"must be finite, got {v!r}")
     return x

@@ -11,6 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ...errors import ArgumentError
 from .series import _AXES, _AXIS_DISPLAY, LegSeries
 
 __all__ = ["LEG_COLORS", "time_series_figure", "paper_figure"]
@@ -90,7 +91,7 @@ def paper_figure(result, axis: str, *, title: str = ""):
     from plotly.subplots import make_subplots
 
     if axis not in _AXIS_DISPLAY:
-        raise ValueError(f"axis: expected one of {', '.join(_AXES)}, got {axis!r}")
+        raise ArgumentError(f"axis: expected one of {', '.join(_AXES)}, got {axis!r}")
     label, factor, unit = _AXIS_DISPLAY[axis]
     xs = _f32(np.asarray(result.pose)[:, _AXES.index(axis)] * factor)
     fig = make_subplots(rows=1, cols=2, subplot_titles=("(a) Leg stretch", "(b) Leg force"), horizontal_spacing=0.1)

@@ -11,6 +11,7 @@ import dataclasses
 
 import numpy as np
 
+from ...errors import ArgumentError
 from .page import _speed_limit, build_report
 from .series import ReportSection, actuator_series, moved_axes
 from .tables import summary_table
@@ -27,7 +28,7 @@ def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
     from ...dynamics.inverse import inverse_dynamics
 
     if cfg.motion is None:
-        raise ValueError("the config has no [motion]; a report needs one")
+        raise ArgumentError("the config has no [motion]; a report needs one")
     result = inverse_dynamics(cfg.hexapod, cfg.motion, loads=cfg.loads, gravity=cfg.gravity,
                               max_condition=cfg.max_condition)
     notes = list(kwargs.pop("assumptions", ()))

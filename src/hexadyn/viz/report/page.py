@@ -23,6 +23,7 @@ from functools import lru_cache
 from os import PathLike
 from typing import Literal
 
+from ...errors import ArgumentError
 from .figures import paper_figure, time_series_figure
 from .scene import scene_figure
 from .series import _AXIS_DISPLAY, ReportSection
@@ -112,13 +113,13 @@ _LOADER = r"""
 def _check_options(hexapod, sections, plotlyjs, max_frames, speed_limit):
     """Validated sections (a list) and the speed limit (the actuator's rating by default)."""
     if plotlyjs not in ("gzip", "plain"):
-        raise ValueError(f"plotlyjs: expected 'gzip' or 'plain', got {plotlyjs!r}")
+        raise ArgumentError(f"plotlyjs: expected 'gzip' or 'plain', got {plotlyjs!r}")
     if int(max_frames) < 2:
-        raise ValueError(f"max_frames: must be >= 2, got {max_frames!r}")
+        raise ArgumentError(f"max_frames: must be >= 2, got {max_frames!r}")
     speed_limit = _speed_limit(hexapod, speed_limit)
     sections = list(sections)
     if not sections:
-        raise ValueError("sections: at least one analysed motion is needed")
+        raise ArgumentError("sections: at least one analysed motion is needed")
     return sections, speed_limit
 
 

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ...errors import ArgumentError
+
 __all__ = ["LegSeries", "OPTIONAL_SERIES", "actuator_series", "ReportSection", "frame_indices", "moved_axes"]
 
 #: Display of the pose axes: (label, SI-to-display factor, unit).
@@ -61,7 +63,7 @@ class LegSeries:
     def __post_init__(self):
         arr = np.asarray(self.values, dtype=np.float64)
         if arr.ndim != 2 or arr.shape[1] != 6:
-            raise ValueError(f"LegSeries {self.key!r}: values must have shape (N, 6), got {arr.shape}")
+            raise ArgumentError(f"LegSeries {self.key!r}: values must have shape (N, 6), got {arr.shape}")
         object.__setattr__(self, "values", arr)
 
 

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ...errors import ArgumentError
 from .series import LegSeries, frame_indices
 
 __all__ = ["summary_table", "parameters_html"]
@@ -32,7 +33,7 @@ def _per_leg(value, name: str) -> np.ndarray | None:
     if arr.ndim == 0:
         arr = np.full(6, float(arr))
     if arr.shape != (6,) or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-        raise ValueError(f"{name}: expected a positive number or 6 of them (one per leg), got {value!r}")
+        raise ArgumentError(f"{name}: expected a positive number or 6 of them (one per leg), got {value!r}")
     return arr
 
 

@@ -1,0 +1,185 @@
+"""The output folder of a command: written whole or not at all, and the errors on the way.
+
+:func:`output_folder` gives a command a temporary folder beside ``--out`` and moves its files
+into ``--out`` only when the command succeeds; a failed or interrupted run leaves neither
+the files nor the folders ``--out`` would have created, and a stale temporary folder of a
+killed run is removed by the next run into the same ``--out``.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from contextlib import contextmanager
+from pathlib import Path
+
+from ..errors import HexadynError
+
+__all__ = ["CliError", "output_folder", "written_line"]
+
+
+class CliError(HexadynError, ValueError):
+    """A bad command-line argument (an output folder in the way, a bad option value)."""
+
+
+def _check_out(out: Path, force: bool) -> Path:
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise CliError(f"--out {out}: exists and is not a folder")
+    if out.is_dir() and any(out.iterdir()) and not force:
+        raise CliError(f"--out {out}: folder exists and is not empty; pass --force to overwrite its files")
+    return out
+
+
+@contextmanager
+def output_folder(out: Path, force: bool):
+    """Yield a temporary sibling folder; on success move its files into ``out``.
+
+    A new (or empty) ``out`` is created by renaming the temporary folder; with ``--force`` an
+    existing folder gets each file replaced atomically (other files are kept).  On failure or
+    interrupt nothing is left behind: the temporary folder is removed, ``out`` is untouched,
+    and the parent folders this run created for ``out`` are removed again.  Temporary folders
+    of earlier runs into the same ``out`` that were killed (their process is gone) are removed
+    first.  An operating-system error about the temporary folder is reported on ``--out``.
+    """
+    out = _check_out(out, force)
+    created = _make_parents(out.parent, out)
+    tmp = None
+    try:
+        _remove_stale(out)
+        import secrets
+
+        # named before it exists, so that an interrupt at any moment leaves nothing behind
+        tmp = out.parent / f".{out.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
+        try:
+            tmp.mkdir(mode=0o700)
+        except OSError as exc:
+            raise CliError(f"--out {out}: cannot create the output folder in {out.parent} "
+                           f"({exc.strerror or exc})") from None
+        yield tmp
+        _publish_modes(tmp)
+        if out.is_dir() and not any(out.iterdir()):
+            out.rmdir()
+        if not out.exists():
+            os.rename(tmp, out)
+        else:
+            for f in sorted(tmp.iterdir()):
+                os.replace(f, out / f.name)
+            tmp.rmdir()
+    except OSError as exc:
+        _discard(tmp, created)
+        if isinstance(exc, BrokenPipeError) or tmp is None:
+            raise
+        message = _on_out(exc, tmp, out)
+        if message is None:
+            raise
+        raise CliError(message) from None
+    except BaseException:
+        _discard(tmp, created)
+        raise
+
+
+def _make_parents(folder: Path, out: Path) -> list[Path]:
+    """Create ``folder`` and its missing parents; return the ones created, deepest first."""
+    missing = []
+    p = folder
+    while not p.exists() and p != p.parent:
+        missing.append(p)
+        p = p.parent
+    made = []
+    try:
+        for d in reversed(missing):
+            made.insert(0, d)  # before it exists: an interrupt in mkdir still removes it
+            d.mkdir(exist_ok=True)
+    except OSError as exc:
+        _discard(None, made)
+        raise CliError(f"--out {out}: cannot create the folder {d} ({exc.strerror or exc})") from None
+    return made
+
+
+def _discard(tmp: Path | None, created: list[Path]) -> None:
+    """Remove the temporary folder and the (still empty) parents this run created."""
+    if tmp is not None:
+        shutil.rmtree(tmp, ignore_errors=True)
+    for d in created:
+        try:
+            d.rmdir()
+        except FileNotFoundError:
+            continue
+        except OSError:  # not empty: someone else's files are in it now
+            break
+
+
+def _pid_alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # exists, owned by someone else
+        return True
+    return True
+
+
+#: Age after which a temporary output folder that names no process is taken for stale [s].
+STALE_AFTER = 600.0
+
+
+def _remove_stale(out: Path) -> None:
+    """Remove ``.<out>.<pid>.<random>.tmp`` folders whose process is gone (a killed run), and
+    older ``.<out>.<random>.tmp`` folders (no pid) untouched for :data:`STALE_AFTER` seconds."""
+    import time
+
+    prefix = f".{out.name}."
+    try:
+        candidates = [p for p in out.parent.iterdir()
+                      if p.name.startswith(prefix) and p.name.endswith(".tmp") and p.is_dir()]
+    except OSError:
+        return
+    for p in candidates:
+        middle = p.name[len(prefix):-len(".tmp")]
+        pid, _, rest = middle.partition(".")
+        try:
+            stale = (not _pid_alive(int(pid))) if pid.isdigit() and rest else \
+                time.time() - p.stat().st_mtime > STALE_AFTER
+        except OSError:
+            continue
+        if stale:
+            shutil.rmtree(p, ignore_errors=True)
+
+
+def _on_out(exc: OSError, tmp: Path, out: Path) -> str | None:
+    """The message of an OS error about the temporary folder, told about ``out`` instead."""
+    name = exc.filename
+    if name is None:
+        return None
+    try:
+        rel = Path(os.fspath(name)).resolve().relative_to(tmp.resolve())
+    except (ValueError, OSError, TypeError):
+        return None
+    parts = [part for part in rel.parts]
+    if parts and parts[-1].startswith(".") and parts[-1].endswith(".tmp"):  # an atomic write's temporary file
+        parts[-1] = parts[-1][1:].rsplit(".", 2)[0]
+    where = f"{out}/{'/'.join(parts)}" if parts else str(out)
+    return f"--out {out}: cannot write {where} ({exc.strerror or exc})"
+
+
+def _publish_modes(folder: Path) -> None:
+    """Give the folder the mode the umask allows (mkdtemp makes it private)."""
+    from .._files import umask
+
+    folder.chmod(0o777 & ~umask())
+
+
+def written_line(out: Path, names, started: float | None = None) -> str:
+    """The last line of a command that wrote files: how many, where, how long, which."""
+    import time
+
+    names = sorted(names)
+    took = f" in {time.perf_counter() - started:.2f} s" if started is not None else ""
+    return f"wrote {len(names)} file{'s' if len(names) != 1 else ''} to {out}{took}: {', '.join(names)}"
+
+
+def _names(folder: Path) -> list[str]:
+    return sorted(p.name for p in Path(folder).iterdir())

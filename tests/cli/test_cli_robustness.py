@@ -1,0 +1,205 @@
+"""Issue 12 on the command line: huge requests, left-overs, interrupts, pipes, kills.
+
+Each test here failed on the code before issue 12.  The real console script runs in
+subprocesses where signals and pipes are involved; the rest run ``hexadyn.cli.main``
+in-process (tests/fuzz/test_cli_fuzz.py:run_cli).
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from _cli_helpers import hexadyn_exe, run_cli, run_hexadyn
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+HEAD = 'schema_version = 1\n[hexapod]\npreset = "tanaka2015"\n'
+
+
+def motion(duration="1 s", rate="100 Hz") -> str:
+    return (f'[motion]\nduration = "{duration}"\nsample_rate = "{rate}"\n'
+            '[motion.surge]\namplitude = "20 mm"\nfrequency = "1 Hz"\n')
+
+
+SIMULATE = '[simulation]\nkind = "forward"\nleg_forces = "inverse_dynamics"\n'
+
+
+@pytest.mark.parametrize("command", ["check", "run", "simulate"])
+def test_huge_sample_counts_are_refused_up_front(tmp_path, command):
+    (tmp_path / "rig.toml").write_text(HEAD + motion("1e5 s", "100 kHz") + SIMULATE, encoding="utf-8")
+    args = (command, "rig.toml") + (("--out", "out", "--no-plots") if command != "check" else ())
+    started = time.perf_counter()
+    code, out, err = run_cli(*args, cwd=tmp_path)
+    assert time.perf_counter() - started < 20
+    assert code == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "rig.toml" in err and "motion.duration" in err and "motion.sample_rate" in err
+    assert "1e+10 samples" in err and "memory budget" in err and "GiB" in err
+    assert "lower" in err  # what to do instead
+    assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+
+
+def test_memory_budget_is_settable_for_the_cli(tmp_path, monkeypatch):
+    (tmp_path / "rig.toml").write_text(HEAD + motion("10 s", "1 kHz"), encoding="utf-8")
+    monkeypatch.setenv("HEXADYN_MEMORY_BUDGET", "1 MiB")
+    code, _, err = run_cli("check", "rig.toml", cwd=tmp_path)
+    assert code == 2 and "HEXADYN_MEMORY_BUDGET=1 MiB" in err and "10001 samples" in err.replace("1e+04", "10001")
+
+
+def test_check_streams_the_motion(tmp_path):
+    """``check`` of a motion that fits the budget never builds the whole motion: its peak memory
+    stays far below the size of the motion's arrays."""
+    n = 1_000_000  # pose, rate, accel and time: 1e6 * 19 * 8 B = 152 MB if built at once, twice that to build
+    (tmp_path / "rig.toml").write_text(HEAD + motion(f"{(n - 1) / 1e5} s", "100 kHz"), encoding="utf-8")
+    probe = ("import resource, subprocess, sys; "
+             "r = subprocess.run(sys.argv[1:], capture_output=True, text=True); "
+             "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss); "
+             "sys.stderr.write(r.stderr)")
+    res = subprocess.run([sys.executable, "-c", probe, hexadyn_exe(), "check", "rig.toml"], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=600)
+    code, peak_kib = map(int, res.stdout.split())
+    assert code == 0, res.stderr
+    # streamed: ~400 MiB whatever the length (the process itself is ~220 MiB); built at once, this
+    # motion took 575 MiB (3e6 samples: 1287 MiB)
+    assert peak_kib / 1024 < 520, f"check peaked at {peak_kib / 1024:.0f} MiB"
+
+
+def test_failed_run_leaves_no_parent_folders(tmp_path):
+    (tmp_path / "rig.toml").write_text(HEAD + 'neutral_height = "1 kg"\n' + motion(), encoding="utf-8")
+    code, _, err = run_cli("run", "rig.toml", "--out", "a/b/out", "--no-plots", cwd=tmp_path)
+    assert code == 2, err
+    assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+    # the folder is refused late too: a singular pose found while analysing
+    (tmp_path / "rig.toml").write_text(HEAD + motion() + "[analysis]\nmax_condition = 1.5\n", encoding="utf-8")
+    code, _, err = run_cli("run", "rig.toml", "--out", "a/b/out", "--no-plots", cwd=tmp_path)
+    assert code == 2 and "singular" in err, err
+    assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+
+
+def test_stale_temporary_folder_is_removed_by_the_next_run(tmp_path):
+    (tmp_path / "rig.toml").write_text(HEAD + motion(), encoding="utf-8")
+    stale = tmp_path / ".out.k1ll3d.tmp"
+    stale.mkdir()
+    (stale / "legs.csv").write_text("half a file", encoding="utf-8")
+    old = time.time() - 3600
+    os.utime(stale, (old, old))
+    code, out, err = run_cli("run", "rig.toml", "--out", "out", "--no-plots", cwd=tmp_path)
+    assert code == 0, err
+    assert sorted(os.listdir(tmp_path)) == ["out", "rig.toml"]
+    assert sorted(os.listdir(tmp_path / "out")) == ["config.toml", "legs.csv", "summary.json"]
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
+def test_read_only_folder_names_the_out_path(tmp_path):
+    (tmp_path / "rig.toml").write_text(HEAD + motion(), encoding="utf-8")
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0o555)
+    try:
+        code, _, err = run_cli("run", "rig.toml", "--out", "locked/out", "--no-plots", cwd=tmp_path)
+    finally:
+        locked.chmod(0o755)
+    assert code == 2
+    assert "locked/out" in err and ".tmp" not in err, err
+
+
+def test_os_errors_name_the_out_path_not_the_temporary_one(tmp_path, monkeypatch):
+    """Whatever fails while publishing the results is reported on --out (root-proof variant of
+    the read-only test: the rename onto --out fails)."""
+    (tmp_path / "rig.toml").write_text(HEAD + motion(), encoding="utf-8")
+
+    def refuse(src, dst, *a, **k):
+        raise PermissionError(13, "Permission denied", str(src), None, str(dst))
+
+    monkeypatch.setattr(os, "rename", refuse)
+    monkeypatch.setattr(os, "replace", refuse)
+    code, _, err = run_cli("run", "rig.toml", "--out", "res", "--no-plots", cwd=tmp_path)
+    assert code == 2, err
+    assert "res" in err and ".tmp" not in err and "Permission denied" in err, err
+    assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+
+
+def _start(args, cwd, **kw):
+    env = dict(os.environ, COLUMNS="200", NO_COLOR="1")
+    return subprocess.Popen([hexadyn_exe(), *map(str, args)], cwd=cwd, env=env, text=True, **kw)
+
+
+def _wait_for_start(folder: Path, proc, timeout=60.0):
+    """Until the run has created its temporary folder (the imports are done)."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end and proc.poll() is None:
+        if any(p.name.endswith(".tmp") for p in folder.iterdir()):
+            return
+        time.sleep(0.02)
+
+
+def test_ctrl_c_prints_one_line_and_exits_130(tmp_path):
+    (tmp_path / "rig.toml").write_text(HEAD + motion("30 s", "1 kHz"), encoding="utf-8")
+    proc = _start(("run", "rig.toml", "--out", "out", "--no-plots"), tmp_path, stdout=subprocess.PIPE,
+                  stderr=subprocess.PIPE)
+    _wait_for_start(tmp_path, proc)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert err.strip().splitlines() == ["hexadyn: interrupted; no output was left behind"], err
+    assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+
+
+def test_closed_pipe_ends_quietly(tmp_path):
+    proc = _start(("check", EXAMPLES / "payload_and_loads.toml"), tmp_path, stdout=subprocess.PIPE,
+                  stderr=subprocess.PIPE)
+    proc.stdout.close()  # the reader went away (like `| head -0`)
+    with proc.stderr:
+        err = proc.stderr.read()
+    proc.wait(timeout=120)
+    assert proc.returncode == 128 + signal.SIGPIPE, err
+    assert err == "", err
+
+
+COMPLETE = ["config.toml", "legs.csv", "summary.json"]
+
+
+def _complete_or_absent(folder: Path, n_rows: int) -> str:
+    out = folder / "out"
+    if not out.exists():
+        return "absent"
+    assert sorted(os.listdir(out)) == COMPLETE
+    with open(out / "legs.csv", encoding="utf-8") as fh:
+        assert sum(1 for _ in fh) == n_rows + 1
+    return "complete"
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL], ids=["SIGINT", "SIGKILL"])
+def test_killed_runs_leave_out_absent_or_complete_and_a_rerun_succeeds(tmp_path, sig):
+    """Kill a run that writes ~10 MB at a random moment (seeded): --out is absent or complete;
+    a stale temporary folder (SIGKILL) is cleaned up by the next run into the same --out."""
+    n = 10_001
+    (tmp_path / "rig.toml").write_text(HEAD + motion("10 s", "1 kHz"), encoding="utf-8")
+    rng = random.Random(12 + int(sig))
+    outcomes = []
+    for attempt in range(3):
+        proc = _start(("run", "rig.toml", "--out", "out", "--no-plots"), tmp_path, stdout=subprocess.DEVNULL,
+                      stderr=subprocess.PIPE)
+        _wait_for_start(tmp_path, proc)
+        time.sleep(rng.uniform(0.0, 1.5))
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=120)
+        outcome = _complete_or_absent(tmp_path, n)
+        outcomes.append((proc.returncode, outcome))
+        if sig == signal.SIGINT and proc.returncode == 130:
+            assert outcome == "absent" and err.strip() == "hexadyn: interrupted; no output was left behind", err
+            assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+        if outcome == "complete":
+            (tmp_path / "out").rename(tmp_path / f"done{attempt}")
+    res = run_hexadyn("run", "rig.toml", "--out", "out", "--no-plots", cwd=tmp_path)
+    assert res.returncode == 0, (outcomes, res.stderr)
+    assert _complete_or_absent(tmp_path, n) == "complete"
+    assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")], os.listdir(tmp_path)

@@ -1,0 +1,295 @@
+"""Fuzz the command line: generated configs with one mutation each.
+
+A valid config is built as a Python dict; hypothesis picks one mutation (a wrong type, a
+wrong or unknown unit, a value out of range, a vector of the wrong shape, a missing key, an
+unknown key, or a problem with a file) and runs ``hexadyn check`` and ``hexadyn run`` on it,
+in-process (``hexadyn.cli.main``, the console script's entry point; a few subprocess runs in
+tests/cli cover the script itself).  The contract: a malformed input exits 2 with at most
+three lines on stderr that name the config file and the key, nothing else fails, and no file
+or folder is left behind.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import warnings
+
+import numpy as np
+
+from _cli_helpers import run_cli as _run_cli
+
+
+def run_cli(*args, cwd):
+    """The CLI in-process, with numpy's default floating-point handling (the tests' conftest
+    makes overflow raise; a user's shell does not)."""
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _run_cli(*args, cwd=cwd)
+
+BASE = {
+    "schema_version": 1,
+    "gravity": "9.81 m/s^2",
+    "hexapod": {
+        "preset": "tanaka2015",
+        "neutral_height": "250 mm",
+        "platform": {"mass": "4 kg", "com": [0, 0, "10 mm"]},
+    },
+    "motion": {
+        "duration": "0.5 s",
+        "sample_rate": "40 Hz",
+        "fade_in": "0.1 s",
+        "surge": {"amplitude": "20 mm", "frequency": "1 Hz", "phase": "0 deg", "offset": "1 mm"},
+    },
+    "analysis": {"max_condition": 1e6},
+    "load": [{"force": [0, 0, "-5 N"], "point": ["10 mm", 0, 0], "frame": "base"}],
+    "payload": [{"mass": "1 kg", "com": [0, 0, "30 mm"]}],
+}
+
+#: key path -> (dimension, rule): the values a mutation can break.  rule "pos" = must be > 0,
+#: "nonneg" = >= 0, "any" = any finite value, "cond" = > 1.
+LEAVES = {
+    ("gravity",): ("acceleration", "any"),
+    ("hexapod", "neutral_height"): ("length", "any"),
+    ("hexapod", "platform", "mass"): ("mass", "pos"),
+    ("motion", "duration"): ("time", "pos"),
+    ("motion", "sample_rate"): ("frequency", "pos"),
+    ("motion", "fade_in"): ("time", "nonneg"),
+    ("motion", "surge", "amplitude"): ("length", "any"),
+    ("motion", "surge", "frequency"): ("frequency", "nonneg"),
+    ("motion", "surge", "phase"): ("angle", "any"),
+    ("analysis", "max_condition"): ("dimensionless", "cond"),
+    ("payload", 0, "mass"): ("mass", "pos"),
+}
+#: Other names an error about a key may use instead (a value that makes the pose singular is
+#: reported on the pose or the motion; issue 11 adds the key that drives it).
+ALIASES = {
+    ("hexapod", "neutral_height"): ("hexapod.neutral_pose", "hexapod: "),
+    ("motion", "surge", "amplitude"): ("motion: ", "motion (line"),
+    ("motion", "surge", "frequency"): ("motion: ", "motion (line"),
+    ("motion", "surge", "phase"): ("motion: ", "motion (line"),
+    ("gravity",): ("motion: ",),
+}
+#: Values so large that only these keys must refuse them (the rest may give huge, finite results).
+HUGE_FAILS = {("motion", "duration"), ("motion", "sample_rate"), ("analysis", "max_condition")}
+VECTORS = {
+    ("hexapod", "platform", "com"): 3,
+    ("load", 0, "force"): 3,
+    ("load", 0, "point"): 3,
+    ("payload", 0, "com"): 3,
+}
+REQUIRED = [("schema_version",), ("motion", "sample_rate"), ("motion", "surge", "frequency"),
+            ("motion", "surge", "amplitude"), ("payload", 0, "mass"), ("hexapod", "preset")]
+TABLES = [(), ("hexapod",), ("hexapod", "platform"), ("motion",), ("motion", "surge"), ("analysis",), ("load", 0),
+          ("payload", 0)]
+WRONG_UNIT = {"length": "5 kg", "mass": "5 m", "time": "5 m", "frequency": "5 kg", "angle": "5 m",
+              "acceleration": "5 N", "dimensionless": "5 mm"}
+BIG = 10**400  # a TOML integer no float can hold
+
+
+def to_toml(data: dict) -> str:
+    """A minimal TOML writer for the shapes used here (tables, arrays of tables, scalars, lists)."""
+    def value(v):
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        if isinstance(v, float):
+            return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf") if math.isinf(v) else repr(v)
+        if isinstance(v, int):
+            return str(v)
+        if isinstance(v, list):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        if isinstance(v, dict):
+            return "{" + ", ".join(f"{k} = {value(x)}" for k, x in v.items()) + "}"
+        raise TypeError(v)
+
+    lines: list[str] = []
+
+    def table(d, prefix):
+        scalars = {k: v for k, v in d.items() if not isinstance(v, dict)
+                   and not (isinstance(v, list) and v and all(isinstance(x, dict) for x in v))}
+        if prefix:
+            lines.append(f"[{'.'.join(prefix)}]")
+        lines.extend(f"{k} = {value(v)}" for k, v in scalars.items())
+        for k, v in d.items():
+            if isinstance(v, dict):
+                table(v, prefix + [k])
+            elif isinstance(v, list) and v and all(isinstance(x, dict) for x in v):
+                for item in v:
+                    lines.append(f"[[{'.'.join(prefix + [k])}]]")
+                    lines.extend(f"{kk} = {value(vv)}" for kk, vv in item.items())
+
+    table(data, [])
+    return "\n".join(lines) + "\n"
+
+
+def _parent(data, path):
+    node = data
+    for p in path[:-1]:
+        node = node[p]
+    return node
+
+
+def _key_text(path) -> str:
+    """How the CLI names a key: ``payload[0].mass``."""
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (("." if out else "") + p)
+    return out
+
+
+def mutations():
+    """(description, mutate(data) -> key named in the error, or None for file problems, must_fail)."""
+    out = []
+    for path, (dim, rule) in LEAVES.items():
+        for bad in (True, "abc", [1, 2], {"a": 1}):
+            out.append((f"type {path} = {bad!r}", path, bad, True))
+        out.append((f"unit {path}", path, WRONG_UNIT[dim], True))
+        out.append((f"unknown unit {path}", path, "5 blargs", dim != "dimensionless"))
+        out.append((f"complex {path}", path, "1+2j", True))
+        for bad in (float("nan"), float("inf"), -float("inf"), BIG, -BIG):
+            out.append((f"range {path} = {bad!r:.12}", path, bad, True))
+        for bad, fails in ((-1.0, rule in ("pos", "nonneg", "cond")), (0, rule in ("pos", "cond")),
+                           (1e300, path in HUGE_FAILS and path[-1] != "max_condition"),
+                           (1, rule == "cond")):
+            out.append((f"range {path} = {bad!r}", path, bad, fails))
+    for path, n in VECTORS.items():
+        out.append((f"shape {path} short", path, [0] * (n - 1), True))
+        out.append((f"shape {path} long", path, [0] * (n + 1), True))
+        out.append((f"shape {path} nested", path, [[0, 0, 0]] * n, True))
+        out.append((f"shape {path} scalar", path, 0, True))
+        out.append((f"type {path} strings", path, ["a", "b", "c"], True))
+        out.append((f"range {path} nan", path, [0, float("nan"), 0], True))
+        out.append((f"range {path} big", path, [0, BIG, 0], True))
+    for path in REQUIRED:
+        out.append((f"missing {path}", path, KeyError, True))
+    for path in TABLES:
+        out.append((f"unknown key in {path}", path + ("sampel_rate",), "1 Hz", True))
+    return out
+
+
+MUTATIONS = mutations()
+FILE_PROBLEMS = ["missing", "directory", "empty", "binary", "not_toml", "motion_file_missing", "motion_file_garbage",
+                 "load_file_empty", "huge_samples"]
+
+
+def apply(path, value):
+    data = copy.deepcopy(BASE)
+    parent = _parent(data, path)
+    if value is KeyError:
+        del parent[path[-1]]
+        if path == ("hexapod", "preset"):  # without a preset the hexapod needs its joints
+            pass
+    else:
+        parent[path[-1]] = value
+    return data
+
+
+def check_failure(code, err, config_name, key, must_fail, listing_before, folder, aliases=()):
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    if code == 0:
+        assert not must_fail, f"accepted: {err}"
+        return
+    assert code == 2, f"exit {code}: {err}"
+    assert "Traceback" not in err and "internal error" not in err, err
+    assert 1 <= len(lines) <= 3, err
+    assert config_name in err, f"file not named: {err}"
+    if key:
+        plain = err.replace("[0]", "")
+        assert any(k.replace("[0]", "") in plain for k in (key, *aliases)), f"key {key!r} not named: {err}"
+    assert sorted(os.listdir(folder)) == listing_before, f"left behind: {sorted(os.listdir(folder))}"
+
+
+def _write_case(folder: Path, problem: str) -> tuple[str, str | None, bool]:
+    """Write a config with a file problem; (config name, key named, must fail)."""
+    good = to_toml(BASE)
+    name = "rig.toml"
+    if problem == "missing":
+        return name, None, True
+    if problem == "directory":
+        (folder / name).mkdir()
+        return name, None, True
+    if problem == "empty":
+        (folder / name).write_text("", encoding="utf-8")
+        return name, "schema_version", True
+    if problem == "binary":
+        (folder / name).write_bytes(b"\x89PNG\r\n\x1a\n\x00\xff\xfe" * 20)
+        return name, None, True
+    if problem == "not_toml":
+        (folder / name).write_text(good + "motion = [\n", encoding="utf-8")
+        return name, "TOML", True
+    if problem == "huge_samples":
+        data = copy.deepcopy(BASE)
+        data["motion"]["duration"] = "1e5 s"
+        data["motion"]["sample_rate"] = "100 kHz"
+        (folder / name).write_text(to_toml(data), encoding="utf-8")
+        return name, "motion", True
+    data = copy.deepcopy(BASE)
+    if problem.startswith("motion_file"):
+        data["motion"] = {"file": "poses.csv"}
+        if problem == "motion_file_garbage":
+            (folder / "poses.csv").write_bytes(b"\x00\x01\x02garbage\xff\n" * 5)
+        (folder / name).write_text(to_toml(data), encoding="utf-8")
+        return name, "motion.file", True
+    if problem == "load_file_empty":
+        data["load"] = [{"file": "loads.csv"}]
+        (folder / "loads.csv").write_text("", encoding="utf-8")
+        (folder / name).write_text(to_toml(data), encoding="utf-8")
+        return name, "load[0].file", True
+    raise AssertionError(problem)
+
+
+def test_base_config_is_valid(tmp_path):
+    (tmp_path / "rig.toml").write_text(to_toml(BASE), encoding="utf-8")
+    code, out, err = run_cli("check", "rig.toml", cwd=tmp_path)
+    assert code == 0, err
+    assert "OK: rig.toml is valid" in out
+
+
+@settings(max_examples=70, deadline=None, suppress_health_check=list(HealthCheck))
+@given(mutation=st.sampled_from(MUTATIONS))
+def test_check_contract(mutation):
+    _, path, value, must_fail = mutation
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        (folder / "rig.toml").write_text(to_toml(apply(path, value)), encoding="utf-8")
+        before = sorted(os.listdir(folder))
+        code, _, err = run_cli("check", "rig.toml", cwd=folder)
+        key = _key_text(path[:-1] if value is KeyError and len(path) > 1 else path)
+        check_failure(code, err, "rig.toml", key, must_fail, before, folder, ALIASES.get(path, ()))
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=list(HealthCheck))
+@given(mutation=st.sampled_from(MUTATIONS))
+def test_run_contract_leaves_nothing(mutation):
+    _, path, value, must_fail = mutation
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        (folder / "rig.toml").write_text(to_toml(apply(path, value)), encoding="utf-8")
+        before = sorted(os.listdir(folder))
+        code, _, err = run_cli("run", "rig.toml", "--out", "a/b/out", "--no-plots", cwd=folder)
+        if code == 0:
+            assert not must_fail, err
+            assert (folder / "a" / "b" / "out" / "summary.json").is_file()
+            return
+        key = _key_text(path[:-1] if value is KeyError and len(path) > 1 else path)
+        check_failure(code, err, "rig.toml", key, must_fail, before, folder, ALIASES.get(path, ()))
+
+
+@pytest.mark.parametrize("problem", FILE_PROBLEMS)
+@pytest.mark.parametrize("command", ["check", "run"])
+def test_file_problems(tmp_path, problem, command):
+    name, key, must_fail = _write_case(tmp_path, problem)
+    before = sorted(os.listdir(tmp_path))
+    args = ("check", name) if command == "check" else ("run", name, "--out", "a/b/out", "--no-plots")
+    code, _, err = run_cli(*args, cwd=tmp_path)
+    check_failure(code, err, name, key, must_fail, before, tmp_path)
