@@ -11,7 +11,7 @@ def test_top_level_names_are_pinned():
         "leg_forces", "leg_kinematics", "leg_lengths", "leg_vectors", "jacobian",
         "condition_number", "forward_kinematics", "FKStatus", "ForwardKinematicsResult",
         "ForwardKinematicsError", "forward_dynamics", "ForwardDynamicsResult", "SimulationStatus", "TimedLoad",
-        "simulate_tracking", "PIDController", "ServoActuator", "TrackingResult", "HexadynError", "ModelError", "MotionError", "ShapeError",
+        "simulate_tracking", "PIDController", "ServoActuator", "TrackingResult", "HexadynError", "ArgumentError", "ArgumentTypeError", "MemoryBudgetError", "memory_budget", "set_memory_budget", "ModelError", "MotionError", "ShapeError",
         "SingularPoseError", "UnreachablePoseError", "LegForceResult", "FeedForward",
         "inverse_dynamics_chunks", "stiffness_matrix", "modes", "ModalResult", "linearize",
         "LinearModel", "SamplingWarning",

@@ -30,8 +30,12 @@ from .dynamics.fast import LegForceResult
 from .dynamics.feedforward import FeedForward
 from .dynamics.stream import inverse_dynamics_chunks
 from .dynamics.control import PIDController, ServoActuator, TrackingResult, simulate_tracking
+from ._arrays import memory_budget, set_memory_budget
 from .errors import (
+    ArgumentError,
+    ArgumentTypeError,
     HexadynError,
+    MemoryBudgetError,
     ModelError,
     MotionError,
     ShapeError,
@@ -100,6 +104,11 @@ __all__ = [
     "ServoActuator",
     "TrackingResult",
     "HexadynError",
+    "ArgumentError",
+    "ArgumentTypeError",
+    "MemoryBudgetError",
+    "memory_budget",
+    "set_memory_budget",
     "ModelError",
     "MotionError",
     "ShapeError",
