@@ -145,11 +145,17 @@ def to_mjcf(
     L0 = hexapod.neutral_leg_lengths
     size = hexapod.size
     r_leg = 0.04 * size
-    body = hexapod.moving_body
-    I = body.inertia
-    limits = hexapod.leg_limits
     springs = _leg_springs(hexapod, legs, g)
+    x = _header(hexapod, g, timestep, solref, solimp, p0, B, size)
+    for i in range(6):
+        x += _leg_bodies(i, B[i], A_world[i], L0[i], legs, joint, r_leg, axial_inertia_ratio, hexapod.leg_limits, springs)
+    x += _platform_body(hexapod, p0, R0, size)
+    x += _constraints_and_sensors()
+    return "\n".join(x) + "\n"
 
+
+def _header(hexapod, g, timestep, solref, solimp, p0, B, size) -> list[str]:
+    """The model's options, defaults and the fixed world: floor, base, base joints B_i."""
     x = ['<mujoco model=' + quoteattr(f"hexadyn {hexapod.name}") + '>',
          "  <!-- written by hexadyn.io.mjcf: SI units; leg i = actuator leg{i}, ctrl = leg force [N], "
          "positive pushes the platform away from the base; slide qpos = stretch [m] -->",
@@ -172,68 +178,76 @@ def to_mjcf(
          '    <site name="O" pos="0 0 0" size="0.006" rgba="1 1 1 1"/>']
     for i in range(6):
         x.append(f'    <site name="B{i + 1}" pos="{_f(B[i])}" rgba="0.2 0.25 0.3 1"/>')
-    for i in range(6):
-        n = i + 1
-        u = (A_world[i] - B[i]) / L0[i]
-        quat = _quat_z_to(u)
-        mc, ec, ic = legs.cylinder_mass[i], legs.cylinder_com[i], legs.cylinder_inertia[i]
-        mp, ep, ip = legs.piston_mass[i], legs.piston_com[i], legs.piston_inertia[i]
-        x.append(f'    <body name="leg{n}_cylinder" pos="{_f(B[i])}" quat="{_f(quat)}">')
-        x.append(f'      <inertial pos="0 0 {ec:.12g}" mass="{mc:.12g}" diaginertia="{ic:.12g} {ic:.12g} {ic * axial_inertia_ratio:.12g}"/>')
-        if joint == "universal":
-            x.append(f'      <joint name="leg{n}_u1" type="hinge" axis="1 0 0"/>')
-            x.append(f'      <joint name="leg{n}_u2" type="hinge" axis="0 1 0"/>')
-        else:
-            x.append(f'      <joint name="leg{n}_ball" type="ball"/>')
-        x.append(f'      <geom type="capsule" fromto="0 0 0 0 0 {0.6 * L0[i]:.6g}" size="{r_leg:.6g}" rgba="0.3 0.45 0.7 1"/>')
-        x.append(f'      <body name="leg{n}_piston" pos="0 0 {L0[i]:.12g}">')
-        x.append(f'        <inertial pos="0 0 {-ep:.12g}" mass="{mp:.12g}" diaginertia="{ip:.12g} {ip:.12g} {ip * axial_inertia_ratio:.12g}"/>')
-        rng = ""
-        if limits is not None:
-            rng = f' range="{limits[i, 0] - L0[i]:.12g} {limits[i, 1] - L0[i]:.12g}"'
-        if springs is not None:
-            k, c, ref = (float(v[i]) for v in springs)
-            rng += f' stiffness="{k:.12g}" springref="{ref:.12g}" damping="{c:.12g}"'
-        x.append(f'        <joint name="leg{n}_slide" type="slide" axis="0 0 1"{rng}/>')
-        x.append(f'        <geom type="capsule" fromto="0 0 {-0.55 * L0[i]:.6g} 0 0 0" size="{0.6 * r_leg:.6g}" rgba="0.75 0.75 0.78 1"/>')
-        x.append(f'        <site name="leg{n}_A" pos="0 0 0"/>')
-        x.append("      </body>")
-        x.append("    </body>")
-    x.append(f'    <body name="platform" pos="{_f(p0)}" quat="{_f(_quat_from_matrix(R0))}">')
-    x.append("      <freejoint name=\"platform\"/>")
-    x.append(f"      <!-- moving body: {hexapod.platform.mass:.6g} kg platform"
-             + "".join(f" + {p.mass:.6g} kg payload {k + 1}" for k, p in enumerate(hexapod.payloads))
-             + " (combined by the parallel-axis theorem) -->")
-    x.append(f'      <inertial pos="{_f(body.com)}" mass="{body.mass:.12g}" '
-             f'fullinertia="{_f([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]])}"/>')
+    return x
+
+
+def _leg_bodies(i, B, A, L0, legs, joint, r_leg, axial_inertia_ratio, limits, springs) -> list[str]:
+    """Leg ``i + 1``: its cylinder on the base joint, its piston on the slide (the actuator)."""
+    n = i + 1
+    quat = _quat_z_to((A - B) / L0)
+    mc, ec, ic = legs.cylinder_mass[i], legs.cylinder_com[i], legs.cylinder_inertia[i]
+    mp, ep, ip = legs.piston_mass[i], legs.piston_com[i], legs.piston_inertia[i]
+    x = [f'    <body name="leg{n}_cylinder" pos="{_f(B)}" quat="{_f(quat)}">',
+         f'      <inertial pos="0 0 {ec:.12g}" mass="{mc:.12g}" diaginertia="{ic:.12g} {ic:.12g} {ic * axial_inertia_ratio:.12g}"/>']
+    if joint == "universal":
+        x.append(f'      <joint name="leg{n}_u1" type="hinge" axis="1 0 0"/>')
+        x.append(f'      <joint name="leg{n}_u2" type="hinge" axis="0 1 0"/>')
+    else:
+        x.append(f'      <joint name="leg{n}_ball" type="ball"/>')
+    x.append(f'      <geom type="capsule" fromto="0 0 0 0 0 {0.6 * L0:.6g}" size="{r_leg:.6g}" rgba="0.3 0.45 0.7 1"/>')
+    x.append(f'      <body name="leg{n}_piston" pos="0 0 {L0:.12g}">')
+    x.append(f'        <inertial pos="0 0 {-ep:.12g}" mass="{mp:.12g}" diaginertia="{ip:.12g} {ip:.12g} {ip * axial_inertia_ratio:.12g}"/>')
+    rng = ""
+    if limits is not None:
+        rng = f' range="{limits[i, 0] - L0:.12g} {limits[i, 1] - L0:.12g}"'
+    if springs is not None:
+        k, c, ref = (float(v[i]) for v in springs)
+        rng += f' stiffness="{k:.12g}" springref="{ref:.12g}" damping="{c:.12g}"'
+    x.append(f'        <joint name="leg{n}_slide" type="slide" axis="0 0 1"{rng}/>')
+    x.append(f'        <geom type="capsule" fromto="0 0 {-0.55 * L0:.6g} 0 0 0" size="{0.6 * r_leg:.6g}" rgba="0.75 0.75 0.78 1"/>')
+    x.append(f'        <site name="leg{n}_A" pos="0 0 0"/>')
+    x.append("      </body>")
+    x.append("    </body>")
+    return x
+
+
+def _platform_body(hexapod, p0, R0, size) -> list[str]:
+    """The moving body (platform and payloads) on a free joint, its joints A_i as sites."""
+    body = hexapod.moving_body
+    I = body.inertia
     A = hexapod.platform_joints
-    x.append(f'      <geom name="platform" type="cylinder" size="{np.linalg.norm(A[:, :2], axis=1).max() * 1.1:.6g} {0.015 * size:.6g}" '
-             f'pos="0 0 {A[:, 2].mean() + 0.015 * size:.6g}" rgba="0.89 0.7 0.39 0.9"/>')
-    x.append('      <site name="O\'" pos="0 0 0" size="0.006" rgba="1 1 1 1"/>')
+    x = [f'    <body name="platform" pos="{_f(p0)}" quat="{_f(_quat_from_matrix(R0))}">',
+         "      <freejoint name=\"platform\"/>",
+         f"      <!-- moving body: {hexapod.platform.mass:.6g} kg platform"
+         + "".join(f" + {p.mass:.6g} kg payload {k + 1}" for k, p in enumerate(hexapod.payloads))
+         + " (combined by the parallel-axis theorem) -->",
+         f'      <inertial pos="{_f(body.com)}" mass="{body.mass:.12g}" '
+         f'fullinertia="{_f([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]])}"/>',
+         f'      <geom name="platform" type="cylinder" size="{np.linalg.norm(A[:, :2], axis=1).max() * 1.1:.6g} {0.015 * size:.6g}" '
+         f'pos="0 0 {A[:, 2].mean() + 0.015 * size:.6g}" rgba="0.89 0.7 0.39 0.9"/>',
+         '      <site name="O\'" pos="0 0 0" size="0.006" rgba="1 1 1 1"/>']
     for i in range(6):
         x.append(f'      <site name="A{i + 1}" pos="{_f(A[i])}" rgba="0.36 0.24 0 1"/>')
     for k, p in enumerate(hexapod.payloads):
         x.append(f'      <site name="payload{k + 1}_com" pos="{_f(p.com)}" size="0.008" rgba="0.8 0.2 0.2 1"/>')
     x.append("    </body>")
     x.append("  </worldbody>")
-    x.append("  <equality>")
-    for i in range(6):
-        x.append(f'    <connect name="leg{i + 1}_platform_joint" site1="leg{i + 1}_A" site2="A{i + 1}"/>')
-    x.append("  </equality>")
-    x.append("  <actuator>")
-    for i in range(6):
-        x.append(f'    <motor name="leg{i + 1}" joint="leg{i + 1}_slide" gear="1"/>')
-    x.append("  </actuator>")
-    x.append("  <sensor>")
-    for i in range(6):
-        x.append(f'    <actuatorfrc name="force{i + 1}" actuator="leg{i + 1}"/>')
-    for i in range(6):
-        x.append(f'    <jointpos name="stretch{i + 1}" joint="leg{i + 1}_slide"/>')
-    x.append('    <framepos name="platform_pos" objtype="site" objname="O\'"/>')
-    x.append('    <framequat name="platform_quat" objtype="site" objname="O\'"/>')
-    x.append("  </sensor>")
-    x.append("</mujoco>")
-    return "\n".join(x) + "\n"
+    return x
+
+
+def _constraints_and_sensors() -> list[str]:
+    """The loop-closing connects, the leg motors and the sensors."""
+    x = ["  <equality>"]
+    x += [f'    <connect name="leg{i + 1}_platform_joint" site1="leg{i + 1}_A" site2="A{i + 1}"/>' for i in range(6)]
+    x += ["  </equality>", "  <actuator>"]
+    x += [f'    <motor name="leg{i + 1}" joint="leg{i + 1}_slide" gear="1"/>' for i in range(6)]
+    x += ["  </actuator>", "  <sensor>"]
+    x += [f'    <actuatorfrc name="force{i + 1}" actuator="leg{i + 1}"/>' for i in range(6)]
+    x += [f'    <jointpos name="stretch{i + 1}" joint="leg{i + 1}_slide"/>' for i in range(6)]
+    x += ['    <framepos name="platform_pos" objtype="site" objname="O\'"/>',
+          '    <framequat name="platform_quat" objtype="site" objname="O\'"/>',
+          "  </sensor>", "</mujoco>"]
+    return x
 
 
 def _leg_springs(hexapod, legs, g):
