@@ -135,10 +135,41 @@ def _sim_tracking(cfg, config: Path, s):
 def _sim_forward(cfg, config: Path, s):
     import numpy as np
 
-    from ..dynamics.inverse import inverse_dynamics
-    from ..kinematics.inverse import leg_kinematics
-    from ..kinematics.motion import AXES, POSE_COLUMNS
+    fd, source, pose0 = _run_forward(cfg, config, s)
+    t0, t1 = s.t_span
+    frame = fd.to_dataframe()
+    axes, lerr, ok = _against_motion(cfg, fd, frame)
+    info = {
+        "kind": "forward",
+        "status": fd.status.value,
+        "message": fd.message,
+        "event_time_s": fd.event_time,
+        "event_leg": fd.event_leg,
+        "samples": len(fd),
+        "t_span_s": [t0, t1],
+        "duration_s": float(fd.time[-1] - fd.time[0]) if len(fd) else 0.0,
+        "leg_forces": source,
+        "interpolation": s.interpolation if source != "constant" else None,
+        "initial_pose": pose0.tolist(),
+        "integrator": {"method": fd.method, "rtol": fd.rtol, "atol": fd.atol, "nfev": fd.nfev},
+        "axes": axes,
+        "legs": _forward_legs(fd, axes, lerr, ok),
+        "rms_length_error_m": (float(np.sqrt(np.mean(lerr[ok] ** 2))) if axes is not None else None),
+        "control_effort": _sim_effort(fd.time, fd.leg_forces),
+        "saturation_time_s": None,
+    }
+    err_text = (f", RMS leg-length error {info['rms_length_error_m'] * 1e6:.4g} um against the motion"
+                if axes is not None else "")
+    line = f"forward dynamics ({source} leg forces, {fd.method}) over {t0:.6g}..{t1:.6g} s: {fd.status.value} ({fd.message}){err_text}"
+    return fd, frame, info, line
+
+
+def _run_forward(cfg, config: Path, s):
+    """The forward-dynamics run of ``[simulation]``: (result, source of the leg forces, initial pose)."""
+    import numpy as np
+
     from ..dynamics.forward import forward_dynamics
+    from ..dynamics.inverse import inverse_dynamics
 
     m = cfg.motion
     t0, t1 = s.t_span
@@ -168,36 +199,54 @@ def _sim_forward(cfg, config: Path, s):
                               atol=s.atol, max_step=s.max_step, max_condition=cfg.max_condition)
     except (HexadynError, ValueError) as exc:
         raise _sim_error(config, exc) from None
-    frame = fd.to_dataframe()
+    return fd, source, pose0
+
+
+def _against_motion(cfg, fd, frame):
+    """With a ``[motion]``: the desired pose and leg lengths and the errors, as columns of
+    ``frame`` (inserted in place); returns (per-axis error stats or None, leg-length errors
+    (N, 6) or None, mask of the samples inside the motion's span or None)."""
+    import numpy as np
+
+    from ..kinematics.inverse import leg_kinematics
+    from ..kinematics.motion import AXES, POSE_COLUMNS
+
+    m = cfg.motion
+    if m is None or not len(fd):
+        return None, None, None
+    inside = (fd.time >= m.time[0] - 1e-12) & (fd.time <= m.time[-1] + 1e-12)
+    desired = np.column_stack([np.interp(fd.time, m.time, m.pose[:, j]) for j in range(6)])
+    desired[~inside] = np.nan
+    lengths = np.full((len(fd), 6), np.nan)
+    if inside.any():
+        lengths[inside] = leg_kinematics(cfg.hexapod, desired[inside]).lengths
+    err = fd.pose - desired
+    err[:, 3:] = (err[:, 3:] + np.pi) % (2 * np.pi) - np.pi
+    lerr = fd.leg_lengths - lengths
+    for j, name in enumerate(POSE_COLUMNS):
+        frame.insert(1 + j, f"desired_{name}", desired[:, j])
+    at = frame.columns.get_loc("vx_m_per_s")
+    for j, name in enumerate(POSE_COLUMNS):
+        frame.insert(at + j, f"error_{name}", err[:, j])
+    at = frame.columns.get_loc("length_1_m")
+    for i in range(6):
+        frame.insert(at + i, f"desired_length_{i + 1}_m", lengths[:, i])
+    at = frame.columns.get_loc("length_6_m") + 1
+    for i in range(6):
+        frame.insert(at + i, f"length_error_{i + 1}_m", lerr[:, i])
+    axes = {}
+    for j, a in enumerate(AXES):
+        unit = "m" if j < 3 else "rad"
+        e = err[inside, j]
+        axes[a] = {f"rms_error_{unit}": float(np.sqrt(np.mean(e ** 2))), f"max_error_{unit}": float(np.abs(e).max())}
+    return axes, lerr, inside
+
+
+def _forward_legs(fd, axes, lerr, ok) -> list[dict]:
+    """Per-leg statistics of a forward-dynamics run (length errors with a ``[motion]``)."""
+    import numpy as np
+
     legs = []
-    axes = None
-    if m is not None and len(fd):
-        inside = (fd.time >= m.time[0] - 1e-12) & (fd.time <= m.time[-1] + 1e-12)
-        desired = np.column_stack([np.interp(fd.time, m.time, m.pose[:, j]) for j in range(6)])
-        desired[~inside] = np.nan
-        lengths = np.full((len(fd), 6), np.nan)
-        if inside.any():
-            lengths[inside] = leg_kinematics(cfg.hexapod, desired[inside]).lengths
-        err = fd.pose - desired
-        err[:, 3:] = (err[:, 3:] + np.pi) % (2 * np.pi) - np.pi
-        lerr = fd.leg_lengths - lengths
-        for j, name in enumerate(POSE_COLUMNS):
-            frame.insert(1 + j, f"desired_{name}", desired[:, j])
-        at = frame.columns.get_loc("vx_m_per_s")
-        for j, name in enumerate(POSE_COLUMNS):
-            frame.insert(at + j, f"error_{name}", err[:, j])
-        at = frame.columns.get_loc("length_1_m")
-        for i in range(6):
-            frame.insert(at + i, f"desired_length_{i + 1}_m", lengths[:, i])
-        at = frame.columns.get_loc("length_6_m") + 1
-        for i in range(6):
-            frame.insert(at + i, f"length_error_{i + 1}_m", lerr[:, i])
-        ok = inside
-        axes = {}
-        for j, a in enumerate(AXES):
-            unit = "m" if j < 3 else "rad"
-            e = err[ok, j]
-            axes[a] = {f"rms_error_{unit}": float(np.sqrt(np.mean(e ** 2))), f"max_error_{unit}": float(np.abs(e).max())}
     for i in range(6):
         leg = {"leg": i + 1}
         if axes is not None:
@@ -209,26 +258,4 @@ def _sim_forward(cfg, config: Path, s):
                     "rms_force_N": float(np.sqrt(np.mean(F ** 2))) if len(fd) else 0.0,
                     "peak_force_N": float(np.abs(F).max()) if len(fd) else 0.0})
         legs.append(leg)
-    info = {
-        "kind": "forward",
-        "status": fd.status.value,
-        "message": fd.message,
-        "event_time_s": fd.event_time,
-        "event_leg": fd.event_leg,
-        "samples": len(fd),
-        "t_span_s": [t0, t1],
-        "duration_s": float(fd.time[-1] - fd.time[0]) if len(fd) else 0.0,
-        "leg_forces": source,
-        "interpolation": s.interpolation if source != "constant" else None,
-        "initial_pose": pose0.tolist(),
-        "integrator": {"method": fd.method, "rtol": fd.rtol, "atol": fd.atol, "nfev": fd.nfev},
-        "axes": axes,
-        "legs": legs,
-        "rms_length_error_m": (float(np.sqrt(np.mean(lerr[ok] ** 2))) if axes is not None else None),
-        "control_effort": _sim_effort(fd.time, fd.leg_forces),
-        "saturation_time_s": None,
-    }
-    err_text = (f", RMS leg-length error {info['rms_length_error_m'] * 1e6:.4g} um against the motion"
-                if axes is not None else "")
-    line = f"forward dynamics ({source} leg forces, {fd.method}) over {t0:.6g}..{t1:.6g} s: {fd.status.value} ({fd.message}){err_text}"
-    return fd, frame, info, line
+    return legs
