@@ -12,7 +12,7 @@ from numba import njit
 
 from ._jit import JIT
 from .geometry import leg_row, rotation
-from .linalg import cond1, determinant, solve
+from .linalg import _load, det_cond1, lu, lu_solve, solve
 
 #: Pivots below this fraction of the largest Jacobian entry make the Newton step singular.
 PIVOT_RTOL = 1e-13
@@ -85,19 +85,6 @@ def _max_abs(f):
 
 
 @njit(inline="always", **JIT)
-def _accept(p, R, f, J, pt, Rt, ft, Jt):
-    """Make the trial iterate (pt, Rt, ft, Jt) the current one (p, R, f, J)."""
-    for i in range(3):
-        p[i] = pt[i]
-        for j in range(3):
-            R[i, j] = Rt[i, j]
-    for i in range(6):
-        f[i] = ft[i]
-        for j in range(6):
-            J[i, j] = Jt[i, j]
-
-
-@njit(inline="always", **JIT)
 def _step_scale(dx, max_dp, max_dr):
     """The step length alpha <= 1 that limits the Newton step dx (6,) to max_dp in position
     and max_dr in rotation."""
@@ -112,9 +99,10 @@ def _step_scale(dx, max_dp, max_dr):
 
 
 @njit(**JIT)
-def _final_status(code, fmax, near, c1, sign0, J, f, A):
-    """The status of a finished Newton run (code from :func:`_newton`, fmax = max |f|, c1 the
-    1-norm condition number at the last iterate)."""
+def _final_status(code, fmax, near, c1, det, sign0, J, f):
+    """The status of a finished Newton run (code from the loop in :func:`_fk_batch`, fmax =
+    max |f|, c1 the 1-norm condition number and det the determinant (0.0 below the pivot
+    threshold) at the last iterate)."""
     if code == 1 and fmax > near:
         # out of iterations far from a solution: at a stationary point of |f| (J^T f ~ 0,
         # which needs a singular J) there is no pose with these lengths nearby
@@ -134,7 +122,6 @@ def _final_status(code, fmax, near, c1, sign0, J, f, A):
         if not (c1 < 1e300):
             return 2
         if sign0 != 0:
-            det = determinant(J, A, PIVOT_RTOL)
             if det != 0.0 and (1 if det > 0.0 else -1) != sign0:
                 return 4
     return code
@@ -158,6 +145,19 @@ def _start(n, guess, sequential, have_prev, prevp, prevR, p, R):
 
 
 @njit(**JIT)
+def _shared_start(guess, a, b, p, R, L, J, A):
+    """The start shared by every sample that starts from the one guess (1, 6): its pose
+    (p, R), leg lengths L (6,) and Jacobian J, and the LU factors of J in A.  Returns
+    ``(det J, perm)`` as :func:`lu` (det 0.0 if J is singular at the pivot threshold)."""
+    rotation(guess[0, 3], guess[0, 4], guess[0, 5], R)
+    for i in range(3):
+        p[i] = guess[0, i]
+    zero = np.zeros(6)
+    _residual(p, R, a, b, zero, L, J)
+    return lu(A, _load(J, A, PIVOT_RTOL))
+
+
+@njit(**JIT)
 def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, max_dr, near,
               pos, Rout, status, iters, resid, cond1_out):
     """Damped Newton per sample; see :func:`hexadyn.forward_kinematics`.  Status codes = FKStatus.
@@ -166,6 +166,13 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
     Fills pos (N, 3), Rout (N, 3, 3), status (N,) int8, iters (N,), resid (N,) = max |f|,
     cond1_out (N,) the 1-norm condition number of J at the last iterate.  The Newton loop
     stays in this function: its scratch arrays are then local, which the compiler exploits.
+
+    Work saved without changing a single operation of the iteration: with one guess for all
+    samples, its rotation, leg lengths, Jacobian and the Jacobian's LU factors are computed
+    once (a sample only subtracts its target lengths and back-substitutes); the first Newton
+    step is the solve that gives the sign of det J at the start (not solved twice); trial and
+    current iterate swap buffers instead of being copied; det J and the condition number at
+    the end come from one LU.
     """
     p = np.empty(3)
     R = np.empty((3, 3))
@@ -183,6 +190,13 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
     prevp = np.empty(3)
     prevR = np.empty((3, 3))
     tol2 = tol * tol
+    shared = guess.shape[0] == 1
+    pg = np.empty(3)
+    Rg = np.empty((3, 3))
+    Lg = np.empty(6)
+    Jg = np.empty((6, 6))
+    Ag = np.empty((6, 6))
+    det_g, perm_g = _shared_start(guess, a, b, pg, Rg, Lg, Jg, Ag) if shared else (0.0, 0)
     for n in range(target.shape[0]):
         if outside[n]:
             status[n] = 5
@@ -194,12 +208,28 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
                 for j in range(3):
                     Rout[n, i, j] = np.nan
             continue
-        _start(n, guess, sequential, have_prev, prevp, prevR, p, R)
         tgt = target[n]
-        s = _residual(p, R, a, b, tgt, f, J)
-        for i in range(6):
-            rhs[i] = -f[i]
-        det0 = solve(J, rhs, dx, A, PIVOT_RTOL)
+        if shared and not (sequential and have_prev):
+            s = 0.0
+            for i in range(6):
+                f[i] = Lg[i] - tgt[i]
+                s += f[i] * f[i]
+                rhs[i] = -f[i]
+                for j in range(6):
+                    J[i, j] = Jg[i, j]
+            for i in range(3):
+                p[i] = pg[i]
+                for j in range(3):
+                    R[i, j] = Rg[i, j]
+            det0 = det_g
+            if det0 != 0.0:
+                lu_solve(Ag, perm_g, rhs, dx)
+        else:
+            _start(n, guess, sequential, have_prev, prevp, prevR, p, R)
+            s = _residual(p, R, a, b, tgt, f, J)
+            for i in range(6):
+                rhs[i] = -f[i]
+            det0 = solve(J, rhs, dx, A, PIVOT_RTOL)
         sign0 = 0 if det0 == 0.0 else (1 if det0 > 0.0 else -1)
         code = 1
         k = 0
@@ -212,9 +242,13 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
             if k >= max_iter:
                 code = 1
                 break
-            for i in range(6):
-                rhs[i] = -f[i]
-            if solve(J, rhs, dx, A, PIVOT_RTOL) == 0.0:
+            if k == 0:
+                det = det0  # dx is the starting solve's
+            else:
+                for i in range(6):
+                    rhs[i] = -f[i]
+                det = solve(J, rhs, dx, A, PIVOT_RTOL)
+            if det == 0.0:
                 code = 2 if fmax <= near else 3
                 break
             alpha = _step_scale(dx, max_dp, max_dr)
@@ -237,18 +271,20 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
                 stall += 1
                 if stall >= 5:
                     code = 3
-                    for i in range(6):
-                        f[i] = ft[i]
-                        for j in range(6):
-                            J[i, j] = Jt[i, j]
+                    f, ft = ft, f
+                    J, Jt = Jt, J
                     break
             else:
                 stall = 0
             s = st
-            _accept(p, R, f, J, pt, Rt, ft, Jt)
+            # the trial iterate becomes the current one (swap the buffers)
+            p, pt = pt, p
+            R, Rt = Rt, R
+            f, ft = ft, f
+            J, Jt = Jt, J
         fmax = _max_abs(f)
-        c1 = cond1(J, M)
-        code = _final_status(code, fmax, near, c1, sign0, J, f, A)
+        det, c1 = det_cond1(J, M, PIVOT_RTOL)
+        code = _final_status(code, fmax, near, c1, det, sign0, J, f)
         status[n] = code
         iters[n] = k
         resid[n] = fmax

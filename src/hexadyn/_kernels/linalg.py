@@ -1,9 +1,18 @@
-"""The one 6 x 6 elimination: inverse or solve, determinant and 1-norm condition number.
+"""The 6 x 6 eliminations: LU for one right-hand side, the determinant and the 1-norm condition
+number; Gauss-Jordan for the inverse.
 
-Every 6 x 6 linear system of the package (the inverse dynamics' ``J^T F = w``, the forward
-kinematics' Newton step ``J dx = -f``, the forward dynamics' ``det J`` singularity event, the
-condition-number screens) is reduced by :func:`gauss_jordan`; the functions below only load
-the matrix into the scratch array and read the answer back.
+Every 6 x 6 linear system of the package is reduced here, by one of two eliminations with the
+same partial pivoting:
+
+* :func:`lu` (``P A = L U``, in place) for the forward kinematics' Newton step ``J dx = -f``
+  (:func:`solve`, :func:`lu_solve`), the forward dynamics' ``det J`` singularity event and the
+  crossing guard (:func:`determinant`), and the 1-norm condition numbers (:func:`cond1`,
+  :func:`det_cond1`, from the inverse's columns by substitution);
+* :func:`gauss_jordan` for the inverse itself (the inverse dynamics' ``J^T F = w`` for three
+  right-hand sides, with its condition number).
+
+The functions below only load the matrix into the scratch array and read the answer back.
+Every loop has a fixed trip count (6), which lets the compiler unroll it.
 """
 
 from __future__ import annotations
@@ -17,27 +26,22 @@ from ._jit import JIT
 
 
 @njit(**JIT)
-def gauss_jordan(M, ncols, tiny, full=True):
-    """Gaussian elimination with partial pivoting of M (6, ncols), in place.
+def gauss_jordan(M, ncols, tiny):
+    """Gauss-Jordan elimination with partial pivoting of M (6, ncols), in place.
 
-    The pivoting (and so the determinant and the singularity test) is shared by two sweeps:
-    ``full`` (Gauss-Jordan) divides each pivot row by its pivot and clears the pivot column
-    from all other rows, so the left 6 x 6 block ends as the identity and columns
-    6 .. ncols - 1 hold ``A^-1 @ M[:, 6:]`` (with the identity there, the inverse);
-    ``full=False`` clears it only below the diagonal, leaving the upper triangle (pivots on
-    the diagonal), half the work for one right-hand side, which :func:`solve` back-substitutes.
+    Divides each pivot row by its pivot and clears the pivot column from all other rows, so
+    the left 6 x 6 block ends as the identity and columns 6 .. ncols - 1 hold
+    ``A^-1 @ M[:, 6:]`` (with the identity there, the inverse).
 
     Parameters
     ----------
     M : ndarray, shape (6, ncols), float64
         ``[A | B]``, overwritten.
     ncols : int
-        Number of columns of M used (6: determinant only; 7: one right-hand side; 12: inverse).
+        Number of columns of M used (12: the inverse).
     tiny : float
         Absolute pivot threshold: a pivot whose magnitude is <= ``tiny`` (or not finite) counts
         as zero.  ``0.0`` stops only at exactly singular matrices.
-    full : bool
-        Clear the pivot columns above the diagonal too (Gauss-Jordan).
 
     Returns
     -------
@@ -45,9 +49,6 @@ def gauss_jordan(M, ncols, tiny, full=True):
         ``det A`` (the product of the pivots, sign from the row swaps), or exactly 0.0 if a
         pivot was <= ``tiny``; M is then left part-reduced.  For the package's leg Jacobians
         (entries ~1 and ~hexapod size) six pivots above ``tiny`` do not underflow.
-
-    Every loop has a fixed trip count, which lets the compiler unroll it; for several
-    right-hand sides this is faster than LU with separate substitutions.
     """
     det = 1.0
     for k in range(6):
@@ -67,22 +68,160 @@ def gauss_jordan(M, ncols, tiny, full=True):
                 M[p, j] = tmp
         det *= M[k, k]
         inv = 1.0 / M[k, k]
-        if full:
-            for j in range(ncols):
-                M[k, j] *= inv
-            for i in range(6):
-                if i != k:
-                    f = M[i, k]
-                    if f != 0.0:
-                        for j in range(ncols):
-                            M[i, j] -= f * M[k, j]
-        else:
-            for i in range(k + 1, 6):
-                f = M[i, k] * inv
+        for j in range(ncols):
+            M[k, j] *= inv
+        for i in range(6):
+            if i != k:
+                f = M[i, k]
                 if f != 0.0:
-                    for j in range(k, ncols):
+                    for j in range(ncols):
                         M[i, j] -= f * M[k, j]
     return det
+
+
+@njit(**JIT)
+def lu(A, tiny):
+    """LU factorisation with partial pivoting of A[:, :6] (A (6, >= 6)), in place: ``P A = L U``.
+
+    Afterwards the upper triangle of A[:, :6] holds U (the pivots on the diagonal), the strict
+    lower triangle the multipliers of the unit lower triangular L.
+
+    Parameters
+    ----------
+    A : ndarray, shape (6, >= 6), float64
+        Overwritten; only the first six columns are read or written.
+    tiny : float
+        Absolute pivot threshold: a pivot whose magnitude is <= ``tiny`` (or not finite) counts
+        as zero.  ``0.0`` stops only at exactly singular matrices.
+
+    Returns
+    -------
+    det : float
+        ``det A`` (the product of the pivots, sign from the row swaps), or exactly 0.0 if a
+        pivot was <= ``tiny``; A is then left part-reduced.
+    perm : int
+        The row swaps: bits ``3k .. 3k + 2`` hold the row swapped with row k at step k
+        (read by :func:`lu_solve` and :func:`_inverse_norm1`).
+    """
+    det = 1.0
+    perm = 0
+    for k in range(6):
+        p = k
+        big = abs(A[k, k])
+        for i in range(k + 1, 6):
+            if abs(A[i, k]) > big:
+                big = abs(A[i, k])
+                p = i
+        if big <= tiny or not math.isfinite(big):
+            return 0.0, perm
+        perm |= p << (3 * k)
+        if p != k:
+            det = -det
+            for j in range(6):
+                tmp = A[k, j]
+                A[k, j] = A[p, j]
+                A[p, j] = tmp
+        det *= A[k, k]
+        inv = 1.0 / A[k, k]
+        for i in range(k + 1, 6):
+            f = A[i, k] * inv
+            A[i, k] = f
+            if f != 0.0:
+                for j in range(k + 1, 6):
+                    A[i, j] -= f * A[k, j]
+    return det, perm
+
+
+@njit(**JIT)
+def lu_solve(A, perm, rhs, x):
+    """Solve ``A x = rhs`` from the factors of :func:`lu` (A (6, >= 6), perm); x, rhs (6,) may
+    be the same array.  Only valid if :func:`lu` returned a nonzero determinant."""
+    for i in range(6):
+        x[i] = rhs[i]
+    for k in range(6):
+        p = (perm >> (3 * k)) & 7
+        if p != k:
+            tmp = x[k]
+            x[k] = x[p]
+            x[p] = tmp
+    for k in range(6):  # L y = P rhs
+        for i in range(k + 1, 6):
+            f = A[i, k]
+            if f != 0.0:
+                x[i] -= f * x[k]
+    for i in range(5, -1, -1):  # U x = y
+        acc = x[i]
+        for j in range(i + 1, 6):
+            acc -= A[i, j] * x[j]
+        x[i] = acc / A[i, i]
+
+
+@njit(**JIT)
+def _inverse_norm1(M, perm):
+    """1-norm of A^-1 from the factors of :func:`lu` in M[:, :6] (M (6, 12), perm); the
+    inverse is formed in M[:, 6:] (row by row: the substitutions run along the columns)."""
+    for i in range(6):
+        for j in range(6):
+            M[i, 6 + j] = 1.0 if i == j else 0.0
+    for k in range(6):  # P
+        p = (perm >> (3 * k)) & 7
+        if p != k:
+            for j in range(6):
+                tmp = M[k, 6 + j]
+                M[k, 6 + j] = M[p, 6 + j]
+                M[p, 6 + j] = tmp
+    for k in range(6):  # L^-1 P
+        for i in range(k + 1, 6):
+            f = M[i, k]
+            if f != 0.0:
+                for j in range(6):
+                    M[i, 6 + j] -= f * M[k, 6 + j]
+    for i in range(5, -1, -1):  # U^-1 L^-1 P
+        for k in range(i + 1, 6):
+            u = M[i, k]
+            for j in range(6):
+                M[i, 6 + j] -= u * M[k, 6 + j]
+        inv = 1.0 / M[i, i]
+        for j in range(6):
+            M[i, 6 + j] *= inv
+    inv_norm = 0.0
+    for j in range(6):
+        col = 0.0
+        for i in range(6):
+            col += abs(M[i, 6 + j])
+        if col > inv_norm:
+            inv_norm = col
+    return inv_norm
+
+
+@njit(**JIT)
+def det_cond1(J, M, rtol):
+    """det J and the 1-norm condition number of J (6, 6) from one LU; M (6, 12) scratch.
+
+    Returns ``(det, cond)``: det as :func:`determinant` with the same ``rtol`` (0.0 if a pivot
+    is below ``rtol`` times the largest entry of J), cond as :func:`cond1` (exact, from the
+    inverse; inf if J is exactly singular).
+    """
+    norm = 0.0
+    big = 0.0
+    for j in range(6):
+        col = 0.0
+        for i in range(6):
+            v = abs(J[i, j])
+            col += v
+            M[i, j] = J[i, j]
+            if v > big:
+                big = v
+        if col > norm:
+            norm = col
+    det, perm = lu(M, 0.0)
+    if det == 0.0:
+        return 0.0, np.inf
+    tiny = rtol * big
+    for k in range(6):
+        if abs(M[k, k]) <= tiny:
+            det = 0.0
+    return det, norm * _inverse_norm1(M, perm)
 
 
 @njit(**JIT)
@@ -100,22 +239,11 @@ def _inverse_cond1(norm, M):
 
 @njit(**JIT)
 def cond1(J, M):
-    """1-norm condition number of a 6 x 6 matrix J (exact, by inversion); M (6, 12) scratch.
+    """1-norm condition number of a 6 x 6 matrix J (exact, from the inverse); M (6, 12) scratch.
 
     inf if J is exactly singular.
     """
-    norm = 0.0
-    for j in range(6):
-        col = 0.0
-        for i in range(6):
-            col += abs(J[i, j])
-            M[i, j] = J[i, j]
-            M[i, 6 + j] = 1.0 if i == j else 0.0
-        if col > norm:
-            norm = col
-    if gauss_jordan(M, 12, 0.0) == 0.0:
-        return np.inf
-    return _inverse_cond1(norm, M)
+    return det_cond1(J, M, 0.0)[1]
 
 
 @njit(**JIT)
@@ -175,25 +303,18 @@ def _load(J, A, rtol):
 
 @njit(**JIT)
 def solve(J, rhs, x, A, rtol):
-    """Solve J x = rhs (J (6, 6), rhs and x (6,)); A (6, 7) scratch.
+    """Solve J x = rhs (J (6, 6), rhs and x (6,)); A (6, >= 6) scratch (holds the LU factors).
 
     A pivot below ``rtol`` times the largest entry of J counts as zero.  Returns ``det J``, or
     0.0 (x untouched) if J is singular in that sense.
     """
-    tiny = _load(J, A, rtol)
-    for i in range(6):
-        A[i, 6] = rhs[i]
-    det = gauss_jordan(A, 7, tiny, False)
+    det, perm = lu(A, _load(J, A, rtol))
     if det != 0.0:
-        for i in range(5, -1, -1):
-            acc = A[i, 6]
-            for j in range(i + 1, 6):
-                acc -= A[i, j] * x[j]
-            x[i] = acc / A[i, i]
+        lu_solve(A, perm, rhs, x)
     return det
 
 
 @njit(**JIT)
 def determinant(J, A, rtol):
     """det J (J (6, 6); A (6, >= 6) scratch); 0.0 if a pivot is below rtol * max |J_ij|."""
-    return gauss_jordan(A, 6, _load(J, A, rtol), False)
+    return lu(A, _load(J, A, rtol))[0]
