@@ -18,19 +18,22 @@ from .linalg import _load, det_cond1, lu, lu_solve, solve
 PIVOT_RTOL = 1e-13
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _residual(p, R, a, b, target, f, J):
-    """Fill f (6,) = lengths - target and the twist Jacobian J (6, 6); return sum f^2."""
+    """Fill f (6,) = lengths - target and the twist Jacobian J[0] (J (1, 6, 6)); return sum f^2.
+
+    J is three-dimensional because :func:`leg_row` writes into a batch: reshaping a (6, 6)
+    array here would cost a library call per evaluation (4x the evaluation itself).
+    """
     s = 0.0
-    J3 = J.reshape((1, 6, 6))
     for i in range(6):
-        L = leg_row(p, R, a, b, i, J3, 0)[0]
+        L = leg_row(p, R, a, b, i, J, 0)[0]
         f[i] = L - target[i]
         s += f[i] * f[i]
     return s
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _rotate(dx, dy, dz, alpha, R, out):
     """out = exp(alpha [d]x) @ R (Rodrigues)."""
     wx, wy, wz = alpha * dx, alpha * dy, alpha * dz
@@ -147,14 +150,14 @@ def _start(n, guess, sequential, have_prev, prevp, prevR, p, R):
 @njit(**JIT)
 def _shared_start(guess, a, b, p, R, L, J, A):
     """The start shared by every sample that starts from the one guess (1, 6): its pose
-    (p, R), leg lengths L (6,) and Jacobian J, and the LU factors of J in A.  Returns
-    ``(det J, perm)`` as :func:`lu` (det 0.0 if J is singular at the pivot threshold)."""
+    (p, R), leg lengths L (6,) and Jacobian J[0] (J (1, 6, 6)), and the LU factors of J[0] in
+    A.  Returns ``(det J, perm)`` as :func:`lu` (det 0.0 if J is singular at the pivot threshold)."""
     rotation(guess[0, 3], guess[0, 4], guess[0, 5], R)
     for i in range(3):
         p[i] = guess[0, i]
     zero = np.zeros(6)
     _residual(p, R, a, b, zero, L, J)
-    return lu(A, _load(J, A, PIVOT_RTOL))
+    return lu(A, L, False, _load(J[0], A, PIVOT_RTOL))
 
 
 @njit(**JIT)
@@ -180,8 +183,8 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
     Rt = np.empty((3, 3))
     f = np.empty(6)
     ft = np.empty(6)
-    J = np.empty((6, 6))
-    Jt = np.empty((6, 6))
+    J = np.empty((1, 6, 6))  # see _residual
+    Jt = np.empty((1, 6, 6))
     rhs = np.empty(6)
     dx = np.empty(6)
     A = np.empty((6, 7))
@@ -194,7 +197,7 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
     pg = np.empty(3)
     Rg = np.empty((3, 3))
     Lg = np.empty(6)
-    Jg = np.empty((6, 6))
+    Jg = np.empty((1, 6, 6))
     Ag = np.empty((6, 6))
     det_g, perm_g = _shared_start(guess, a, b, pg, Rg, Lg, Jg, Ag) if shared else (0.0, 0)
     for n in range(target.shape[0]):
@@ -216,7 +219,7 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
                 s += f[i] * f[i]
                 rhs[i] = -f[i]
                 for j in range(6):
-                    J[i, j] = Jg[i, j]
+                    J[0, i, j] = Jg[0, i, j]
             for i in range(3):
                 p[i] = pg[i]
                 for j in range(3):
@@ -229,7 +232,7 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
             s = _residual(p, R, a, b, tgt, f, J)
             for i in range(6):
                 rhs[i] = -f[i]
-            det0 = solve(J, rhs, dx, A, PIVOT_RTOL)
+            det0 = solve(J[0], rhs, dx, A, PIVOT_RTOL)
         sign0 = 0 if det0 == 0.0 else (1 if det0 > 0.0 else -1)
         code = 1
         k = 0
@@ -247,7 +250,7 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
             else:
                 for i in range(6):
                     rhs[i] = -f[i]
-                det = solve(J, rhs, dx, A, PIVOT_RTOL)
+                det = solve(J[0], rhs, dx, A, PIVOT_RTOL)
             if det == 0.0:
                 code = 2 if fmax <= near else 3
                 break
@@ -283,8 +286,8 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
             f, ft = ft, f
             J, Jt = Jt, J
         fmax = _max_abs(f)
-        det, c1 = det_cond1(J, M, PIVOT_RTOL)
-        code = _final_status(code, fmax, near, c1, det, sign0, J, f)
+        det, c1 = det_cond1(J[0], M, PIVOT_RTOL)
+        code = _final_status(code, fmax, near, c1, det, sign0, J[0], f)
         status[n] = code
         iters[n] = k
         resid[n] = fmax

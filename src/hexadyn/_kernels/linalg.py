@@ -79,17 +79,23 @@ def gauss_jordan(M, ncols, tiny):
     return det
 
 
-@njit(**JIT)
-def lu(A, tiny):
+@njit(inline="always", **JIT)
+def lu(A, y, carry, tiny):
     """LU factorisation with partial pivoting of A[:, :6] (A (6, >= 6)), in place: ``P A = L U``.
 
     Afterwards the upper triangle of A[:, :6] holds U (the pivots on the diagonal), the strict
-    lower triangle the multipliers of the unit lower triangular L.
+    lower triangle the multipliers of the unit lower triangular L.  With ``carry`` the row
+    operations are applied to y (6,) too (``y <- L^-1 P y``, the forward substitution of a
+    solve, done in the same pass); else y is not touched (any (6,) array).
 
     Parameters
     ----------
     A : ndarray, shape (6, >= 6), float64
         Overwritten; only the first six columns are read or written.
+    y : ndarray, shape (6,), float64
+        Right-hand side, overwritten if ``carry``.
+    carry : bool
+        Apply the elimination to y (pass a constant: the branch then compiles away).
     tiny : float
         Absolute pivot threshold: a pivot whose magnitude is <= ``tiny`` (or not finite) counts
         as zero.  ``0.0`` stops only at exactly singular matrices.
@@ -98,10 +104,13 @@ def lu(A, tiny):
     -------
     det : float
         ``det A`` (the product of the pivots, sign from the row swaps), or exactly 0.0 if a
-        pivot was <= ``tiny``; A is then left part-reduced.
+        pivot was <= ``tiny``; A (and y) are then left part-reduced.
     perm : int
         The row swaps: bits ``3k .. 3k + 2`` hold the row swapped with row k at step k
         (read by :func:`lu_solve` and :func:`_inverse_norm1`).
+
+    Inlined into its callers (``inline="always"``): a call between compiled functions costs
+    about as much as the elimination itself.
     """
     det = 1.0
     perm = 0
@@ -121,6 +130,10 @@ def lu(A, tiny):
                 tmp = A[k, j]
                 A[k, j] = A[p, j]
                 A[p, j] = tmp
+            if carry:
+                tmp = y[k]
+                y[k] = y[p]
+                y[p] = tmp
         det *= A[k, k]
         inv = 1.0 / A[k, k]
         for i in range(k + 1, 6):
@@ -129,13 +142,26 @@ def lu(A, tiny):
             if f != 0.0:
                 for j in range(k + 1, 6):
                     A[i, j] -= f * A[k, j]
+                if carry:
+                    y[i] -= f * y[k]
     return det, perm
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
+def _back_substitute(A, x):
+    """Solve U x = y in place (x (6,) holds y; U the upper triangle of A from :func:`lu`)."""
+    for i in range(5, -1, -1):
+        acc = x[i]
+        for j in range(i + 1, 6):
+            acc -= A[i, j] * x[j]
+        x[i] = acc / A[i, i]
+
+
+@njit(inline="always", **JIT)
 def lu_solve(A, perm, rhs, x):
     """Solve ``A x = rhs`` from the factors of :func:`lu` (A (6, >= 6), perm); x, rhs (6,) may
-    be the same array.  Only valid if :func:`lu` returned a nonzero determinant."""
+    be the same array.  The same operations as a solve by :func:`lu` with ``carry``: only
+    valid if :func:`lu` returned a nonzero determinant."""
     for i in range(6):
         x[i] = rhs[i]
     for k in range(6):
@@ -144,19 +170,15 @@ def lu_solve(A, perm, rhs, x):
             tmp = x[k]
             x[k] = x[p]
             x[p] = tmp
-    for k in range(6):  # L y = P rhs
+    for k in range(6):  # all swaps first: L holds the multipliers in the final row order
         for i in range(k + 1, 6):
             f = A[i, k]
             if f != 0.0:
                 x[i] -= f * x[k]
-    for i in range(5, -1, -1):  # U x = y
-        acc = x[i]
-        for j in range(i + 1, 6):
-            acc -= A[i, j] * x[j]
-        x[i] = acc / A[i, i]
+    _back_substitute(A, x)
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _inverse_norm1(M, perm):
     """1-norm of A^-1 from the factors of :func:`lu` in M[:, :6] (M (6, 12), perm); the
     inverse is formed in M[:, 6:] (row by row: the substitutions run along the columns)."""
@@ -194,7 +216,7 @@ def _inverse_norm1(M, perm):
     return inv_norm
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def det_cond1(J, M, rtol):
     """det J and the 1-norm condition number of J (6, 6) from one LU; M (6, 12) scratch.
 
@@ -214,7 +236,7 @@ def det_cond1(J, M, rtol):
                 big = v
         if col > norm:
             norm = col
-    det, perm = lu(M, 0.0)
+    det, perm = lu(M, M[0], False, 0.0)
     if det == 0.0:
         return 0.0, np.inf
     tiny = rtol * big
@@ -289,7 +311,7 @@ def _solve_wrenches(J, n, M, rhs, force_parts):
     return cond
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _load(J, A, rtol):
     """Copy J (6, 6) into A[:, :6]; return the absolute pivot threshold rtol * max |J_ij|."""
     big = 0.0
@@ -308,13 +330,19 @@ def solve(J, rhs, x, A, rtol):
     A pivot below ``rtol`` times the largest entry of J counts as zero.  Returns ``det J``, or
     0.0 (x untouched) if J is singular in that sense.
     """
-    det, perm = lu(A, _load(J, A, rtol))
+    x0, x1, x2, x3, x4, x5 = x[0], x[1], x[2], x[3], x[4], x[5]
+    tiny = _load(J, A, rtol)
+    for i in range(6):
+        x[i] = rhs[i]
+    det = lu(A, x, True, tiny)[0]
     if det != 0.0:
-        lu_solve(A, perm, rhs, x)
+        _back_substitute(A, x)
+    else:
+        x[0], x[1], x[2], x[3], x[4], x[5] = x0, x1, x2, x3, x4, x5
     return det
 
 
 @njit(**JIT)
 def determinant(J, A, rtol):
     """det J (J (6, 6); A (6, >= 6) scratch); 0.0 if a pivot is below rtol * max |J_ij|."""
-    return lu(A, _load(J, A, rtol))[0]
+    return lu(A, A[0], False, _load(J, A, rtol))[0]
