@@ -16,9 +16,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
-from ..dynamics.summary import LegSummary
+from ..dynamics.summary import LegSummary, golden_maxima
 from ..errors import ModelError, optional_import
 from ..kinematics.motion import Motion
+from ..kinematics.sampling import scan_times
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
 from ..model.rigid_body import RigidBody
@@ -27,6 +28,8 @@ from . import _display
 from ..model._display import Displayed
 
 __all__ = ["CapacityResult", "payload_capacity", "SizingResult", "size_actuators"]
+
+_CHUNK = 100_000
 
 
 @dataclass(frozen=True, eq=False, repr=False)
@@ -44,13 +47,17 @@ class CapacityResult(Displayed):
         The minimum over the samples (what the hexapod can carry over the whole motion or
         set of poses).
     sample : int
-        Where that minimum is.
+        The sample where ``mass`` is smallest.
+    time : float, [s]
+        Where ``capacity`` binds: the time of that sample, or for a continuous motion the
+        time of its continuous-time minimum, which may lie between samples.
     """
 
     mass: np.ndarray
     leg: np.ndarray
     capacity: float
     sample: int
+    time: float | None = None
 
     def _summary(self):
         return _display.capacity_summary(self)
@@ -71,26 +78,84 @@ def payload_capacity(
     poses (e.g. a workspace sample) or any motion for a dynamic capacity.  The actuator forces
     are affine in the payload mass m, ``F = F0 + m F1``, so the largest m with
     ``|F| <= limits.force`` for every leg and sample is found in closed form.
+
+    For a continuous motion (:attr:`Motion.is_continuous`) ``capacity`` is that of the motion
+    in continuous time, not of its samples: the per-sample capacity is scanned on the
+    motion's scan grid (:func:`~hexadyn.kinematics.sampling.scan_times`: its own samples
+    when they resolve it) and each local minimum refined by golden-section search between
+    the grid points; ``time`` is where it is.  ``mass`` and ``leg`` stay per sample.
     """
     hexapod, limits, _, _, _ = design_args(hexapod, limits)
     if limits is None or limits.force is None:
         raise ModelError("payload_capacity: needs ActuatorLimits(force=...) as limits")
     motion = Motion.at_rest(hexapod.neutral_pose) if motion is None else motion
-    F0 = _actuator_force(hexapod, motion, loads, gravity)
-    F1 = _actuator_force(hexapod.with_payload(RigidBody.point_mass(1.0, com)), motion, loads, gravity) - F0
-    Fmax = limits.force
+    loaded = hexapod.with_payload(RigidBody.point_mass(1.0, com))
+    res0 = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity)
+    res1 = inverse_dynamics(loaded, motion, loads=loads, gravity=gravity)
+    mass, leg = _capacity(_force(res0), _force(res1), limits.force)
+    k = int(np.argmin(mass))
+    capacity, time = float(mass[k]), float(motion.time[k])
+    if res0.analysis is not None and res1.analysis is not None:
+        capacity, time = _continuous_capacity(res0.analysis, res1.analysis, limits.force, mass)
+    return CapacityResult(mass=mass, leg=leg + 1, capacity=capacity, sample=k, time=time)
+
+
+def _force(res):
+    """What the force rating bounds: the actuator force (friction included), else the leg force."""
+    return res.actuation.force if res.actuation is not None else res.leg_forces
+
+
+def _capacity(F0: np.ndarray, F_loaded: np.ndarray, Fmax) -> tuple[np.ndarray, np.ndarray]:
+    """Per sample the largest payload mass [kg] within the rating and its leg (0-based), (N,) each.
+
+    ``F0`` and ``F_loaded`` (N, 6) [N] are the forces without and with a 1 kg payload.
+    """
+    F1 = F_loaded - F0
     with np.errstate(divide="ignore", invalid="ignore"):
         m_leg = np.where(F1 > 0, (Fmax - F0) / F1, np.where(F1 < 0, (-Fmax - F0) / F1, np.inf))
     m_leg = np.where(np.abs(F0) > Fmax, 0.0, m_leg)
     leg = np.argmin(m_leg, axis=1)
-    mass = np.maximum(m_leg[np.arange(m_leg.shape[0]), leg], 0.0)
-    k = int(np.argmin(mass))
-    return CapacityResult(mass=mass, leg=leg + 1, capacity=float(mass[k]), sample=k)
+    return np.maximum(m_leg[np.arange(m_leg.shape[0]), leg], 0.0), leg
 
 
-def _actuator_force(hexapod, motion, loads, gravity):
-    res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity)
-    return res.actuation.force if res.actuation is not None else res.leg_forces
+#: Local minima of the capacity refined between grid points, at most (the smallest first).
+_KEEP = 64
+
+
+def _continuous_capacity(empty, loaded, Fmax, sample_mass: np.ndarray) -> tuple[float, float]:
+    """The capacity [kg] of a continuous motion and its time [s], from its two analyses.
+
+    ``empty`` and ``loaded`` are the :class:`~hexadyn.dynamics.inverse.Analysis` of the motion
+    without and with a 1 kg payload; ``sample_mass`` (N,) [kg] the capacity at its samples.
+    """
+    motion = empty.motion
+
+    def mass_at(t):
+        uniq, inv = np.unique(t, return_inverse=True)
+        m = np.empty(uniq.size)
+        for s in range(0, uniq.size, _CHUNK):
+            sl = slice(s, s + _CHUNK)
+            m[sl] = _capacity(_force(empty(uniq[sl])), _force(loaded(uniq[sl])), Fmax)[0]
+        return m[inv]
+
+    grid = scan_times(motion)
+    t, m = (motion.time, sample_mass) if grid is None else (grid, mass_at(grid))
+    k = int(np.argmin(m))
+    capacity, time = min((float(sample_mass.min()), float(motion.time[np.argmin(sample_mass)])), (float(m[k]), float(t[k])))
+    if t.size < 2 or capacity <= 0.0:
+        return capacity, time
+    left = np.concatenate([[np.inf], m[:-1]])
+    right = np.concatenate([m[1:], [np.inf]])
+    idx = np.flatnonzero((m <= left) & (m <= right) & np.isfinite(m))
+    idx = idx[np.argsort(m[idx], kind="stable")[:_KEEP]]
+    a = t[np.maximum(idx - 1, 0)]
+    b = t[np.minimum(idx + 1, t.size - 1)]
+    tt = golden_maxima(lambda x: -mass_at(x), a, b)
+    mm = mass_at(tt)
+    j = int(np.argmin(mm))
+    if mm[j] < capacity:
+        capacity, time = float(mm[j]), float(tt[j])
+    return capacity, time
 
 
 @dataclass(frozen=True, eq=False, repr=False)

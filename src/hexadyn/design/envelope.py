@@ -2,12 +2,14 @@
 
 The motion-platform chart: for each axis and frequency, a sinusoid about the neutral pose
 is checked against the geometric limits of :func:`~hexadyn.design.feasible` and, through
-the inverse dynamics, against the speed and force ratings; bisection finds the largest
-amplitude and names the limit that binds.
+the inverse dynamics, against the speed and force ratings (the motion's continuous-time
+peaks, refined between samples); bisection finds the largest amplitude and names the limit
+that binds.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -16,8 +18,10 @@ from numpy.typing import ArrayLike
 
 from ..errors import optional_import
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
-from ..errors import UnreachablePoseError
+from ..dynamics.summary import LegSummary, peak_estimate
+from ..errors import SamplingWarning, UnreachablePoseError
 from ..kinematics.motion import AXES, Motion, Sinusoid, axis_index
+from ..kinematics.sampling import resolves
 from ..kinematics.singular import find_crossing
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import MAX_CONDITION, Hexapod
@@ -75,17 +79,51 @@ def _envelope_violation(hexapod, limits, motion, geometric: dict, loads, gravity
     if limits is None or (limits.speed is None and limits.force is None):
         return None
     try:
-        res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
+        with warnings.catch_warnings():  # the grid is the envelope's own; its ratings' peaks are continuous
+            warnings.simplefilter("ignore", SamplingWarning)
+            res = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
     except UnreachablePoseError:  # without leg limits: through the base plane, legs crossing
         return "implausible"
     if res.singular.any():
         return "singular"
-    if limits.speed is not None and np.abs(res.leg_velocities).max() > limits.speed:
+    speed, force = _peaks(res, limits)
+    if limits.speed is not None and speed > limits.speed:
         return "speed"
-    F = res.actuation.force if res.actuation is not None else res.leg_forces
-    if limits.force is not None and np.abs(F).max() > limits.force:
+    if limits.force is not None and force > limits.force:
         return "force"
     return None
+
+
+#: Limits checked on the motion's continuous-time peaks (the others at the samples).
+_RATINGS = ("speed", "force")
+
+#: Below its rating by more than this fraction of its range at the samples, a quantity's
+#: parabolic peak estimate is trusted (no refinement between samples; as LegSummary does).
+_CLEAR = 0.05
+
+
+def _peaks(res, limits) -> tuple[float, float]:
+    """Peak leg speed [m/s] and peak actuator force [N] (the leg force without an actuator
+    model) over all legs: for a continuous motion the motion's, in continuous time
+    (:class:`~hexadyn.dynamics.summary.LegSummary`), unless a resolving grid's parabolic
+    estimates clear both ratings by :data:`_CLEAR` of their range (then the samples')."""
+    F = res.actuation.force if res.actuation is not None else res.leg_forces
+    v, F = np.abs(res.leg_velocities), np.abs(F)
+    sampled = (float(v.max()), float(F.max()))
+    if res.analysis is None or (limits.speed is not None and sampled[0] > limits.speed) or (
+            limits.force is not None and sampled[1] > limits.force):
+        return sampled
+    if resolves(res.analysis.motion) and all(
+            rating is None or peak_estimate(x) < rating - _CLEAR * float(np.ptp(x))
+            for x, rating in ((v, limits.speed), (F, limits.force))):
+        return sampled
+    summary = LegSummary()
+    summary.add(res)
+    d = summary.as_dict()
+    speed = max(leg["peak_speed_m_per_s"] for leg in d["legs"])
+    if "actuators" in d:
+        return speed, max(leg["peak_actuator_force_N"] for leg in d["actuators"]["legs"])
+    return speed, max(leg["peak_force_N"] for leg in d["legs"])
 
 
 def _bisect_amplitude(violation, top: float, rtol: float, start: float = 0.0) -> tuple[float, str]:
@@ -124,11 +162,14 @@ def motion_envelope(
     For each axis and frequency, the sinusoid ``amplitude sin(2 pi f t)`` about the neutral
     pose (one period, ``samples_per_period`` samples) is checked against stroke, joint,
     clearance and singularity limits and, through the inverse dynamics (payloads, leg
-    inertia, friction and loads included), against the speed and force ratings.  Bisection
+    inertia, friction and loads included), against the speed and force ratings: the
+    sinusoid's peaks in continuous time, refined between samples
+    (:class:`~hexadyn.dynamics.summary.LegSummary`), not those of its samples.  Bisection
     on the amplitude to ``rtol`` (relative), then again on a 16 times finer time grid near
     the result; the reported amplitude keeps a margin of ``2 (pi / n)^2`` (relative, n the
-    fine grid's samples per period) for peaks between samples.  ``binding`` names the limit
-    broken just above it.
+    fine grid's samples per period) for the geometric limits, which are checked at the
+    samples (the stroke peaking between them), unless a rating binds within that margin.
+    ``binding`` names the limit broken just above it.
 
     Notes
     -----
@@ -167,11 +208,15 @@ def _largest_amplitude(hexapod, limits, axis, f, top, geometric, loads, gravity,
 
     amp, binding = _bisect_amplitude(violation_on(samples_per_period), top, rtol)
     if amp > 0:
-        # the peak of a sampled sinusoid falls short of the true peak by up to about
-        # (pi / n)^2 / 2 relative: refine on a grid 16 times finer, then keep that margin
+        # the geometric limits are checked at the samples, whose peak falls short of the true
+        # peak by up to about (pi / n)^2 / 2 relative: refine on a grid 16 times finer, then
+        # keep that margin unless the amplitude that much larger breaks a rating first (the
+        # ratings are checked on the continuous-time peaks: no margin needed for them)
         fine = 16 * samples_per_period
         amp, binding_fine = _bisect_amplitude(violation_on(fine), min(top, amp * (1 + 100 * rtol)), rtol,
                                               start=amp * (1 - 100 * rtol))
         binding = binding_fine or binding
-        amp /= 1.0 + 2.0 * (np.pi / fine) ** 2
+        margin = 1.0 + 2.0 * (np.pi / fine) ** 2
+        if violation_on(fine)(amp * margin) not in _RATINGS:
+            amp /= margin
     return amp, binding

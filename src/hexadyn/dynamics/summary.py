@@ -23,7 +23,7 @@ import numpy as np
 
 from ..kinematics.sampling import RESOLVED, samples_per_period, scan_times
 
-__all__ = ["LegSummary"]
+__all__ = ["LegSummary", "golden_maxima", "peak_estimate"]
 
 _GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)
 #: Golden-section steps per bracket: the bracket (two sample steps) shrinks 0.618^24 ~ 1e-5 times.
@@ -133,6 +133,20 @@ class _Candidates:
         return groups
 
 
+def peak_estimate(V: np.ndarray) -> float:
+    """Largest value of samples V (N, C) (rows at uniform or slowly varying steps), with every
+    local maximum raised to the vertex of the parabola through it and its two neighbours."""
+    V = np.asarray(V, dtype=float)
+    top = float(np.nanmax(V))
+    if V.shape[0] < 3:
+        return top
+    vl, vr, vn = V[:-2], V[1:-1], V[2:]
+    curv = 2.0 * vr - vl - vn
+    with np.errstate(invalid="ignore", divide="ignore"):
+        est = np.where((vr > vl) & (vr >= vn) & (curv > 0), vr + (vn - vl) ** 2 / (8.0 * curv), -np.inf)
+    return max(top, float(np.nanmax(est)))
+
+
 def _evaluate(analysis, t: np.ndarray, col: np.ndarray) -> np.ndarray:
     """Channel ``col[k]`` of the analysis at time ``t[k]`` (any order), (K,)."""
     uniq, inv = np.unique(t, return_inverse=True)
@@ -144,22 +158,41 @@ def _evaluate(analysis, t: np.ndarray, col: np.ndarray) -> np.ndarray:
     return values
 
 
-def refine_maxima(analysis, col: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Times of the largest value of channel col[k] in [a[k], b[k]] (golden-section search)."""
+def golden_maxima(f, a: np.ndarray, b: np.ndarray, steps: int = _STEPS) -> np.ndarray:
+    """Times of the largest value of ``f`` in each bracket [a[k], b[k]] (golden-section search).
+
+    Parameters
+    ----------
+    f : callable
+        ``f(t)`` (K,) -> (K,): the k-th function at time ``t[k]`` [s] (any order).
+    a, b : ndarray, shape (K,), [s]
+        The brackets; each is searched as if ``f`` were unimodal in it.
+    steps : int
+        Golden-section steps (each shrinks the bracket 0.618 times).
+
+    Returns
+    -------
+    ndarray, shape (K,), [s]
+    """
     x1 = b - _GOLDEN * (b - a)
     x2 = a + _GOLDEN * (b - a)
-    f1 = _evaluate(analysis, x1, col)
-    f2 = _evaluate(analysis, x2, col)
-    for _ in range(_STEPS):
+    f1 = f(x1)
+    f2 = f(x2)
+    for _ in range(steps):
         right = f2 > f1
         a = np.where(right, x1, a)
         b = np.where(right, b, x2)
         x1n = np.where(right, x2, b - _GOLDEN * (b - a))
         x2n = np.where(right, a + _GOLDEN * (b - a), x1)
-        fnew = _evaluate(analysis, np.where(right, x2n, x1n), col)
+        fnew = f(np.where(right, x2n, x1n))
         f1, f2 = np.where(right, f2, fnew), np.where(right, fnew, f1)
         x1, x2 = x1n, x2n
     return np.where(f1 >= f2, x1, x2)
+
+
+def refine_maxima(analysis, col: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Times of the largest value of channel col[k] in [a[k], b[k]] (golden-section search)."""
+    return golden_maxima(lambda t: _evaluate(analysis, t, col), a, b)
 
 
 class LegSummary:
