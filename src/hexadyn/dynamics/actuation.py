@@ -114,6 +114,8 @@ class ActuatorSummary:
         self.peak: dict[str, np.ndarray] = {}
         self.sum_sq: dict[str, np.ndarray] = {}
         self.totals = {"flow": 0.0, "hydraulic_power": 0.0, "electrical_power": 0.0}
+        #: time [s] of each total's peak (None until a sample is folded in)
+        self.total_times: dict[str, float | None] = dict.fromkeys(self.totals)
         self.has = {"flow": False, "hydraulic_power": False, "electrical_power": False}
         self.limits: ActuatorLimits | None = None
 
@@ -142,8 +144,12 @@ class ActuatorSummary:
         for attr in self.totals:
             data = getattr(result, attr)
             if data is not None:
+                total = data.sum(axis=1)
+                k = int(np.argmax(total))
+                if self.total_times[attr] is None or total[k] > self.totals[attr]:
+                    self.total_times[attr] = float(result.time[k])
+                self.totals[attr] = max(self.totals[attr], float(total[k]))
                 self.has[attr] = True
-                self.totals[attr] = max(self.totals[attr], float(data.sum(axis=1).max()))
 
     def as_dict(self) -> dict:
         """JSON-ready summary; every key names its unit."""

@@ -50,6 +50,12 @@ class LegSeries:
     total_limit : float, optional
         Largest allowed sum over the six legs at any instant, SI (a pump's total flow); the
         summary table states the peak total and its margin.
+    source : str, optional
+        The :class:`~hexadyn.dynamics.actuation.ActuatorResult` attribute ``values`` are
+        (set by :func:`actuator_series`): the summary table then takes its peaks from the
+        result's continuous-time summary (:class:`~hexadyn.dynamics.summary.LegSummary`).
+        None: a series known at its samples only, whose peaks the table labels "at the
+        samples".
     """
 
     key: str
@@ -59,6 +65,7 @@ class LegSeries:
     scale: float = 1.0
     limit: float | np.ndarray | None = None
     total_limit: float | None = None
+    source: str | None = None
 
     def __post_init__(self):
         arr = np.asarray(self.values, dtype=np.float64)
@@ -96,7 +103,7 @@ def actuator_series(result) -> list[LegSeries]:
         if values is not None:
             lim = None if limits is None or limit is None else getattr(limits, limit, None)
             total = None if limits is None or key not in TOTAL_LIMITS else getattr(limits, TOTAL_LIMITS[key], None)
-            out.append(LegSeries(key, label, unit, values, scale, lim, total))
+            out.append(LegSeries(key, label, unit, values, scale, lim, total, source=attr))
     return out
 
 

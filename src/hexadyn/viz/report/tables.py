@@ -78,11 +78,29 @@ def _leg_cells(i: int, leg: dict, L: np.ndarray, lim, fl, sl) -> list[str]:
     return cells
 
 
-def _extra_cells(i: int, extra: Sequence[LegSeries]) -> list[str]:
+def _series_peaks(s_: LegSeries, actuators) -> tuple[np.ndarray, bool]:
+    """Per-leg peak absolute value of a series, SI (6,), and whether it comes from the summary.
+
+    A series of the actuator model (``s_.source`` set) takes its peaks from the actuator
+    summary ``actuators`` (:class:`~hexadyn.dynamics.actuation.ActuatorSummary`, folded by
+    the continuous-time :class:`~hexadyn.dynamics.summary.LegSummary`); any other, from its
+    samples.
+    """
+    if s_.source is not None and actuators is not None:
+        from ...dynamics.actuation import ActuatorSummary
+
+        for name, attr, factor, _ in ActuatorSummary._SERIES:
+            key = f"peak_{name}"
+            if attr == s_.source and key in actuators["legs"][0]:
+                return np.array([leg[key] for leg in actuators["legs"]]) / factor, True
+    return np.nanmax(np.abs(s_.values), axis=0), False
+
+
+def _extra_cells(i: int, extra: Sequence[LegSeries], peaks: Sequence[np.ndarray]) -> list[str]:
     """Summary cells of leg ``i`` for the extra series: peak and margin of each."""
     cells = []
-    for s_ in extra:
-        peak = float(np.nanmax(np.abs(s_.values[:, i])))
+    for s_, peak_ in zip(extra, peaks):
+        peak = float(peak_[i])
         sl_ = _per_leg(s_.limit, f"{s_.key} limit")
         cells.append(_cell(f"{peak * s_.scale:.4g}"))
         if sl_ is None:
@@ -98,22 +116,29 @@ def summary_table(hexapod, result, *, force_limit=None, speed_limit=None, extra:
 
     Margins are limit minus the value used (length: the smaller distance to either length
     limit); a negative margin (over the limit) is marked red, one within 10 % of the limit
-    amber.
+    amber.  For a continuous motion every value is the motion's in continuous time
+    (:class:`~hexadyn.dynamics.summary.LegSummary`), the actuator model's series included;
+    an ``extra`` series known at its samples only is labelled so.
     """
     from ...dynamics.summary import LegSummary
 
     s = LegSummary()
     s.add(result)
-    d = s.as_dict()["legs"]
+    cond = s.as_dict()
+    d = cond["legs"]
+    continuous = bool(cond.get("continuous_time"))
     fl = _per_leg(force_limit, "force_limit")
     sl = _per_leg(speed_limit, "speed_limit")
     L = np.asarray(result.leg_lengths)
+    found = [_series_peaks(s_, cond.get("actuators")) for s_ in extra]
+    peaks = [p for p, _ in found]
+    sampled = [s_ for s_, (_, from_summary) in zip(extra, found) if continuous and not from_summary]
     head = list(_SUMMARY_HEAD)
     for s_ in extra:
-        head += [f"Peak {s_.label.lower()} [{s_.unit}]", f"{s_.label} margin [{s_.unit}]"]
-    rows = ["<tr>" + "".join(_leg_cells(i, leg, L, hexapod.leg_limits, fl, sl) + _extra_cells(i, extra)) + "</tr>"
+        where = " at the samples" if any(s_ is x for x in sampled) else ""
+        head += [f"Peak {s_.label.lower()}{where} [{s_.unit}]", f"{s_.label} margin{where} [{s_.unit}]"]
+    rows = ["<tr>" + "".join(_leg_cells(i, leg, L, hexapod.leg_limits, fl, sl) + _extra_cells(i, extra, peaks)) + "</tr>"
             for i, leg in enumerate(d)]
-    cond = s.as_dict()
     return (
         '<table class="summary"><thead><tr>' + "".join(f"<th>{html.escape(h)}</th>" for h in head)
         + "</tr></thead><tbody>" + "\n".join(rows) + "</tbody></table>"
@@ -121,20 +146,33 @@ def summary_table(hexapod, result, *, force_limit=None, speed_limit=None, extra:
         f'{cond["time_span_s"][1]:.6g} s; worst condition number of the leg Jacobian '
         f'{cond["worst_condition_number"]:.4g} (t = {cond["worst_condition_time_s"]:.4g} s)'
         + ("; extremes, peaks and RMS values are the motion's in continuous time (refined between samples)"
-           if cond.get("continuous_time") else "") + ".</p>"
-        + "".join(_total_note(s_, result.time) for s_ in extra if s_.total_limit is not None)
+           + (", the actuator model's included" if any(f for _, f in found) else "")
+           + ("; " + ", ".join(html.escape(s_.label.lower()) for s_ in sampled) + ": at the samples only"
+              if sampled else "")
+           if continuous else "; values at the samples") + ".</p>"
+        + "".join(_total_note(s_, result.time, s.actuators if from_summary else None)
+                  for s_, (_, from_summary) in zip(extra, found) if s_.total_limit is not None)
     )
 
 
-def _total_note(s_: LegSeries, time) -> str:
-    """The six legs' total of a series against its total limit: peak, when, margin."""
-    total = np.nansum(s_.values, axis=1)
-    k = int(np.nanargmax(np.abs(total)))
-    peak = float(abs(total[k]))
+def _total_note(s_: LegSeries, time, actuators=None) -> str:
+    """The six legs' total of a series against its total limit: peak, when, margin.
+
+    With ``actuators`` (the :class:`~hexadyn.dynamics.actuation.ActuatorSummary` that holds
+    the series' total, refined in continuous time) its peak and time; else the samples'.
+    """
+    if actuators is not None and s_.source in actuators.totals and actuators.has.get(s_.source):
+        peak, t = float(actuators.totals[s_.source]), actuators.total_times[s_.source]
+        where = ""
+    else:
+        total = np.nansum(s_.values, axis=1)
+        k = int(np.nanargmax(np.abs(total)))
+        peak, t = float(abs(total[k])), float(time[k])
+        where = " at the samples"
     margin = float(s_.total_limit - peak)
     cls = ' class="over"' if margin < 0 else ""
-    return (f'<p class="note"{cls}>Total {html.escape(s_.label.lower())} of the six legs: peak '
-            f"{peak * s_.scale:.4g} {html.escape(s_.unit)} (t = {float(time[k]):.4g} s), limit "
+    return (f'<p class="note"{cls}>Total {html.escape(s_.label.lower())} of the six legs: peak{where} '
+            f"{peak * s_.scale:.4g} {html.escape(s_.unit)} (t = {float(t):.4g} s), limit "
             f"{s_.total_limit * s_.scale:.4g} {html.escape(s_.unit)} (a total), margin "
             f"{margin * s_.scale:.4g} {html.escape(s_.unit)}.</p>")
 
