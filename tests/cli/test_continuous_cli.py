@@ -36,3 +36,22 @@ def test_yaw_through_the_singular_pose_is_an_error_for_run_and_check(tmp_path):
         assert "yaw.toml: motion: between samples 71 and 72" in res.stderr
         assert "singular pose" in res.stderr and "condition number" in res.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_report_of_an_undersampled_motion_warns_in_one_line_and_says_so_in_the_report(tmp_path):
+    from _cli_helpers import run_hexadyn
+
+    cfg = tmp_path / "surge.toml"
+    cfg.write_text(SURGE_1HZ)
+    out = tmp_path / "r.html"
+    proc = run_hexadyn("report", cfg, "--out", out, "--max-frames", "2", "--plotlyjs", "plain")
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1, proc.stderr  # no raw Python warning (file, line, "SamplingWarning", source)
+    assert lines[0].startswith(f"hexadyn: warning: {cfg}: motion: the motion's sample grid has 2 samples per period")
+    assert "SamplingWarning" not in proc.stderr and "warnings.warn" not in proc.stderr
+    html_text = out.read_text()
+    note = html_text.split('<p class="warning" role="note">', 1)[1].split("</p>", 1)[0]
+    assert "2 samples per period" in note and "fewer than 20" in note and "continuous time" in note
+    assert html_text.count('class="warning"') == 1
+    assert "<td>17.296</td>" in html_text  # the motion's peak force, not the samples' 9.05 N

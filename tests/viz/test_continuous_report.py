@@ -57,3 +57,26 @@ def test_actuator_columns_are_the_motions_peaks_not_the_samples():
     assert f"Total flow of the six legs: peak {total:.4g} L/min" in table
     assert "Peak strain at the samples [1]" in head and "strain: at the samples only" in table
     assert "the actuator model's included" in table
+
+
+def test_the_report_of_an_undersampled_motion_says_so_at_the_top_of_its_section():
+    import pytest
+
+    from hexadyn.io.config import loads_config
+    from hexadyn.viz.report import ReportSection, build_report, report_from_config
+
+    h = presets.tanaka2015()
+    coarse = Motion.sinusoidal(h, {"surge": Sinusoid(0.09, 0.5)}, duration=2.0, sample_rate=1)
+    fine = Motion.sinusoidal(h, {"surge": Sinusoid(0.09, 0.5)}, duration=2.0, sample_rate=40)
+    with pytest.warns(SamplingWarning):
+        res = inverse_dynamics(h, coarse)
+    text = build_report(h, [ReportSection("coarse", res), ReportSection("fine", inverse_dynamics(h, fine))],
+                        max_frames=2, plotlyjs="plain")
+    coarse_part, fine_part = text.split('id="section-0"', 1)[1].split('id="section-1"', 1)
+    assert coarse_part.count('<p class="warning" role="note">') == 1 and "2 samples per period" in coarse_part
+    assert 'class="warning"' not in fine_part.split('id="parameters"', 1)[0]
+    cfg = loads_config('schema_version = 1\n[hexapod]\npreset = "tanaka2015"\nneutral_height = "250 mm"\n[motion]\n'
+                       'duration = "2 s"\nsample_rate = "1 Hz"\n[motion.surge]\namplitude = "90 mm"\nfrequency = "0.5 Hz"\n')
+    with pytest.warns(SamplingWarning):  # the API still warns; the report says it once
+        text = report_from_config(cfg, max_frames=2, plotlyjs="plain")
+    assert text.count('<p class="warning" role="note">') == 1 and "fewer than 20" in text

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
-from ..errors import HexadynError
+from ..errors import HexadynError, SamplingWarning
 from .commands import CliError, ForceOption, _in_config, _load, app, quantity_option
 
 
@@ -25,9 +26,12 @@ def report_cmd(
 
     3D view and animation of the hexapod (legs coloured by force), time series of every leg
     quantity, stretch and force against the moved axis for sinusoids, a per-leg summary with
-    margins against limits, the model's parameters and the assumptions.  See docs/report.md.
+    margins against limits, the model's parameters and the assumptions.  A sample grid too
+    coarse for the motion gets one warning line on stderr and a note in the report.  See
+    docs/report.md.
     """
     from .._files import write_text
+    from ..kinematics.sampling import undersampling_message
     from ..viz.report import report_from_config
 
     if plotlyjs not in ("gzip", "plain"):
@@ -45,8 +49,12 @@ def report_cmd(
     cfg = _load(config)
     if cfg.motion is None:
         raise CliError(f"{config}: motion: missing; 'hexadyn report' needs a [motion] table (see docs/config.md)")
+    if (message := undersampling_message(cfg.continuous_motion)) is not None:
+        typer.echo(f"hexadyn: warning: {config}: motion: {message}", err=True)
     try:
-        text = report_from_config(cfg, max_frames=max_frames, plotlyjs=plotlyjs, **limits)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", SamplingWarning)  # said above, one line, and in the report
+            text = report_from_config(cfg, max_frames=max_frames, plotlyjs=plotlyjs, **limits)
     except HexadynError as exc:
         raise _in_config(config, "motion", exc, cfg) from None
     write_text(out, text)

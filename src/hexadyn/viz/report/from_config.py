@@ -13,7 +13,7 @@ import numpy as np
 
 from ...errors import ArgumentError
 from .page import _speed_limit, build_report
-from .series import ReportSection, actuator_series, moved_axes
+from .series import ReportSection, actuator_series, moved_axes, sampling_notice
 from .tables import summary_table
 
 __all__ = ["report_from_config"]
@@ -23,9 +23,12 @@ def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
     """Analyse a :class:`~hexadyn.io.config.Config` (with a motion) and build its report.
 
     Motions longer than ``max_samples`` are plotted at every k-th sample (the summary table
-    uses every sample).  Other keywords go to :func:`build_report`.
+    uses every sample).  A sample grid too coarse for the motion warns
+    (:class:`~hexadyn.SamplingWarning`, from the inverse dynamics) and the report says so at
+    the top of its section.  Other keywords go to :func:`build_report`.
     """
     from ...dynamics.inverse import inverse_dynamics
+    from ...kinematics.sampling import undersampling_message
 
     if cfg.motion is None:
         raise ArgumentError("the config has no [motion]; a report needs one")
@@ -42,8 +45,10 @@ def report_from_config(cfg, *, max_samples: int = 50_000, **kwargs) -> str:
         notes.append(f"The motion has {n} samples: plots show every {stride}th sample; the summary table uses all.")
     if not sinusoidal and cfg.spec.motion is not None:
         notes.append(f"Sampled motion: velocities and accelerations from a {cfg.spec.motion.method} spline through the poses.")
+    message = undersampling_message(cfg.motion)
     section = ReportSection(title=f"{cfg.hexapod.name}: {cfg.path.name if cfg.path else 'config'}", result=plotted,
-                            axes=axes, description=f"Motion: {cfg.describe_motion()}.")
+                            axes=axes, description=f"Motion: {cfg.describe_motion()}.",
+                            warnings=() if message is None else (sampling_notice(message),))
     html_text = build_report(cfg.hexapod, [section], gravity=cfg.gravity, loads=cfg.loads,
                              max_condition=cfg.max_condition, assumptions=notes, modal=_modal(cfg), **kwargs)
     if plotted is not result:  # the summary must use every sample: rebuild its table

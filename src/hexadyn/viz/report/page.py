@@ -55,6 +55,7 @@ table{border-collapse:collapse;font-size:.86em;margin:8px 0}th,td{border:1px sol
 thead th{background:#f0f4f8;text-align:center}td.over{background:#f8d7da;color:#8a1c1c;font-weight:bold}
 td.near{background:#fff3cd}.note{color:#52606d;font-size:.85em}.plot{width:100%;min-height:300px}
 nav a{margin-right:12px}#report-status{color:#8a1c1c;font-weight:bold}
+.warning{background:#fff3cd;border-left:4px solid #b7791f;padding:6px 10px;color:#5f370e}
 """
 
 _LOADER = r"""
@@ -152,6 +153,8 @@ def _section_html(k: int, s: ReportSection, hexapod, *, force_limit, speed_limit
     figs: list[tuple[str, str, str | None]] = []
     if s.description:
         body.append(f"<p>{html.escape(s.description)}</p>")
+    for notice in s.notices():
+        body.append(f'<p class="warning" role="note"><b>Warning.</b> {html.escape(notice)}</p>')
     body.append("<h3>Summary per leg</h3>")
     body.append(summary_table(hexapod, s.result, force_limit=force_limit, speed_limit=speed_limit, extra=extra))
     body.append("<h3>Hexapod and motion</h3>")

@@ -15,7 +15,8 @@ import numpy as np
 
 from ...errors import ArgumentError
 
-__all__ = ["LegSeries", "OPTIONAL_SERIES", "actuator_series", "ReportSection", "frame_indices", "moved_axes"]
+__all__ = ["LegSeries", "OPTIONAL_SERIES", "actuator_series", "ReportSection", "frame_indices", "moved_axes",
+           "sampling_notice"]
 
 #: Display of the pose axes: (label, SI-to-display factor, unit).
 _AXIS_DISPLAY = {
@@ -123,6 +124,10 @@ class ReportSection:
     extra_series : tuple of LegSeries
         Further per-leg series (added to those found on the result, see
         :data:`OPTIONAL_SERIES`).
+    warnings : tuple of str
+        What the reader must know about this analysis, shown at the top of the section (a
+        grid too coarse for its motion is found on the result itself: see
+        :meth:`notices`).
     """
 
     title: str
@@ -130,10 +135,29 @@ class ReportSection:
     axes: tuple[str, ...] = ()
     description: str = ""
     extra_series: tuple[LegSeries, ...] = field(default_factory=tuple)
+    warnings: tuple[str, ...] = field(default_factory=tuple)
 
     def series(self) -> list[LegSeries]:
         """Every extra series: those found on the result, then ``extra_series``."""
         return actuator_series(self.result) + list(self.extra_series)
+
+    def notices(self) -> list[str]:
+        """``warnings``, and that the result's sample grid cannot show its motion if so
+        (:func:`~hexadyn.kinematics.sampling.undersampling_message`), each once."""
+        from ...kinematics.sampling import undersampling_message
+
+        out = list(dict.fromkeys(self.warnings))
+        analysis = getattr(self.result, "analysis", None)
+        message = None if analysis is None else undersampling_message(analysis.motion)
+        if message is not None and not any(message in w for w in out):
+            out.append(sampling_notice(message))
+        return out
+
+
+def sampling_notice(message: str) -> str:
+    """The report's note for a grid too coarse for its motion (``message`` says why)."""
+    return (f"Sampling: {message}. The plots show the samples; the summary table gives the motion's values in "
+            "continuous time.")
 
 
 def frame_indices(n: int, max_frames: int) -> np.ndarray:
