@@ -15,7 +15,8 @@ import numpy as np
 
 from ...errors import ArgumentError
 
-__all__ = ["LegSeries", "OPTIONAL_SERIES", "actuator_series", "ReportSection", "frame_indices", "moved_axes"]
+__all__ = ["LegSeries", "OPTIONAL_SERIES", "actuator_series", "ReportSection", "frame_indices", "moved_axes",
+           "sampling_notice"]
 
 #: Display of the pose axes: (label, SI-to-display factor, unit).
 _AXIS_DISPLAY = {
@@ -50,6 +51,12 @@ class LegSeries:
     total_limit : float, optional
         Largest allowed sum over the six legs at any instant, SI (a pump's total flow); the
         summary table states the peak total and its margin.
+    source : str, optional
+        The :class:`~hexadyn.dynamics.actuation.ActuatorResult` attribute ``values`` are
+        (set by :func:`actuator_series`): the summary table then takes its peaks from the
+        result's continuous-time summary (:class:`~hexadyn.dynamics.summary.LegSummary`).
+        None: a series known at its samples only, whose peaks the table labels "at the
+        samples".
     """
 
     key: str
@@ -59,6 +66,7 @@ class LegSeries:
     scale: float = 1.0
     limit: float | np.ndarray | None = None
     total_limit: float | None = None
+    source: str | None = None
 
     def __post_init__(self):
         arr = np.asarray(self.values, dtype=np.float64)
@@ -96,7 +104,7 @@ def actuator_series(result) -> list[LegSeries]:
         if values is not None:
             lim = None if limits is None or limit is None else getattr(limits, limit, None)
             total = None if limits is None or key not in TOTAL_LIMITS else getattr(limits, TOTAL_LIMITS[key], None)
-            out.append(LegSeries(key, label, unit, values, scale, lim, total))
+            out.append(LegSeries(key, label, unit, values, scale, lim, total, source=attr))
     return out
 
 
@@ -116,6 +124,10 @@ class ReportSection:
     extra_series : tuple of LegSeries
         Further per-leg series (added to those found on the result, see
         :data:`OPTIONAL_SERIES`).
+    warnings : tuple of str
+        What the reader must know about this analysis, shown at the top of the section (a
+        grid too coarse for its motion is found on the result itself: see
+        :meth:`notices`).
     """
 
     title: str
@@ -123,10 +135,29 @@ class ReportSection:
     axes: tuple[str, ...] = ()
     description: str = ""
     extra_series: tuple[LegSeries, ...] = field(default_factory=tuple)
+    warnings: tuple[str, ...] = field(default_factory=tuple)
 
     def series(self) -> list[LegSeries]:
         """Every extra series: those found on the result, then ``extra_series``."""
         return actuator_series(self.result) + list(self.extra_series)
+
+    def notices(self) -> list[str]:
+        """``warnings``, and that the result's sample grid cannot show its motion if so
+        (:func:`~hexadyn.kinematics.sampling.undersampling_message`), each once."""
+        from ...kinematics.sampling import undersampling_message
+
+        out = list(dict.fromkeys(self.warnings))
+        analysis = getattr(self.result, "analysis", None)
+        message = None if analysis is None else undersampling_message(analysis.motion)
+        if message is not None and not any(message in w for w in out):
+            out.append(sampling_notice(message))
+        return out
+
+
+def sampling_notice(message: str) -> str:
+    """The report's note for a grid too coarse for its motion (``message`` says why)."""
+    return (f"Sampling: {message}. The plots show the samples; the summary table gives the motion's values in "
+            "continuous time.")
 
 
 def frame_indices(n: int, max_frames: int) -> np.ndarray:
