@@ -18,7 +18,7 @@ from .linalg import _load, det_cond1, lu, lu_solve, solve
 PIVOT_RTOL = 1e-13
 
 
-@njit(inline="always", **JIT)
+@njit(**JIT)
 def _residual(p, R, a, b, target, f, J):
     """Fill f (6,) = lengths - target and the twist Jacobian J[0] (J (1, 6, 6)); return sum f^2.
 
@@ -101,7 +101,7 @@ def _step_scale(dx, max_dp, max_dr):
     return alpha
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def _final_status(code, fmax, near, c1, det, sign0, J, f):
     """The status of a finished Newton run (code from the loop in :func:`_fk_batch`, fmax =
     max |f|, c1 the 1-norm condition number and det the determinant (0.0 below the pivot

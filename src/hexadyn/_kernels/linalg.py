@@ -107,7 +107,7 @@ def lu(A, y, carry, tiny):
         pivot was <= ``tiny``; A (and y) are then left part-reduced.
     perm : int
         The row swaps: bits ``3k .. 3k + 2`` hold the row swapped with row k at step k
-        (read by :func:`lu_solve` and :func:`_inverse_norm1`).
+        (read by :func:`lu_solve`).
 
     Inlined into its callers (``inline="always"``): a call between compiled functions costs
     about as much as the elimination itself.
@@ -179,26 +179,21 @@ def lu_solve(A, perm, rhs, x):
 
 
 @njit(inline="always", **JIT)
-def _inverse_norm1(M, perm):
-    """1-norm of A^-1 from the factors of :func:`lu` in M[:, :6] (M (6, 12), perm); the
-    inverse is formed in M[:, 6:] (row by row: the substitutions run along the columns)."""
-    for i in range(6):
+def _inverse_norm1(M):
+    """1-norm of A^-1 from the factors of :func:`lu` in M[:, :6] (M (6, 12)).
+
+    ``A^-1 = U^-1 L^-1 P``, and P only permutes the columns, which leaves the largest column
+    sum alone: the norm is that of ``U^-1 L^-1``, formed in M[:, 6:] (L^-1 lower triangular,
+    then the back substitution row by row).
+    """
+    for i in range(6):  # L^-1: row i = e_i - sum_k<i L_ik (row k), nonzero up to column i
         for j in range(6):
             M[i, 6 + j] = 1.0 if i == j else 0.0
-    for k in range(6):  # P
-        p = (perm >> (3 * k)) & 7
-        if p != k:
-            for j in range(6):
-                tmp = M[k, 6 + j]
-                M[k, 6 + j] = M[p, 6 + j]
-                M[p, 6 + j] = tmp
-    for k in range(6):  # L^-1 P
-        for i in range(k + 1, 6):
+        for k in range(i):
             f = M[i, k]
-            if f != 0.0:
-                for j in range(6):
-                    M[i, 6 + j] -= f * M[k, 6 + j]
-    for i in range(5, -1, -1):  # U^-1 L^-1 P
+            for j in range(k + 1):
+                M[i, 6 + j] -= f * M[k, 6 + j]
+    for i in range(5, -1, -1):  # U^-1 L^-1
         for k in range(i + 1, 6):
             u = M[i, k]
             for j in range(6):
@@ -243,7 +238,7 @@ def det_cond1(J, M, rtol):
     for k in range(6):
         if abs(M[k, k]) <= tiny:
             det = 0.0
-    return det, norm * _inverse_norm1(M, perm)
+    return det, norm * _inverse_norm1(M)
 
 
 @njit(**JIT)
