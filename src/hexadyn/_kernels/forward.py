@@ -151,7 +151,8 @@ def _start(n, guess, sequential, have_prev, prevp, prevR, p, R):
 def _shared_start(guess, a, b, p, R, L, J, A):
     """The start shared by every sample that starts from the one guess (1, 6): its pose
     (p, R), leg lengths L (6,) and Jacobian J[0] (J (1, 6, 6)), and the LU factors of J[0] in
-    A.  Returns ``(det J, perm)`` as :func:`lu` (det 0.0 if J is singular at the pivot threshold)."""
+    A.  Returns ``(det J, perm)`` as :func:`lu` (det 0.0 if J is singular at the pivot
+    threshold)."""
     rotation(guess[0, 3], guess[0, 4], guess[0, 5], R)
     for i in range(3):
         p[i] = guess[0, i]
