@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike
 from .._arrays import as_array, as_batch
 from ..errors import ArgumentError, ArgumentTypeError, SingularPoseError, UnreachablePoseError
 from ..model.hexapod import Hexapod
+from ..units import si_pose
 from ..kinematics.rotation import euler_rate_matrix, rpy_matrix
 
 
@@ -119,15 +120,23 @@ class _Model:
         self.accel(y, F, active, ydot)
 
 
-def _initial_state(hexapod, initial_pose, initial_velocity, initial_twist):
-    pose = as_array(initial_pose, (6,), "initial_pose")
+def _initial_state(hexapod, initial_pose, initial_velocity, initial_twist, *, pose_name="initial_pose"):
+    """The state (13,) ``(p, q, v, omega)`` of a pose (6,) [m, rad] and its pose rates (6,)
+    [m/s, rad/s] or twist (6,) [m/s, rad/s] (zero if neither is given).
+
+    Each may be given as six pint Quantities (a pose mixes lengths and angles:
+    :func:`~hexadyn.units.si_pose`); plain numbers are SI.  Errors name the argument
+    (``pose_name`` for the pose).
+    """
+    pose = as_array(si_pose(initial_pose, pose_name, error=ArgumentError), (6,), pose_name)
     R = rpy_matrix(pose[3:])
     if initial_velocity is not None and initial_twist is not None:
         raise ArgumentTypeError("give initial_velocity (pose rates) or initial_twist, not both")
     if initial_twist is not None:
-        twist = as_array(initial_twist, (6,), "initial_twist")
+        twist = as_array(si_pose(initial_twist, "initial_twist", "rate", error=ArgumentError), (6,), "initial_twist")
     elif initial_velocity is not None:
-        rate = as_array(initial_velocity, (6,), "initial_velocity")
+        rate = as_array(si_pose(initial_velocity, "initial_velocity", "rate", error=ArgumentError), (6,),
+                        "initial_velocity")
         twist = np.concatenate([rate[:3], R @ euler_rate_matrix(pose[3:]) @ rate[3:]])
     else:
         twist = np.zeros(6)

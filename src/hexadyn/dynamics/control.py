@@ -49,13 +49,14 @@ from ..model._display import Displayed
 __all__ = ["PIDController", "ServoActuator", "TrackingResult", "simulate_tracking", "tracking_study"]
 
 
-def _per_leg(value, name, unit, allow_none=True, positive=False):
+def _per_leg(value, name, unit, dim, allow_none=True, positive=False):
+    """A gain or limit per leg (6,), SI: a number, six, or pint Quantities of dimension ``dim``."""
     if value is None:
         if allow_none:
             return None
         raise ModelError(f"{name}: required ({unit})")
     owner, field = name.split(".", 1)
-    return per_leg(owner, field, value, unit, positive=positive, nonneg=True)
+    return per_leg(owner, field, value, unit, positive=positive, nonneg=True, dim=dim)
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,6 +68,8 @@ class PIDController:
     kp : float or (6,), [N/m]
     kd : float or (6,), [N s/m]
     ki : float or (6,), [N/(m s)]
+        Each a number or six in SI, or a pint Quantity (``Q(20, "N/mm")``); a wrong
+        dimension is a :class:`~hexadyn.errors.ModelError` naming the gain.
     feedforward : {"full", "gravity", "none"}
         ``"full"``: inverse dynamics of the desired motion (computed force); ``"gravity"``:
         static leg forces at the desired pose; ``"none"``: PID alone.
@@ -78,23 +81,26 @@ class PIDController:
     feedforward: Literal["full", "gravity", "none"] = "full"
 
     def __post_init__(self):
-        for name, unit in (("kp", "N/m"), ("kd", "N s/m"), ("ki", "N/(m s)")):
-            object.__setattr__(self, name, _per_leg(getattr(self, name), f"PIDController.{name}", unit, allow_none=False))
+        for name, unit, dim in (("kp", "N/m", "stiffness"), ("kd", "N s/m", "damping"), ("ki", "N/(m s)", "integral_gain")):
+            object.__setattr__(self, name, _per_leg(getattr(self, name), f"PIDController.{name}", unit, dim, allow_none=False))
         if not (isinstance(self.feedforward, str) and self.feedforward in ("full", "gravity", "none")):
             raise ModelError(f"PIDController.feedforward: expected 'full', 'gravity' or 'none', got {self.feedforward!r}")
 
 
 @dataclass(frozen=True, eq=False)
 class ServoActuator:
-    """Servo limits of the simulated actuators: peak force [N], no-load speed [m/s], force bandwidth [Hz] (None: ideal)."""
+    """Servo limits of the simulated actuators: peak force [N], no-load speed [m/s], force bandwidth [Hz] (None: ideal).
+
+    Each may be a pint Quantity (converted to SI; a wrong dimension names the field).
+    """
 
     force_limit: ArrayLike | None = None
     speed_limit: ArrayLike | None = None
     bandwidth: float | None = None
 
     def __post_init__(self):
-        object.__setattr__(self, "force_limit", _per_leg(self.force_limit, "ServoActuator.force_limit", "N", positive=True))
-        object.__setattr__(self, "speed_limit", _per_leg(self.speed_limit, "ServoActuator.speed_limit", "m/s", positive=True))
+        object.__setattr__(self, "force_limit", _per_leg(self.force_limit, "ServoActuator.force_limit", "N", "force", positive=True))
+        object.__setattr__(self, "speed_limit", _per_leg(self.speed_limit, "ServoActuator.speed_limit", "m/s", "speed", positive=True))
         if self.speed_limit is not None and self.force_limit is None:
             raise ModelError("ServoActuator.speed_limit: needs force_limit too (the force-speed envelope starts at it)")
         if self.bandwidth is not None:
@@ -242,9 +248,9 @@ def simulate_tracking(
         Seed of the noise generator.
     substeps : int
         Runge-Kutta steps per control period.
-    initial_pose : (6,), optional
-        Initial pose of the platform (at rest then); default: the desired pose and velocity
-        at the first sample (no initial error).
+    initial_pose : (6,), [m, rad], optional
+        Initial pose of the platform (at rest then), SI numbers or six pint Quantities;
+        default: the desired pose and velocity at the first sample (no initial error).
 
     Returns
     -------
@@ -268,7 +274,7 @@ def simulate_tracking(
     if initial_pose is None:
         y = _initial_state(hexapod, motion.pose[0], motion.pose_rate[0], None)
     else:
-        y = _initial_state(hexapod, initial_pose, None, None)
+        y = _initial_state(hexapod, initial_pose, None, None)  # six Quantities or SI numbers
     rng = np.random.default_rng(seed)
     noise_L = rng.normal(0.0, 1.0, (n, 6)) * length_noise if length_noise else np.zeros((n, 6))
     noise_V = rng.normal(0.0, 1.0, (n, 6)) * velocity_noise if velocity_noise else np.zeros((n, 6))

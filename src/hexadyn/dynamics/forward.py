@@ -427,11 +427,14 @@ def forward_dynamics(
         or samples at ``force_times`` (M,), interpolated by ``interpolation`` and held
         constant outside them; or one constant (6,).
     initial_pose : array_like (6,), [m, rad]
+        SI numbers, or six pint Quantities (``[Q(0, "mm"), ..., Q(10, "deg")]``; a pose
+        mixes lengths and angles, so one Quantity cannot carry it).
     t_span : (t0, t1), [s]
     initial_velocity : array_like (6,), optional
         Pose rates at t0 (m/s and Euler-angle rates rad/s, as in :class:`~hexadyn.Motion`);
         or give ``initial_twist`` (velocity of O', angular velocity, base components).  Zero
-        if neither is given.
+        if neither is given.  Either as SI numbers or six Quantities, like ``initial_pose``;
+        a wrong dimension is an :class:`~hexadyn.errors.ArgumentError` naming the argument.
     interpolation : {"previous", "linear", "cubic"}
         For sampled forces: zero-order hold, linear, or a not-a-knot cubic spline (default;
         smooth forces from an inverse-dynamics run are reproduced to O(h^4)).
