@@ -73,3 +73,15 @@ def test_envelope_amplitude_is_tight_on_its_rating_whatever_the_grid(limits):
         peak = np.abs(r.leg_forces if limits.force else r.leg_velocities).max()
         rating = limits.force or limits.speed
         assert rating * (1 - 1e-3) <= peak <= rating * (1 + 1e-6), (row.axis, peak / rating)
+
+
+def test_a_singular_pose_between_samples_stops_capacity_and_binds_the_envelope(tanaka):
+    from hexadyn import SingularPoseError
+    from hexadyn.design.envelope import _envelope_violation
+
+    # issue 11, case 2: yaw 100 deg passes +-90 deg (J singular) with no sample on it
+    yaw = Motion.sinusoidal(tanaka, {"yaw": Sinusoid(np.deg2rad(100.0), 0.5)}, duration=2.0, sample_rate=200)
+    with pytest.raises(SingularPoseError, match="between samples"):
+        design.payload_capacity(tanaka, ActuatorLimits(force=30.0), yaw)
+    wide = tanaka.with_leg_limits((0.01, 1.0))  # so that the legs crossing is not refused first
+    assert _envelope_violation(wide, ActuatorLimits(force=1e6), yaw, {}, (), 9.80665) == "singular"

@@ -141,3 +141,23 @@ def test_forward_dynamics_stops_at_a_singularity_between_output_samples(tanaka):
                          t_span=(0, 2), gravity=0.0, max_condition=1e6, sample_rate=1.0)
     assert r.status is SimulationStatus.SINGULAR  # no output sample near t = pi / 4
     assert r.event_time == pytest.approx(np.pi / 4, abs=1e-3)
+
+
+def test_the_issues_undersampled_surge_reports_the_motions_peak_through_the_api(tanaka):
+    # issue 11, case 1: 0.5 Hz surge of 90 mm at 1 Hz: the three samples see the static 9.05 N only
+    from hexadyn import design
+    from hexadyn.dynamics.summary import LegSummary
+
+    m = Motion.sinusoidal(tanaka, {"surge": Sinusoid(0.09, 0.5)}, duration=2.0, sample_rate=1)
+    with pytest.warns(SamplingWarning, match="2 samples per period"):
+        res = inverse_dynamics(tanaka, m)
+    assert np.abs(res.leg_forces).max() == pytest.approx(9.05, abs=0.01)  # the samples, as asked for
+    s = LegSummary()
+    s.add(res)
+    d = s.as_dict()
+    assert max(leg["peak_force_N"] for leg in d["legs"]) == pytest.approx(17.2956, abs=1e-3)
+    assert d["continuous_time"] and d["sampling"]["resolves_motion"] is False
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SamplingWarning)
+        sizing = design.size_actuators(tanaka, [m])
+    assert max(leg["peak_force_N"] for leg in sizing.legs) == pytest.approx(17.2956, abs=1e-3)
