@@ -140,8 +140,11 @@ def _continuous_capacity(empty, loaded, Fmax, sample_mass: np.ndarray) -> tuple[
 
     grid = scan_times(motion)
     t, m = (motion.time, sample_mass) if grid is None else (grid, mass_at(grid))
-    k = int(np.argmin(m))
-    capacity, time = min((float(sample_mass.min()), float(motion.time[np.argmin(sample_mass)])), (float(m[k]), float(t[k])))
+    k, j = int(np.argmin(m)), int(np.argmin(sample_mass))
+    if m[k] < sample_mass[j]:
+        capacity, time = float(m[k]), float(t[k])
+    else:
+        capacity, time = float(sample_mass[j]), float(motion.time[j])
     if t.size < 2 or capacity <= 0.0:
         return capacity, time
     left = np.concatenate([[np.inf], m[:-1]])

@@ -1,8 +1,9 @@
 """The report's HTML tables and lists: per-leg summary, model parameters, assumptions.
 
-:func:`summary_table` gives per leg the stroke, peak speed, peak and RMS force and the
-margins against limits (red over the limit, amber within 10 % of it; a limit on the six legs'
-total, such as a pump's flow, as a total below the table); :func:`parameters_html` lists
+:func:`summary_table` gives per leg the stroke, peak speed, peak and RMS force, the actuator
+model's peaks and the margins against limits (red over the limit, amber within 10 % of it; a
+limit on the six legs' total, such as a pump's flow, as a total below the table), for a
+continuous motion those of the motion in continuous time; :func:`parameters_html` lists
 joints, neutral pose, bodies, legs, the actuator (friction, drive, ratings), gravity and loads;
 :func:`_auto_assumptions` the assumptions, read from the model object itself (never a fixed
 list).  Values are shown in mm, mm/s, N, s, deg (SI inside).
