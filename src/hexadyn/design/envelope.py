@@ -99,7 +99,7 @@ _RATINGS = ("speed", "force")
 
 #: Below its rating by more than this fraction of its range at the samples, a quantity's
 #: parabolic peak estimate is trusted (no refinement between samples; as LegSummary does).
-_CLEAR = 0.05
+_CLEAR = 0.02
 
 
 def _peaks(res, limits) -> tuple[float, float]:
