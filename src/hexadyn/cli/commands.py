@@ -34,7 +34,8 @@ app.add_typer(config_app, name="config")
 
 OutOption = Annotated[Path, typer.Option("--out", "-o", help="Output folder (created; must be empty unless --force).")]
 ForceOption = Annotated[bool, typer.Option("--force", help="Overwrite files in an existing, non-empty output folder.")]
-CHUNK = 100_000
+#: Samples per chunk of the streamed commands (run, check): about 100 MB of working memory each.
+CHUNK = 25_000
 
 
 def _version(value: bool):
@@ -329,43 +330,33 @@ def run_cmd(
     out: OutOption,
     force: ForceOption = False,
     plots: Annotated[bool, typer.Option("--plots/--no-plots", help="Write the default plots.")] = True,
-    fmt: Annotated[str, typer.Option("--format", help="Plot file formats, comma separated (png, svg, pdf).")] = "png",
+    fmt: Annotated[str, typer.Option("--format", help="Output formats, comma separated: the table as csv and/or "
+                                                      "parquet (default csv), the plots as png, svg and/or pdf "
+                                                      "(default png).")] = "png",
 ):
     """Analyse the hexapod and motion of CONFIG; write legs.csv, summary.json and plots to OUT.
 
-    legs.csv is the time series (SI, units in the column names); summary.json gives per leg
-    the min/max length, stroke used, peak speed, peak and RMS force and the worst condition
-    number; lengths/speeds/forces plots are drawn against time.
+    legs.csv is the time series (SI, units in the column names; legs.parquet with --format
+    parquet, the same columns); summary.json gives per leg the min/max length, stroke used,
+    peak speed, peak and RMS force and the worst condition number; lengths/speeds/forces plots
+    are drawn against time.  The motion is built, analysed and written chunk by chunk, so memory
+    stays flat however many samples it has.
     """
     import time as _time
 
-    import numpy as np
-
     from .._version import __version__
-    from .._files import atomic_path, write_text
+    from .._files import write_text
 
-    formats = _formats(fmt) if plots else []
+    tables, formats = _formats(fmt, plots)
     _check_out(out, force)
     cfg = _load(config)
     if cfg.spec.motion is None:
         raise CliError(f"{config}: motion: missing; 'hexadyn run' needs a [motion] table (see docs/config.md)")
     n = cfg.motion_samples
-    stride = max(1, n // 20_000)
-    keep: dict[str, list] = {"time": [], "leg_lengths": [], "leg_velocities": [], "leg_forces": [], "leg_stretch": []}
-    summary = _summary(cfg)
     started = _time.perf_counter()
-    with output_folder(out, force) as tmp, progress_bar(n + (len(formats) * 3 if plots else 0) * max(n // 30, 1), "analysing") as advance:
-        with atomic_path(tmp / "legs.csv") as csv_tmp, open(csv_tmp, "w", newline="", encoding="utf-8") as fh:
-            offset = 0
-            for res in _analyse_chunks(cfg, config, CHUNK):
-                res.to_dataframe().to_csv(fh, index=False, header=offset == 0, float_format="%.17g")
-                summary.add(res)
-                sel = slice((-offset) % stride, None, stride)
-                for name in keep:
-                    keep[name].append(getattr(res, name)[sel])
-                offset += len(res)
-                advance(len(res))
-        info = summary.as_dict()
+    plot_steps = len(formats) * 3 * max(n // 30, 1)
+    with output_folder(out, force) as tmp, progress_bar(n + plot_steps, "analysing") as advance:
+        summary, series = _write_tables(cfg, config, tmp, tables, advance)
         info = {
             "hexadyn_version": __version__,
             "config": str(config),
@@ -373,21 +364,12 @@ def run_cmd(
             "moving_mass_kg": cfg.hexapod.moving_body.mass,
             "gravity_m_per_s2": cfg.gravity.tolist(),
             "motion": cfg.describe_motion(),
-            **info,
+            **summary.as_dict(),
         }
         write_text(tmp / "summary.json", json.dumps(info, indent=2) + "\n")
         write_text(tmp / "config.toml", Path(config).read_text(encoding="utf-8"))
-        if plots:
-            from types import SimpleNamespace
-
-            from ..viz.legs import plot_leg_time_series, save_figure
-
-            data = SimpleNamespace(**{k: np.concatenate(v) for k, v in keep.items()})
-            for quantity, stem in (("length", "lengths"), ("speed", "speeds"), ("force", "forces")):
-                handle = plot_leg_time_series(data, quantity, title=f"{cfg.hexapod.name}: cylinder {quantity}")
-                for ext in formats:
-                    save_figure(handle.figure, tmp / f"{stem}.{ext}", close=ext == formats[-1])
-                    advance(max(n // 30, 1), description="plotting")
+        if formats:
+            _write_plots(cfg, tmp, series, formats, lambda: advance(max(n // 30, 1), description="plotting"))
         written = _names(tmp)
     worst = max(info["legs"], key=lambda leg: leg["peak_force_N"])
     typer.echo(f"peak force {worst['peak_force_N']:.6g} N (leg {worst['leg']}); worst condition number "
@@ -395,12 +377,80 @@ def run_cmd(
     typer.echo(written_line(out, written, started))
 
 
-def _formats(fmt: str) -> list[str]:
-    formats = [f.strip().lower().lstrip(".") for f in fmt.split(",") if f.strip()]
-    bad = [f for f in formats if f not in ("png", "svg", "pdf")]
+#: The time series the run's plots are drawn from, at most this many samples (decimated).
+PLOT_SAMPLES = 20_000
+_PLOTTED = ("time", "leg_lengths", "leg_velocities", "leg_forces", "leg_stretch")
+
+
+def _write_tables(cfg, config: Path, folder: Path, tables: list[str], advance):
+    """Analyse the motion chunk by chunk, appending each chunk to ``legs.<fmt>`` in ``folder``.
+
+    Returns the :class:`~hexadyn.dynamics.summary.LegSummary` of the whole motion and the
+    decimated series for the plots (every ``stride``-th sample, at most about
+    :data:`PLOT_SAMPLES`), the only things kept across chunks.
+    """
+    from contextlib import ExitStack
+
+    from ..io.tables import table_file
+
+    n = cfg.motion_samples
+    stride = max(1, n // PLOT_SAMPLES)
+    keep: dict[str, list] = {name: [] for name in _PLOTTED}
+    summary = _summary(cfg)
+    with ExitStack() as stack:
+        writers = [stack.enter_context(table_file(folder / f"legs.{ext}", ext)) for ext in tables]
+        offset = 0
+        for res in _analyse_chunks(cfg, config, CHUNK):
+            frame = res.to_dataframe()
+            for write in writers:
+                write(frame)
+            del frame
+            summary.add(res)
+            sel = slice((-offset) % stride, None, stride)
+            for name in keep:
+                keep[name].append(getattr(res, name)[sel].copy())  # a copy: the chunk's arrays go
+            offset += len(res)
+            advance(len(res))
+    return summary, keep
+
+
+def _write_plots(cfg, folder: Path, series: dict, formats: list[str], step) -> None:
+    """The lengths, speeds and forces plots of the decimated series, in each format."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from ..viz.legs import plot_leg_time_series, save_figure
+
+    data = SimpleNamespace(**{k: np.concatenate(v) for k, v in series.items()})
+    for quantity, stem in (("length", "lengths"), ("speed", "speeds"), ("force", "forces")):
+        handle = plot_leg_time_series(data, quantity, title=f"{cfg.hexapod.name}: cylinder {quantity}")
+        for ext in formats:
+            save_figure(handle.figure, folder / f"{stem}.{ext}", close=ext == formats[-1])
+            step()
+
+
+TABLES = ("csv", "parquet")
+FIGURES = ("png", "svg", "pdf")
+
+
+def _formats(fmt: str, plots: bool = True) -> tuple[list[str], list[str]]:
+    """The table formats (default csv) and figure formats (default png; none without plots) of ``--format``.
+
+    A parquet table needs pyarrow: checked here, before anything is computed or written.
+    """
+    formats = list(dict.fromkeys(f.strip().lower().lstrip(".") for f in fmt.split(",") if f.strip()))
+    bad = [f for f in formats if f not in TABLES + FIGURES]
     if bad or not formats:
-        raise CliError(f"--format: expected png, svg or pdf (comma separated), got {fmt!r}")
-    return formats
+        raise CliError(f"--format: expected csv or parquet (the table) and png, svg or pdf (the plots), comma "
+                       f"separated, got {fmt!r}")
+    tables = [f for f in formats if f in TABLES] or ["csv"]
+    figures = [f for f in formats if f in FIGURES] or ["png"]
+    if "parquet" in tables:
+        from ..io.tables import require_format
+
+        require_format("parquet", "hexadyn run --format parquet")
+    return tables, figures if plots else []
 
 
 @app.command("reproduce")
