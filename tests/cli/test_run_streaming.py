@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -20,6 +21,15 @@ ROOT = EXAMPLES.parent
 SURGE = EXAMPLES / "tanaka2015_surge.toml"  # 401 samples
 
 
+def _pyarrow_parquet():
+    """pyarrow.parquet; a skip where the parquet extra is missing, except in CI (which installs [test])."""
+    if os.environ.get("CI"):
+        import pyarrow.parquet
+
+        return pyarrow.parquet
+    return pytest.importorskip("pyarrow.parquet", reason='the parquet extra is not installed: pip install "hexadyn[parquet]"')
+
+
 def _one_shot_frame(config: Path) -> pd.DataFrame:
     from hexadyn import inverse_dynamics
     from hexadyn.io.config import load_config
@@ -30,7 +40,7 @@ def _one_shot_frame(config: Path) -> pd.DataFrame:
 
 
 def test_parquet_table_has_the_csv_columns_and_the_one_shot_values_bit_for_bit(tmp_path, monkeypatch):
-    pq = pytest.importorskip("pyarrow.parquet")
+    pq = _pyarrow_parquet()
     monkeypatch.setattr(commands, "CHUNK", 150)  # 401 samples: three chunks, three row groups
     code, stdout, stderr = run_cli("run", SURGE, "--out", tmp_path / "out", "--format", "parquet,csv", "--no-plots",
                                    cwd=tmp_path)
@@ -73,7 +83,7 @@ def test_parquet_without_pyarrow_names_the_extra_and_writes_nothing(tmp_path):
 
 
 def test_a_failure_in_a_later_chunk_leaves_no_table(tmp_path, monkeypatch):
-    pytest.importorskip("pyarrow")
+    _pyarrow_parquet()
     monkeypatch.setattr(commands, "CHUNK", 40)
     config = tmp_path / "limited.toml"  # the legs reach 151-262 mm: too long from about sample 70 on
     config.write_text(SURGE.read_text().replace('neutral_height = "250 mm"      # assumed; the paper does not state it',
@@ -119,7 +129,7 @@ def test_run_memory_is_flat_in_the_number_of_samples(tmp_path):
     (measured by hand: 1e6 samples peak at about 380 MB, 2e5 at the same, the imports alone
     about 280 MB).
     """
-    pytest.importorskip("pyarrow")
+    _pyarrow_parquet()
     peaks = {}
     for seconds in (200, 1000):
         config = _long_config(tmp_path, seconds)

@@ -96,3 +96,29 @@ def test_a_long_stream_runs_in_flat_memory(tanaka, rng):
     assert peak < 40e6, f"peak {peak / 1e6:.0f} MB"
     one = inverse_dynamics(tanaka, base, loads=LOAD, outputs=("leg_forces",)).leg_forces
     assert peak_force == float(np.abs(one).max())
+
+
+def test_a_streamed_summary_holds_a_bounded_number_of_candidates_and_answers_the_same(tanaka, monkeypatch):
+    """Over many periods the refinement candidates are compacted as they come (the _KEEP best
+    of each quantity); the summary is the same, bit for bit, as with every candidate kept."""
+    from hexadyn import Sinusoid
+    from hexadyn.dynamics import summary as summary_module
+    from hexadyn.dynamics.inverse import Analysis, gravity_vector
+
+    motion = Motion.sinusoidal(tanaka, {"x": Sinusoid(0.03, 1.3), "yaw": Sinusoid(0.1, 0.7, 0.4)},
+                               duration=200.0, sample_rate=100.0)
+    analysis = Analysis(tanaka, motion, (), gravity_vector(9.81), 1e6)
+
+    def summarise():
+        s = summary_module.LegSummary(analysis)
+        for piece in motion.chunks(300):
+            s.add(inverse_dynamics(tanaka, piece))
+        held = s._candidates.size
+        return s.as_dict(), held
+
+    kept_all, held_all = summarise()
+    monkeypatch.setattr(summary_module, "_COMPACT_AFTER", 200)
+    compacted, held = summarise()
+    # compacted: at most _KEEP per quantity (37 here), plus one chunk's
+    assert held_all > 10_000 and held <= summary_module._KEEP * 37 + 300, (held_all, held)
+    assert compacted == kept_all

@@ -1,5 +1,7 @@
 """Per-sample tables written chunk by chunk (CSV, Parquet): same columns, atomic, bit for bit."""
 
+import os
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -7,7 +9,8 @@ import pytest
 from hexadyn.errors import ArgumentError
 from hexadyn.io.tables import TABLE_FORMATS, require_format, table_file
 
-pytest.importorskip("pyarrow")  # the parquet extra: installed by tools/setup_test_env.py ([test] has [all])
+if not os.environ.get("CI"):  # the parquet extra is in [test] (tools/setup_test_env.py): CI must run these
+    pytest.importorskip("pyarrow", reason='the parquet extra is not installed: pip install "hexadyn[parquet]"')
 
 
 def _frames(rng, sizes):

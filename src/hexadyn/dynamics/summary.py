@@ -32,6 +32,8 @@ _STEPS = 24
 #: of the quantity's range of the best one (at most _KEEP of them).
 _MARGIN = 0.01
 _KEEP = 64
+#: Brackets held before the weakest are dropped (:meth:`_Candidates._compact`); bounds a stream's memory.
+_COMPACT_AFTER = 200_000
 _CHUNK = 100_000
 
 
@@ -74,6 +76,43 @@ class _Candidates:
 
     def __init__(self):
         self.parts: list[tuple] = []  # (analysis, column (K,), a (K,), b (K,), estimate (K,))
+        self.size = 0  # brackets held
+
+    def _append(self, part) -> None:
+        self.parts.append(part)
+        self.size += part[1].size
+        if self.size > _COMPACT_AFTER:
+            self._compact()
+
+    def _compact(self) -> None:
+        """Keep only the _KEEP brackets of each column with the largest estimates (the first
+        ones among equals), so that a long stream holds a bounded number.
+
+        Exact: :meth:`best` picks, per column, the largest estimates among those within the
+        margin of the top, at most _KEEP of them; those qualifying are closed upwards in the
+        estimate, so a bracket outside a column's _KEEP largest now is never picked later.
+        """
+        col, a, b, est, owner = self._flat()
+        order = np.lexsort((np.arange(col.size), -est, col))  # by column, estimate down, then first come
+        rank = np.empty(col.size, dtype=np.int64)
+        starts = np.searchsorted(col[order], col[order], side="left")
+        rank[order] = np.arange(col.size) - starts
+        keep = np.sort(np.flatnonzero(rank < _KEEP))
+        parts = []
+        for k in np.unique(owner[keep]):  # in their first order: ties keep resolving the same way
+            sel = keep[owner[keep] == k]
+            parts.append((self.parts[k][0], col[sel], a[sel], b[sel], est[sel]))
+        self.parts = parts
+        self.size = int(keep.size)
+
+    def _flat(self):
+        """Every bracket's column, ends a and b, estimate and part index, (K,) each."""
+        col = np.concatenate([p[1] for p in self.parts])
+        a = np.concatenate([p[2] for p in self.parts])
+        b = np.concatenate([p[3] for p in self.parts])
+        est = np.concatenate([p[4] for p in self.parts])
+        owner = np.concatenate([np.full(p[1].size, k) for k, p in enumerate(self.parts)])
+        return col, a, b, est, owner
 
     def add(self, analysis, t, V, first: int, last: int):
         """Brackets around the local maxima at rows first..last of V (N, C) sampled at t (N,).
@@ -88,7 +127,7 @@ class _Candidates:
             peak = V[n - 1] > V[n - 2]
             c = np.flatnonzero(peak)
             if c.size:
-                self.parts.append((analysis, c, np.full(c.size, t[n - 2]), np.full(c.size, t[n - 1]), V[n - 1, c]))
+                self._append((analysis, c, np.full(c.size, t[n - 2]), np.full(c.size, t[n - 1]), V[n - 1, c]))
             return
         Vr = V[first:last + 1]
         Vn = V[first + 1:last + 2]
@@ -105,17 +144,13 @@ class _Candidates:
         with np.errstate(invalid="ignore", divide="ignore"):
             est = np.where(curv > 0, vr + (vn - vl) ** 2 / (8.0 * curv), vr)
         rows = r + first
-        self.parts.append((analysis, c, t[np.maximum(rows - 1, 0)], t[rows + 1], est))
+        self._append((analysis, c, t[np.maximum(rows - 1, 0)], t[rows + 1], est))
 
     def best(self, sample_max: np.ndarray, sample_min: np.ndarray):
         """Per analysis: (column, a, b) of the brackets worth refining."""
         if not self.parts:
             return []
-        col = np.concatenate([p[1] for p in self.parts])
-        a = np.concatenate([p[2] for p in self.parts])
-        b = np.concatenate([p[3] for p in self.parts])
-        est = np.concatenate([p[4] for p in self.parts])
-        owner = np.concatenate([np.full(p[1].size, k) for k, p in enumerate(self.parts)])
+        col, a, b, est, owner = self._flat()
         top = np.fmax(sample_max, np.array([est[col == c].max() if np.any(col == c) else -np.inf
                                             for c in range(sample_max.size)]))
         span = np.where(np.isfinite(sample_max - sample_min), sample_max - sample_min, 0.0)
@@ -126,11 +161,13 @@ class _Candidates:
             idx = idx[np.argsort(-est[idx], kind="stable")[:_KEEP]]
             out.append(idx)
         idx = np.concatenate(out) if out else np.empty(0, dtype=int)
-        groups = []
+        groups: dict[int, list] = {}  # one per analysis (the chunks of a stream share one)
         for k in np.unique(owner[idx]):
             sel = idx[owner[idx] == k]
-            groups.append((self.parts[k][0], col[sel], a[sel], b[sel]))
-        return groups
+            group = groups.setdefault(id(self.parts[k][0]), [self.parts[k][0], [], [], []])
+            for store, values in zip(group[1:], (col[sel], a[sel], b[sel])):
+                store.append(values)
+        return [(an, np.concatenate(c), np.concatenate(a_), np.concatenate(b_)) for an, c, a_, b_ in groups.values()]
 
 
 def _evaluate(analysis, t: np.ndarray, col: np.ndarray) -> np.ndarray:
