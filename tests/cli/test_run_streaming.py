@@ -8,11 +8,11 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 import pytest
 
 from _cli_helpers import hexadyn_exe, run_cli
+from _memory import peak_rss_of
 
 from hexadyn.cli import commands
 
@@ -101,17 +101,6 @@ def test_a_failure_in_a_later_chunk_leaves_no_table(tmp_path, monkeypatch):
 RESULT_DOUBLES, TABLE_COLUMNS = 97, 63
 
 
-def _peak_rss_of(argv: list[str], cwd: Path) -> int:
-    """Peak resident memory [bytes] of ``argv`` run as the only child of a fresh interpreter."""
-    probe = ("import resource, subprocess, sys\n"
-             "res = subprocess.run(sys.argv[1:], capture_output=True, text=True)\n"
-             "assert res.returncode == 0, res.stderr\n"
-             "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
-    out = subprocess.run([sys.executable, "-c", probe, *argv], capture_output=True, text=True, timeout=1800,
-                         cwd=cwd, check=True)
-    return int(out.stdout) * 1024  # Linux reports kB
-
-
 def _long_config(tmp_path: Path, seconds: int) -> Path:
     path = tmp_path / f"long{seconds}.toml"
     path.write_text('schema_version = 1\n[hexapod]\npreset = "tanaka2015"\n[motion]\n'
@@ -133,7 +122,7 @@ def test_run_memory_is_flat_in_the_number_of_samples(tmp_path):
     peaks = {}
     for seconds in (200, 1000):
         config = _long_config(tmp_path, seconds)
-        peaks[seconds] = _peak_rss_of([hexadyn_exe(), "run", str(config), "--out", f"out{seconds}", "--format",
+        peaks[seconds] = peak_rss_of([hexadyn_exe(), "run", str(config), "--out", f"out{seconds}", "--format",
                                        "parquet", "--no-plots"], tmp_path)
         assert len(pd.read_parquet(tmp_path / f"out{seconds}" / "legs.parquet", columns=["time_s"])) == seconds * 1000 + 1
         for p in (tmp_path / f"out{seconds}").iterdir():
@@ -141,40 +130,3 @@ def test_run_memory_is_flat_in_the_number_of_samples(tmp_path):
     grown = peaks[1000] - peaks[200]
     whole = 800_000 * (RESULT_DOUBLES + TABLE_COLUMNS) * 8
     assert grown < 60e6, f"peak RSS {peaks[200] / 1e6:.0f} MB -> {peaks[1000] / 1e6:.0f} MB (whole: +{whole / 1e6:.0f} MB)"
-
-
-STREAM = """
-import sys
-import numpy as np
-import hexadyn
-from hexadyn import Motion, Sinusoid
-
-n, chunk = int(float(sys.argv[1])), 100_000
-h = hexadyn.presets.tanaka2015()
-parts = {"surge": Sinusoid(amplitude=0.09, frequency=0.5), "heave": Sinusoid(amplitude=0.02, frequency=1.5)}
-
-def chunks():
-    for start in range(0, n, chunk):
-        m = Motion.sinusoidal(h, parts, time=np.arange(start, min(start + chunk, n)) / 1000.0)
-        yield Motion(m.time, m.pose, m.pose_rate, m.pose_accel)  # its samples (no crossing scan)
-
-count, peak = 0, 0.0
-for res in hexadyn.inverse_dynamics_chunks(h, chunks(), outputs=("leg_forces",)):
-    count += len(res)
-    peak = max(peak, float(np.abs(res.leg_forces).max()))
-assert count == n, count
-print(peak)
-"""
-
-
-@pytest.mark.slow
-def test_a_1e7_sample_stream_runs_in_the_memory_of_a_1e5_sample_one(tmp_path):
-    """The API's streaming path over a generated sinusoidal motion of 1e7 samples peaks within
-    60 MB of a 1e5-sample one; the motion and forces whole would need 1e7 x (19 + 6) doubles
-    = 2 GB (the full result: 97 doubles, 7.8 GB)."""
-    script = tmp_path / "stream.py"
-    script.write_text(STREAM)
-    small = _peak_rss_of([sys.executable, str(script), "1e5"], tmp_path)
-    large = _peak_rss_of([sys.executable, str(script), "1e7"], tmp_path)
-    whole = 10_000_000 * (19 + 6) * 8
-    assert large - small < 60e6, f"peak RSS {small / 1e6:.0f} MB -> {large / 1e6:.0f} MB (whole: {whole / 1e6:.0f} MB)"

@@ -1,10 +1,12 @@
 """Streaming inverse dynamics: chunk results equal the one-shot result, memory stays flat."""
 
+import sys
 import tracemalloc
 
 import numpy as np
 import pytest
 
+from _memory import peak_rss_of
 from conftest import random_poses
 from hexadyn import (
     ExternalLoad,
@@ -122,3 +124,40 @@ def test_a_streamed_summary_holds_a_bounded_number_of_candidates_and_answers_the
     # compacted: at most _KEEP per quantity (37 here), plus one chunk's
     assert held_all > 10_000 and held <= summary_module._KEEP * 37 + 300, (held_all, held)
     assert compacted == kept_all
+
+
+STREAM = """
+import sys
+import numpy as np
+import hexadyn
+from hexadyn import Motion, Sinusoid
+
+n, chunk = int(float(sys.argv[1])), 100_000
+h = hexadyn.presets.tanaka2015()
+parts = {"surge": Sinusoid(amplitude=0.09, frequency=0.5), "heave": Sinusoid(amplitude=0.02, frequency=1.5)}
+
+def chunks():
+    for start in range(0, n, chunk):
+        m = Motion.sinusoidal(h, parts, time=np.arange(start, min(start + chunk, n)) / 1000.0)
+        yield Motion(m.time, m.pose, m.pose_rate, m.pose_accel)  # its samples (no crossing scan)
+
+count, peak = 0, 0.0
+for res in hexadyn.inverse_dynamics_chunks(h, chunks(), outputs=("leg_forces",)):
+    count += len(res)
+    peak = max(peak, float(np.abs(res.leg_forces).max()))
+assert count == n, count
+print(peak)
+"""
+
+
+@pytest.mark.slow
+def test_a_1e7_sample_stream_runs_in_the_memory_of_a_1e5_sample_one(tmp_path):
+    """The API's streaming path over a generated sinusoidal motion of 1e7 samples peaks within
+    60 MB of a 1e5-sample one; the motion and forces whole would need 1e7 x (19 + 6) doubles
+    = 2 GB (the full result: 97 doubles, 7.8 GB)."""
+    script = tmp_path / "stream.py"
+    script.write_text(STREAM)
+    small = peak_rss_of([sys.executable, str(script), "1e5"], tmp_path)
+    large = peak_rss_of([sys.executable, str(script), "1e7"], tmp_path)
+    whole = 10_000_000 * (19 + 6) * 8
+    assert large - small < 60e6, f"peak RSS {small / 1e6:.0f} MB -> {large / 1e6:.0f} MB (whole: {whole / 1e6:.0f} MB)"

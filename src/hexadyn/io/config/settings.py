@@ -171,8 +171,11 @@ class _SinusoidalMotion:
 
     @property
     def time(self) -> np.ndarray:
-        """The sample times ``0, 1/sample_rate, ...`` [s] (what the whole motion has)."""
-        return np.arange(self.n) / self.sample_rate
+        """The sample times ``0, 1/sample_rate, ...`` [s] (what the whole motion has; 8 bytes a
+        sample, built on each read: streamed code reads slices, :meth:`build`)."""
+        t = np.arange(self.n, dtype=float)  # the same values as np.arange(n) / rate, without an int copy
+        t /= self.sample_rate
+        return t
 
     def build(self, start: int = 0, stop: int | None = None):
         from ...kinematics.motion import Motion
