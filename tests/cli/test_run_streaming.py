@@ -130,3 +130,25 @@ def test_run_memory_is_flat_in_the_number_of_samples(tmp_path):
     grown = peaks[1000] - peaks[200]
     whole = 800_000 * (RESULT_DOUBLES + TABLE_COLUMNS) * 8
     assert grown < 60e6, f"peak RSS {peaks[200] / 1e6:.0f} MB -> {peaks[1000] / 1e6:.0f} MB (whole: +{whole / 1e6:.0f} MB)"
+
+
+def test_a_failure_too_long_to_rerun_whole_is_reported_with_stream_sample_numbers(tmp_path, monkeypatch):
+    """Where the whole motion may not be run at once (the memory budget), the refused sample is
+    still numbered from the start of the motion; the counts are the chunk's, and say so."""
+    from hexadyn._arrays import set_memory_budget
+
+    monkeypatch.setattr(commands, "CHUNK", 40)
+    config = tmp_path / "limited.toml"
+    config.write_text(SURGE.read_text().replace('neutral_height = "250 mm"      # assumed; the paper does not state it',
+                                                'neutral_height = "250 mm"\nleg_limits = ["150 mm", "250 mm"]'))
+    _, _, whole = run_cli("run", config, "--out", tmp_path / "out", "--no-plots", cwd=tmp_path)
+    assert "sample 64 (t = 0.32 s): leg 2 needs length 0.250111 m" in whole and "(110 of 401 samples" in whole
+    set_memory_budget("150 kB")  # 401 samples need about 119 kiB as inputs; the one-shot rerun more
+    try:
+        code, _, stderr = run_cli("run", config, "--out", tmp_path / "out", "--no-plots", cwd=tmp_path)
+    finally:
+        set_memory_budget(None)
+    assert code == 2
+    assert "sample 64 (t = 0.32 s): leg 2 needs length 0.250111 m" in stderr, stderr
+    assert stderr.rstrip().endswith("(16 of 40 samples are unreachable) [chunk 1: samples 40-79 of the stream]")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["limited.toml"]

@@ -65,6 +65,24 @@ def test_errors_count_samples_from_the_start_of_the_stream(tanaka, rng):
     assert str(streamed.value).startswith(str(whole.value).split(" (")[0])
 
 
+
+def test_shifted_errors_keep_their_attributes_and_number_every_sample_from_the_start():
+    from hexadyn.dynamics.stream import _shifted
+
+    crossing = SingularPoseError("between samples 3 and 4 (t = 1 .. 1.1 s) the motion passes a singular pose",
+                                 samples=(3, 4), condition=(1e9,), interval=(1.02, 1.03))
+    moved = _shifted(crossing, 1000, 2, 500)
+    assert str(moved) == ("between samples 1003 and 1004 (t = 1 .. 1.1 s) the motion passes a singular pose "
+                          "[chunk 2: samples 1000-1499 of the stream]")
+    assert moved.samples == (1003, 1004) and moved.interval == (1.02, 1.03) and moved.condition == (1e9,)
+    implausible = UnreachablePoseError("motion: sample 7 (t = 2 s): implausible pose; 1 of 10 samples",
+                                       sample=7, leg=2, length=9.0, limits=(0.1, 0.5))
+    implausible.pose = np.arange(6.0)
+    moved = _shifted(implausible, 20, 1, 10)
+    assert str(moved).startswith("motion: sample 27 (t = 2 s): implausible pose; 1 of 10 samples [chunk 1: ")
+    assert (moved.sample, moved.leg, moved.limits) == (27, 2, (0.1, 0.5))
+    np.testing.assert_array_equal(moved.pose, np.arange(6.0))
+
 def test_stream_arguments_are_checked(tanaka, rng):
     with pytest.raises(ModelError, match=r"loads\[0\]: has 5 rows; streamed loads must be constant"):
         inverse_dynamics_chunks(tanaka, [], loads=[ExternalLoad(force=np.zeros((5, 3)))])

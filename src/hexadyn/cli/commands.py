@@ -115,6 +115,7 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
 
     from .. import ExternalLoad, inverse_dynamics
     from ..dynamics.inverse import _inverse_dynamics
+    from ..dynamics.stream import _shifted
     from ..errors import MemoryBudgetError, SingularPoseError, UnreachablePoseError
     from ..kinematics.sampling import undersampling_message
     from ..kinematics.singular import check_crossings
@@ -149,8 +150,9 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
                                      max_condition=cfg.max_condition)
                 except (SingularPoseError, UnreachablePoseError) as full:
                     exc = full
-                except MemoryBudgetError:  # too long to run at once: the chunk's report stands
-                    pass
+                except MemoryBudgetError:  # too long to run at once: the chunk's report, counted in the stream
+                    crossing = getattr(exc, "interval", None) is not None  # found on the piece from start - 1
+                    exc = _shifted(exc, start - 1 if crossing else start, start // chunk, stop - start + crossing)
             raise _in_config(config, "motion", exc, cfg) from None
         except HexadynError as exc:
             raise _in_config(config, "load" if cfg.loads else "motion", exc) from None

@@ -85,9 +85,23 @@ def _stream(hexapod, motion_chunks, options) -> Iterator:
 
 
 def _shifted(exc, offset: int, index: int, size: int):
-    """The same error with sample numbers counted from the start of the stream."""
-    message = re.sub(r"^sample (\d+)", lambda m: f"sample {int(m.group(1)) + offset}", str(exc))
+    """The same error with sample numbers counted from the start of the stream.
+
+    Shifts ``sample N`` (at the start or after ``name: ``) and ``between samples I and J`` in
+    the message, and the ``samples`` / ``sample`` attributes; keeps the others (``interval``,
+    ``pose``).  The message ends with the chunk's place in the stream, since its counts ("3 of
+    N samples") are the chunk's.
+    """
+    shift = lambda m: str(int(m.group(0)) + offset)  # noqa: E731
+    message = re.sub(r"(?:^|(?<=: ))sample \d+", lambda m: re.sub(r"\d+", shift, m.group(0)), str(exc), count=1)
+    message = re.sub(r"between samples \d+ and \d+", lambda m: re.sub(r"\d+", shift, m.group(0)), message, count=1)
     message += f" [chunk {index}: samples {offset}-{offset + size - 1} of the stream]"
     if isinstance(exc, SingularPoseError):
-        return SingularPoseError(message, samples=[s + offset for s in exc.samples], condition=exc.condition)
-    return UnreachablePoseError(message, sample=exc.sample + offset, leg=exc.leg, length=exc.length, limits=exc.limits)
+        new = SingularPoseError(message, samples=[s + offset for s in exc.samples], condition=exc.condition,
+                                interval=exc.interval)
+    else:
+        new = UnreachablePoseError(message, sample=exc.sample + offset, leg=exc.leg, length=exc.length,
+                                   limits=exc.limits)
+    if hasattr(exc, "pose"):
+        new.pose = exc.pose
+    return new
