@@ -429,11 +429,11 @@ class Analysis:
 
     def _loads_at(self, t):
         out = []
-        mt = self.motion.time
         for ld in self.loads:
             if ld.samples == 1:
                 out.append(ld)
                 continue
+            mt = self.motion.time  # only loads given per sample need the motion's sample times
 
             def interp(arr):
                 if arr.shape[0] == 1:
