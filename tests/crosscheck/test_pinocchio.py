@@ -306,5 +306,5 @@ def test_time_varying_loads_and_gravity_vector():
 
 def test_missing_pinocchio_gives_install_hint(monkeypatch):
     monkeypatch.setitem(sys.modules, "pinocchio", None)  # makes `import pinocchio` fail
-    with pytest.raises(ImportError, match=r"install hexadyn\[crosscheck\]"):
+    with pytest.raises(ImportError, match=r"install \"hexadyn\[crosscheck\]\""):
         pm.build_model(presets.tanaka2015())

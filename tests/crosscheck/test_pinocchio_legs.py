@@ -389,5 +389,5 @@ def test_comparison_detects_leg_model_errors():
 
 def test_missing_pinocchio_gives_install_hint(monkeypatch):
     monkeypatch.setitem(sys.modules, "pinocchio", None)
-    with pytest.raises(ImportError, match=r"install hexadyn\[crosscheck\]"):
+    with pytest.raises(ImportError, match=r"install \"hexadyn\[crosscheck\]\""):
         pl.build_closed_chain_model(presets.tanaka2015())

@@ -205,7 +205,7 @@ def test_to_statespace_error_without_python_control(monkeypatch):
     hexapod = random_hexapod(rng)
     lin = linearize(hexapod, hexapod.neutral_pose)
     monkeypatch.setitem(sys.modules, "control", None)
-    with pytest.raises(ImportError, match="pip install control"):
+    with pytest.raises(ImportError, match=r"pip install \"hexadyn\[control\]\""):
         lin.to_statespace()
 
 

@@ -29,7 +29,7 @@ from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation
 
 from .._arrays import as_array, as_float
-from ..errors import ModelError, ShapeError
+from ..errors import ModelError, ShapeError, optional_import
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -50,14 +50,7 @@ _FREE_FLYER = "platform"
 
 def _pinocchio():
     """Import Pinocchio, or raise an ImportError saying how to install it."""
-    try:
-        import pinocchio
-    except ImportError as exc:  # pragma: no cover - depends on the environment
-        raise ImportError(
-            "hexadyn.crosscheck needs Pinocchio (PyPI package 'pin'); "
-            "install hexadyn[crosscheck]  (pip install 'hexadyn[crosscheck]')"
-        ) from exc
-    return pinocchio
+    return optional_import("pinocchio", "hexadyn.crosscheck (Pinocchio, PyPI package 'pin')")
 
 
 def _gravity(gravity: float | ArrayLike) -> np.ndarray:

@@ -219,10 +219,8 @@ def _run_processes(evaluate, sets, fixed, workers, size, progress) -> list[dict]
 
 
 def _run_dask(evaluate, sets, fixed, workers, client, chunksize, progress) -> list[dict]:
-    try:
-        from dask.distributed import Client, LocalCluster, as_completed
-    except ImportError:
-        raise ImportError("backend='dask' needs dask.distributed: pip install 'hexadyn[dask]'") from None
+    distributed = optional_import("dask.distributed", "backend='dask'")
+    Client, LocalCluster, as_completed = distributed.Client, distributed.LocalCluster, distributed.as_completed
     own = None
     if client is None:
         try:
@@ -230,7 +228,8 @@ def _run_dask(evaluate, sets, fixed, workers, client, chunksize, progress) -> li
 
             client = get_client()
         except ValueError:
-            own = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True)
+            own = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                               dashboard_address=None)  # no dashboard: no port to collide on
             client = Client(own)
     try:
         nthreads = sum(client.nthreads().values()) or 1
@@ -499,10 +498,7 @@ def write_table(table, path: str | PathLike) -> Path:
     if suffix == ".csv":
         write_dataframe(table, p)
     elif suffix in (".parquet", ".pq"):
-        try:
-            import pyarrow  # noqa: F401
-        except ImportError:
-            raise ImportError("writing Parquet needs pyarrow: pip install 'hexadyn[parquet]'") from None
+        optional_import("pyarrow", "writing Parquet")
         with atomic_path(p) as tmp:
             table.to_parquet(tmp, index=False)
     else:

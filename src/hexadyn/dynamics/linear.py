@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array
-from ..errors import ArgumentError, HexadynError, ModelError
+from ..errors import ArgumentError, HexadynError, ModelError, optional_import
 from ..kinematics.rotation import euler_rate_matrix, rpy_matrix
 from ..model.hexapod import MAX_CONDITION, Hexapod
 from ..model.loads import ExternalLoad
@@ -95,10 +95,7 @@ class LinearModel:
 
     def to_statespace(self):
         """The model as a python-control ``StateSpace`` (``pip install control``)."""
-        try:
-            import control
-        except ImportError:
-            raise ImportError("LinearModel.to_statespace needs python-control: pip install control") from None
+        control = optional_import("control", "LinearModel.to_statespace")
         return control.ss(self.A, self.B, self.C, self.D, states=list(self.state_names),
                           inputs=list(self.input_names), outputs=list(self.output_names))
 
