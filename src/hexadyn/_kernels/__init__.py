@@ -9,8 +9,9 @@ output array is passed in and filled in place.  Each module is compiled with ``c
 
 Modules, bottom first:
 
-* ``linalg``: the one 6 x 6 elimination (:func:`linalg.gauss_jordan`) and what is read from
-  it: inverse, solve, determinant, 1-norm condition number;
+* ``linalg``: the 6 x 6 eliminations, an LU with one right-hand side (:func:`linalg.lu`:
+  solve, determinant, 1-norm condition number) and Gauss-Jordan for the inverse
+  (:func:`linalg.gauss_jordan`);
 * ``geometry``: rotation matrix and its roll-pitch-yaw angles, body rates, leg rows, leg
   lengths and kinematics of a batch;
 * ``dynamics``: inverse dynamics of a batch (platform Newton-Euler, legs' inertia);
