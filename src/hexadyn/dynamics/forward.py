@@ -304,7 +304,7 @@ def _leg_force_source(leg_forces, force_times, interpolation, t0, model):
     else:
         if force_times is None:
             raise ArgumentTypeError("leg_forces: sampled forces (M, 6) need force_times (M,) [s]")
-        ftimes = as_array(force_times, (arr.shape[0],), "force_times")
+        ftimes = as_array(force_times, (arr.shape[0],), "force_times", dim="time")
         if np.any(np.diff(ftimes) <= 0):
             raise ArgumentError("force_times: must be strictly increasing")
     return _SampledForces(ftimes, arr, interpolation)
