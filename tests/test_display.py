@@ -43,7 +43,7 @@ def test_repr_gives_n_and_peaks(results):
     text = repr(results["inverse"])
     assert "N=401" in text and "time=0..2 s" in text
     peak = np.abs(results["inverse"].leg_forces).max()
-    assert f"peak force={peak:.4g} N (leg " in text
+    assert f"sample peak force={peak:.4g} N (leg " in text  # the samples' peak, and says so
     assert "N=401" in repr(results["fk"]) and "converged 401" in repr(results["fk"])
     assert "e-14" not in repr(results["fk"])  # rounding noise shows as 0
 

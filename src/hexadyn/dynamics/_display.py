@@ -24,8 +24,10 @@ def _legs(lengths, speeds, forces) -> dict[str, list[str]]:
 
 
 def inverse_summary(r) -> list[tuple[str, str]]:
-    rows = [("N", str(len(r))), ("time", _time_text(r.time)), ("peak force", peak_text(r.leg_forces, "N")),
-            ("lengths", span_text(r.leg_lengths, "mm", 1e3)), ("peak speed", peak_text(r.leg_velocities, "mm/s", 1e3))]
+    # the samples' extremes (a continuous motion's own peaks: hexadyn.dynamics.summary.LegSummary)
+    rows = [("N", str(len(r))), ("time", _time_text(r.time)), ("sample peak force", peak_text(r.leg_forces, "N")),
+            ("lengths", span_text(r.leg_lengths, "mm", 1e3)),
+            ("sample peak speed", peak_text(r.leg_velocities, "mm/s", 1e3))]
     if len(r):
         cond = r.condition_number
         rows.append(("worst condition", f"{np.nanmax(cond):.4g} (t = {r.time[int(np.nanargmax(cond))]:.4g} s)"))
