@@ -24,7 +24,7 @@ IN_ROWS = ("x", "y", "z", "cf", "sf", "ct", "st", "cp", "sp",
            "xdd", "ydd", "zdd", "phdd", "thdd", "psdd") + tuple(f"e{k}" for k in range(21))
 #: Output rows (after the input rows): forces, lengths, condition bound, speeds.
 OUT_ROWS = tuple(f"F{i}" for i in range(6)) + tuple(f"len{i}" for i in range(6)) + ("bound",) + tuple(
-    f"sp{i}" for i in range(6))
+    f"sp{i}" for i in range(6)) + ("plaus",)
 #: Layout of the constants array C.
 CONSTANTS = (
     tuple(f"a{i}{j}" for i in range(6) for j in range(3))
@@ -33,9 +33,34 @@ CONSTANTS = (
     + tuple(f"I{i}{j}" for i in range(3) for j in range(3))
     + ("g0", "g1", "g2")
 )
+#: Leg pairs (i, j), i < j, in the order of ``kinematics.inverse._PAIRS`` (numpy.triu_indices).
+PAIRS = tuple((i, j) for i in range(6) for j in range(i + 1, 6))
+#: Layout of the plausibility screen's constants array P (see ``dynamics.fast.pack_plausibility``):
+#: per pair the base offset d = b_j - b_i signed by the pair's neutral signed volume (s0-2)
+#: and a tolerance; the base plane's normal, the base joints' heights and a tolerance per leg;
+#: the squared shortest and longest plausible lengths (shrunk by a relative margin); per pair
+#: the offset d itself (d0-2); half the width of the loosened crossing range [mg, 1 - mg].
+PLAUS = (
+    tuple(f"{v}{p}" for p in range(len(PAIRS)) for v in ("sx", "sy", "sz", "tp"))
+    + ("n0", "n1", "n2") + tuple(f"bh{i}" for i in range(6)) + tuple(f"th{i}" for i in range(6))
+    + tuple(f"sh{i}" for i in range(6)) + tuple(f"lg{i}" for i in range(6))
+    + tuple(f"{v}{p}" for p in range(len(PAIRS)) for v in ("dx", "dy", "dz"))
+    + ("hw",)
+)
+#: A pair whose cross product's squared norm is below this fraction of |l_i|^2 |l_j|^2 (legs
+#: nearly parallel) counts as having its closest points on the legs.
+PARALLEL = 1e-9
 
 
 def _rotation_and_rates(e) -> None:
+    _rotation(e)
+    # body angular velocity and acceleration, platform frame (paper Eq. 10)
+    e("w0 = phd - psd * st")
+    e("w1 = thd * cf + psd * ct * sf")
+    e("w2 = -thd * sf + psd * ct * cf")
+
+
+def _rotation(e) -> None:
     # rotation Rz(psi) Ry(theta) Rx(phi), as _kernels.geometry.rotation
     e("R00 = cp * ct")
     e("R01 = cp * st * sf - sp * cf")
@@ -46,10 +71,6 @@ def _rotation_and_rates(e) -> None:
     e("R20 = -st")
     e("R21 = ct * sf")
     e("R22 = ct * cf")
-    # body angular velocity and acceleration, platform frame (paper Eq. 10)
-    e("w0 = phd - psd * st")
-    e("w1 = thd * cf + psd * ct * sf")
-    e("w2 = -thd * sf + psd * ct * cf")
 
 
 def _wrench(e) -> None:
@@ -175,10 +196,72 @@ def speeds_body() -> list[str]:
     return lines
 
 
-def _kernel(name: str, doc: str, lines: list[str], outputs: tuple[str, ...]) -> str:
+def plausibility_body() -> list[str]:
+    """The plausibility screen: ``plaus`` > 0 proves the pose passes the three tests.
+
+    ``plaus`` is the least of the margins (only the sign matters: <= 0 fails): squared length
+    against the plausible range; height of each platform joint above the base plane; per leg
+    pair, the larger of the signed volume of the two legs' lines (oriented by its sign at the
+    neutral pose, less a tolerance, ``len_i len_j <= (len_i^2 + len_j^2) / 2`` bounding the
+    scale without a square root) and the distance of the lines' closest points (parameters
+    s = sn / den, t = tn / den along the legs) outside ``[mg, 1 - mg]``, ``hw = 1/2 - mg``.  Two consecutive samples
+    can flip a pair's crossing state only if both have the closest points on the legs and
+    opposite signs, so a batch whose poses all pass has no crossing and no touching pair.
+    """
+    lines: list[str] = []
+    e = lines.append
+    _rotation(e)
+    for i in range(6):
+        e(f"r{i}x = R00 * a{i}0 + R01 * a{i}1 + R02 * a{i}2")
+        e(f"r{i}y = R10 * a{i}0 + R11 * a{i}1 + R12 * a{i}2")
+        e(f"r{i}z = R20 * a{i}0 + R21 * a{i}1 + R22 * a{i}2")
+        e(f"l{i}x = x + r{i}x - b{i}0")
+        e(f"l{i}y = y + r{i}y - b{i}1")
+        e(f"l{i}z = z + r{i}z - b{i}2")
+        e(f"q{i} = l{i}x * l{i}x + l{i}y * l{i}y + l{i}z * l{i}z")
+    # (selects, not min/max: numba's min and max keep LLVM from vectorising this loop)
+    e("plaus = q0 - sh0")
+    for i in range(6):
+        if i:
+            e(f"v = q{i} - sh{i}")
+            e("plaus = v if v < plaus else plaus")
+        e(f"v = lg{i} - q{i}")
+        e("plaus = v if v < plaus else plaus")
+    for i in range(6):
+        e(f"v = bh{i} + (l{i}x * n0 + l{i}y * n1 + l{i}z * n2) - th{i}")
+        e("plaus = v if v < plaus else plaus")
+    for p, (i, j) in enumerate(PAIRS):
+        e(f"cx = l{i}y * l{j}z - l{i}z * l{j}y")
+        e(f"cy = l{i}z * l{j}x - l{i}x * l{j}z")
+        e(f"cz = l{i}x * l{j}y - l{i}y * l{j}x")
+        e(f"side = (sx{p} * cx + sy{p} * cy + sz{p} * cz) - tp{p} * (q{i} + q{j})")
+        e(f"bb = l{i}x * l{j}x + l{i}y * l{j}y + l{i}z * l{j}z")
+        e(f"dd = l{i}x * dx{p} + l{i}y * dy{p} + l{i}z * dz{p}")
+        e(f"ee = l{j}x * dx{p} + l{j}y * dy{p} + l{j}z * dz{p}")
+        e(f"qq = q{i} * q{j}")
+        e("den = qq - bb * bb")
+        e(f"sn = dd * q{j} - bb * ee")
+        e(f"tn = bb * dd - q{i} * ee")
+        # s = sn / den outside [mg, 1 - mg]: |sn - den / 2| > hw den (hw = 1/2 - mg); t alike
+        e("hd = 0.5 * den")
+        e("o1 = abs(sn - hd)")
+        e("o2 = abs(tn - hd)")
+        e("off = (o1 if o1 > o2 else o2) - hw * den")
+        e(f"v = den - {PARALLEL!r} * qq")
+        e("off = v if v < off else off")
+        e("v = side if side > off else off")
+        e("plaus = v if v < plaus else plaus")
+    return lines
+
+
+def _kernel(name: str, doc: str, lines: list[str], outputs: tuple[str, ...], table: str = "C",
+            names: tuple[str, ...] = CONSTANTS) -> str:
     used = set(" ".join(lines).replace("(", " ").replace(")", " ").replace(",", " ").split())
-    src = ["@njit(**JIT)", f"def {name}(B, m, C):", f'    """{doc}"""']
+    args = "B, m, C" if table == "C" else f"B, m, C, {table}"
+    src = ["@njit(**JIT)", f"def {name}({args}):", f'    """{doc}"""']
     src += [f"    {c} = C[{i}]" for i, c in enumerate(CONSTANTS) if c in used]
+    if table != "C":
+        src += [f"    {c} = {table}[{i}]" for i, c in enumerate(names) if c in used]
     src.append("    for k in range(m):")
     src += [f"        {v} = B[{r * W} + k]" for r, v in enumerate(IN_ROWS) if v in used]
     src += ["        " + s for s in lines]
@@ -190,8 +273,10 @@ def generated_source() -> str:
     """The generated tail of ``lean.py`` (after :data:`MARKER`)."""
     forces = _kernel("lane_forces", "Lanes k < m of B: forces F0-5, lengths len0-5 and the condition bound.",
                      forces_body(), OUT_ROWS[:13])
-    speeds = _kernel("lane_speeds", "Lanes k < m of B: leg speeds sp0-5.", speeds_body(), OUT_ROWS[13:])
-    return MARKER + "\n\n" + forces + "\n\n" + speeds
+    speeds = _kernel("lane_speeds", "Lanes k < m of B: leg speeds sp0-5.", speeds_body(), OUT_ROWS[13:19])
+    plaus = _kernel("lane_plausible", "Lanes k < m of B: the plausibility margin plaus (> 0: plausible).",
+                    plausibility_body(), ("plaus",), "P", PLAUS)
+    return MARKER + "\n\n" + forces + "\n\n" + speeds + "\n\n" + plaus
 
 
 def lean_path() -> Path:

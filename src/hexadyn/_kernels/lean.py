@@ -54,7 +54,10 @@ _OUT_F = N_IN
 _OUT_L = N_IN + 6
 _OUT_BOUND = N_IN + 12
 _OUT_SPEED = N_IN + 13
-N_OUT = 19
+_OUT_PLAUS = N_IN + 19
+N_OUT = 20
+#: Length of the plausibility screen's table P (_lanes_gen.PLAUS).
+PLAUS_SIZE = 133
 
 
 @njit(**JIT)
@@ -126,20 +129,24 @@ def _sincos_rows(B, m):
 
 
 @njit(**JIT)
-def _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, start, stop, screen):
+def _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, start, stop, screen):
     """Poses [start, stop): fill forces (N, 6), and lengths, speeds, bound if flags say so.
 
     ``flags``: 1 lengths (N, 6), 2 speeds (N, 6), 4 the condition bound (N,).  ``lo``, ``hi``
-    (6,) leg limits (empty: none).  The poses whose bound is not below ``screen`` (NaN
-    included) are the candidates: their indices go to ``cand`` (K,) while it has room.
-    Returns ``(candidates, unreachable, first_n, first_leg, first_length)``: how many
-    candidates, how many poses need a length outside the limits, and the first such (pose,
-    leg, length) in row-major order (-1 if none).
+    (6,) leg limits (empty: none).  ``P`` (PLAUS_SIZE,) the plausibility screen's table
+    (empty: no screen).  The poses whose bound is not below ``screen`` (NaN included) are
+    the candidates: their indices go to ``cand`` (K,) while it has room.  Returns
+    ``(candidates, unreachable, first_n, first_leg, first_length, suspects)``: how many
+    candidates, how many poses need a length outside the limits, the first such (pose, leg,
+    length) in row-major order (-1 if none), and how many poses the plausibility screen
+    could not clear (see ``_lanes_gen.plausibility_body``).
     """
     want_lengths = flags & 1
     want_speeds = flags & 2
     want_bound = flags & 4
     limits = lo.shape[0] == 6
+    plausible = P.shape[0] == PLAUS_SIZE
+    suspects = 0
     room = cand.shape[0]
     B = np.empty((N_IN + N_OUT) * W)
     for r in range(21):
@@ -156,6 +163,10 @@ def _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, ca
         lane_forces(B, m, C)
         if want_speeds:
             lane_speeds(B, m, C)
+        if plausible:
+            lane_plausible(B, m, C, P)
+            for k in range(m):
+                suspects += 0 if B[_OUT_PLAUS * W + k] > 0.0 else 1
         for k in range(m):
             for i in range(6):
                 forces[n0 + k, i] = B[(_OUT_F + i) * W + k]
@@ -185,18 +196,18 @@ def _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, ca
                             first_n, first_i, first_len = n0 + k, i, length
                         bad = True
                 unreach += 1 if bad else 0
-    return count, unreach, first_n, first_i, first_len
+    return count, unreach, first_n, first_i, first_len, suspects
 
 
 @njit(**JIT)
-def lean_batch(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, screen):
+def lean_batch(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, screen):
     """All N poses on one thread; see :func:`_range`.  ``candidates > cand.shape[0]``: overflow."""
-    return _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, 0, pose.shape[0],
-                  screen)
+    return _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, 0,
+                  pose.shape[0], screen)
 
 
 @njit(parallel=True, **JIT)
-def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound, cand, flags, screen,
+def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, screen,
                         chunks):
     """As :func:`lean_batch`, the poses split into ``chunks`` ranges run on numba's threads.
 
@@ -207,19 +218,21 @@ def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, forces, lengths, spee
     per = (n + chunks - 1) // chunks
     per = (per + W - 1) // W * W
     room = cand.shape[0] // chunks
-    res = np.zeros((chunks, 5))
+    res = np.zeros((chunks, 6))
     for c in prange(chunks):
         start = min(c * per, n)
         stop = min(start + per, n)
-        k, bad, fn, fi, fl = _range(pose, rate, accel, C, ext, lo, hi, forces, lengths, speeds, bound,
-                                    cand[c * room:(c + 1) * room], flags, start, stop, screen)
+        k, bad, fn, fi, fl, sus = _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound,
+                                         cand[c * room:(c + 1) * room], flags, start, stop, screen)
         res[c, 0] = k
         res[c, 1] = bad
         res[c, 2] = fn
         res[c, 3] = fi
         res[c, 4] = fl
+        res[c, 5] = sus
     count = 0
     unreach = 0
+    suspects = 0
     first_n = -1
     first_i = -1
     first_len = 0.0
@@ -232,9 +245,27 @@ def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, forces, lengths, spee
                 cand[count + j] = cand[c * room + j]
         count += k
         unreach += int(res[c, 1])
+        suspects += int(res[c, 5])
         if first_n < 0 and res[c, 2] >= 0:
             first_n, first_i, first_len = int(res[c, 2]), int(res[c, 3]), res[c, 4]
-    return (-1 if overflow else count), unreach, first_n, first_i, first_len
+    return (-1 if overflow else count), unreach, first_n, first_i, first_len, suspects
+
+
+@njit(**JIT)
+def plausibility_margins(pose, C, P, margin):
+    """The plausibility screen's margin of every pose (N, 6) into margin (N,) (for tests).
+
+    A pose with margin > 0 passes the screen (see ``_lanes_gen.plausibility_body``).
+    """
+    n = pose.shape[0]
+    B = np.zeros((N_IN + N_OUT) * W)
+    ext = np.zeros((1, 21))
+    for n0 in range(0, n, W):
+        m = min(W, n - n0)
+        _fill(pose, pose, pose, ext, n0, m, B)
+        lane_plausible(B, m, C, P)
+        for k in range(m):
+            margin[n0 + k] = B[_OUT_PLAUS * W + k]
 
 
 # -- one pose, for FeedForward ----------------------------------------------------------------
@@ -1173,3 +1204,559 @@ def lane_speeds(B, m, C):
         B[3712 + k] = sp3
         B[3776 + k] = sp4
         B[3840 + k] = sp5
+
+
+@njit(**JIT)
+def lane_plausible(B, m, C, P):
+    """Lanes k < m of B: the plausibility margin plaus (> 0: plausible)."""
+    a00 = C[0]
+    a01 = C[1]
+    a02 = C[2]
+    a10 = C[3]
+    a11 = C[4]
+    a12 = C[5]
+    a20 = C[6]
+    a21 = C[7]
+    a22 = C[8]
+    a30 = C[9]
+    a31 = C[10]
+    a32 = C[11]
+    a40 = C[12]
+    a41 = C[13]
+    a42 = C[14]
+    a50 = C[15]
+    a51 = C[16]
+    a52 = C[17]
+    b00 = C[18]
+    b01 = C[19]
+    b02 = C[20]
+    b10 = C[21]
+    b11 = C[22]
+    b12 = C[23]
+    b20 = C[24]
+    b21 = C[25]
+    b22 = C[26]
+    b30 = C[27]
+    b31 = C[28]
+    b32 = C[29]
+    b40 = C[30]
+    b41 = C[31]
+    b42 = C[32]
+    b50 = C[33]
+    b51 = C[34]
+    b52 = C[35]
+    sx0 = P[0]
+    sy0 = P[1]
+    sz0 = P[2]
+    tp0 = P[3]
+    sx1 = P[4]
+    sy1 = P[5]
+    sz1 = P[6]
+    tp1 = P[7]
+    sx2 = P[8]
+    sy2 = P[9]
+    sz2 = P[10]
+    tp2 = P[11]
+    sx3 = P[12]
+    sy3 = P[13]
+    sz3 = P[14]
+    tp3 = P[15]
+    sx4 = P[16]
+    sy4 = P[17]
+    sz4 = P[18]
+    tp4 = P[19]
+    sx5 = P[20]
+    sy5 = P[21]
+    sz5 = P[22]
+    tp5 = P[23]
+    sx6 = P[24]
+    sy6 = P[25]
+    sz6 = P[26]
+    tp6 = P[27]
+    sx7 = P[28]
+    sy7 = P[29]
+    sz7 = P[30]
+    tp7 = P[31]
+    sx8 = P[32]
+    sy8 = P[33]
+    sz8 = P[34]
+    tp8 = P[35]
+    sx9 = P[36]
+    sy9 = P[37]
+    sz9 = P[38]
+    tp9 = P[39]
+    sx10 = P[40]
+    sy10 = P[41]
+    sz10 = P[42]
+    tp10 = P[43]
+    sx11 = P[44]
+    sy11 = P[45]
+    sz11 = P[46]
+    tp11 = P[47]
+    sx12 = P[48]
+    sy12 = P[49]
+    sz12 = P[50]
+    tp12 = P[51]
+    sx13 = P[52]
+    sy13 = P[53]
+    sz13 = P[54]
+    tp13 = P[55]
+    sx14 = P[56]
+    sy14 = P[57]
+    sz14 = P[58]
+    tp14 = P[59]
+    n0 = P[60]
+    n1 = P[61]
+    n2 = P[62]
+    bh0 = P[63]
+    bh1 = P[64]
+    bh2 = P[65]
+    bh3 = P[66]
+    bh4 = P[67]
+    bh5 = P[68]
+    th0 = P[69]
+    th1 = P[70]
+    th2 = P[71]
+    th3 = P[72]
+    th4 = P[73]
+    th5 = P[74]
+    sh0 = P[75]
+    sh1 = P[76]
+    sh2 = P[77]
+    sh3 = P[78]
+    sh4 = P[79]
+    sh5 = P[80]
+    lg0 = P[81]
+    lg1 = P[82]
+    lg2 = P[83]
+    lg3 = P[84]
+    lg4 = P[85]
+    lg5 = P[86]
+    dx0 = P[87]
+    dy0 = P[88]
+    dz0 = P[89]
+    dx1 = P[90]
+    dy1 = P[91]
+    dz1 = P[92]
+    dx2 = P[93]
+    dy2 = P[94]
+    dz2 = P[95]
+    dx3 = P[96]
+    dy3 = P[97]
+    dz3 = P[98]
+    dx4 = P[99]
+    dy4 = P[100]
+    dz4 = P[101]
+    dx5 = P[102]
+    dy5 = P[103]
+    dz5 = P[104]
+    dx6 = P[105]
+    dy6 = P[106]
+    dz6 = P[107]
+    dx7 = P[108]
+    dy7 = P[109]
+    dz7 = P[110]
+    dx8 = P[111]
+    dy8 = P[112]
+    dz8 = P[113]
+    dx9 = P[114]
+    dy9 = P[115]
+    dz9 = P[116]
+    dx10 = P[117]
+    dy10 = P[118]
+    dz10 = P[119]
+    dx11 = P[120]
+    dy11 = P[121]
+    dz11 = P[122]
+    dx12 = P[123]
+    dy12 = P[124]
+    dz12 = P[125]
+    dx13 = P[126]
+    dy13 = P[127]
+    dz13 = P[128]
+    dx14 = P[129]
+    dy14 = P[130]
+    dz14 = P[131]
+    hw = P[132]
+    for k in range(m):
+        x = B[0 + k]
+        y = B[64 + k]
+        z = B[128 + k]
+        cf = B[192 + k]
+        sf = B[256 + k]
+        ct = B[320 + k]
+        st = B[384 + k]
+        cp = B[448 + k]
+        sp = B[512 + k]
+        R00 = cp * ct
+        R01 = cp * st * sf - sp * cf
+        R02 = cp * st * cf + sp * sf
+        R10 = sp * ct
+        R11 = sp * st * sf + cp * cf
+        R12 = sp * st * cf - cp * sf
+        R20 = -st
+        R21 = ct * sf
+        R22 = ct * cf
+        r0x = R00 * a00 + R01 * a01 + R02 * a02
+        r0y = R10 * a00 + R11 * a01 + R12 * a02
+        r0z = R20 * a00 + R21 * a01 + R22 * a02
+        l0x = x + r0x - b00
+        l0y = y + r0y - b01
+        l0z = z + r0z - b02
+        q0 = l0x * l0x + l0y * l0y + l0z * l0z
+        r1x = R00 * a10 + R01 * a11 + R02 * a12
+        r1y = R10 * a10 + R11 * a11 + R12 * a12
+        r1z = R20 * a10 + R21 * a11 + R22 * a12
+        l1x = x + r1x - b10
+        l1y = y + r1y - b11
+        l1z = z + r1z - b12
+        q1 = l1x * l1x + l1y * l1y + l1z * l1z
+        r2x = R00 * a20 + R01 * a21 + R02 * a22
+        r2y = R10 * a20 + R11 * a21 + R12 * a22
+        r2z = R20 * a20 + R21 * a21 + R22 * a22
+        l2x = x + r2x - b20
+        l2y = y + r2y - b21
+        l2z = z + r2z - b22
+        q2 = l2x * l2x + l2y * l2y + l2z * l2z
+        r3x = R00 * a30 + R01 * a31 + R02 * a32
+        r3y = R10 * a30 + R11 * a31 + R12 * a32
+        r3z = R20 * a30 + R21 * a31 + R22 * a32
+        l3x = x + r3x - b30
+        l3y = y + r3y - b31
+        l3z = z + r3z - b32
+        q3 = l3x * l3x + l3y * l3y + l3z * l3z
+        r4x = R00 * a40 + R01 * a41 + R02 * a42
+        r4y = R10 * a40 + R11 * a41 + R12 * a42
+        r4z = R20 * a40 + R21 * a41 + R22 * a42
+        l4x = x + r4x - b40
+        l4y = y + r4y - b41
+        l4z = z + r4z - b42
+        q4 = l4x * l4x + l4y * l4y + l4z * l4z
+        r5x = R00 * a50 + R01 * a51 + R02 * a52
+        r5y = R10 * a50 + R11 * a51 + R12 * a52
+        r5z = R20 * a50 + R21 * a51 + R22 * a52
+        l5x = x + r5x - b50
+        l5y = y + r5y - b51
+        l5z = z + r5z - b52
+        q5 = l5x * l5x + l5y * l5y + l5z * l5z
+        plaus = q0 - sh0
+        v = lg0 - q0
+        plaus = v if v < plaus else plaus
+        v = q1 - sh1
+        plaus = v if v < plaus else plaus
+        v = lg1 - q1
+        plaus = v if v < plaus else plaus
+        v = q2 - sh2
+        plaus = v if v < plaus else plaus
+        v = lg2 - q2
+        plaus = v if v < plaus else plaus
+        v = q3 - sh3
+        plaus = v if v < plaus else plaus
+        v = lg3 - q3
+        plaus = v if v < plaus else plaus
+        v = q4 - sh4
+        plaus = v if v < plaus else plaus
+        v = lg4 - q4
+        plaus = v if v < plaus else plaus
+        v = q5 - sh5
+        plaus = v if v < plaus else plaus
+        v = lg5 - q5
+        plaus = v if v < plaus else plaus
+        v = bh0 + (l0x * n0 + l0y * n1 + l0z * n2) - th0
+        plaus = v if v < plaus else plaus
+        v = bh1 + (l1x * n0 + l1y * n1 + l1z * n2) - th1
+        plaus = v if v < plaus else plaus
+        v = bh2 + (l2x * n0 + l2y * n1 + l2z * n2) - th2
+        plaus = v if v < plaus else plaus
+        v = bh3 + (l3x * n0 + l3y * n1 + l3z * n2) - th3
+        plaus = v if v < plaus else plaus
+        v = bh4 + (l4x * n0 + l4y * n1 + l4z * n2) - th4
+        plaus = v if v < plaus else plaus
+        v = bh5 + (l5x * n0 + l5y * n1 + l5z * n2) - th5
+        plaus = v if v < plaus else plaus
+        cx = l0y * l1z - l0z * l1y
+        cy = l0z * l1x - l0x * l1z
+        cz = l0x * l1y - l0y * l1x
+        side = (sx0 * cx + sy0 * cy + sz0 * cz) - tp0 * (q0 + q1)
+        bb = l0x * l1x + l0y * l1y + l0z * l1z
+        dd = l0x * dx0 + l0y * dy0 + l0z * dz0
+        ee = l1x * dx0 + l1y * dy0 + l1z * dz0
+        qq = q0 * q1
+        den = qq - bb * bb
+        sn = dd * q1 - bb * ee
+        tn = bb * dd - q0 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l0y * l2z - l0z * l2y
+        cy = l0z * l2x - l0x * l2z
+        cz = l0x * l2y - l0y * l2x
+        side = (sx1 * cx + sy1 * cy + sz1 * cz) - tp1 * (q0 + q2)
+        bb = l0x * l2x + l0y * l2y + l0z * l2z
+        dd = l0x * dx1 + l0y * dy1 + l0z * dz1
+        ee = l2x * dx1 + l2y * dy1 + l2z * dz1
+        qq = q0 * q2
+        den = qq - bb * bb
+        sn = dd * q2 - bb * ee
+        tn = bb * dd - q0 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l0y * l3z - l0z * l3y
+        cy = l0z * l3x - l0x * l3z
+        cz = l0x * l3y - l0y * l3x
+        side = (sx2 * cx + sy2 * cy + sz2 * cz) - tp2 * (q0 + q3)
+        bb = l0x * l3x + l0y * l3y + l0z * l3z
+        dd = l0x * dx2 + l0y * dy2 + l0z * dz2
+        ee = l3x * dx2 + l3y * dy2 + l3z * dz2
+        qq = q0 * q3
+        den = qq - bb * bb
+        sn = dd * q3 - bb * ee
+        tn = bb * dd - q0 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l0y * l4z - l0z * l4y
+        cy = l0z * l4x - l0x * l4z
+        cz = l0x * l4y - l0y * l4x
+        side = (sx3 * cx + sy3 * cy + sz3 * cz) - tp3 * (q0 + q4)
+        bb = l0x * l4x + l0y * l4y + l0z * l4z
+        dd = l0x * dx3 + l0y * dy3 + l0z * dz3
+        ee = l4x * dx3 + l4y * dy3 + l4z * dz3
+        qq = q0 * q4
+        den = qq - bb * bb
+        sn = dd * q4 - bb * ee
+        tn = bb * dd - q0 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l0y * l5z - l0z * l5y
+        cy = l0z * l5x - l0x * l5z
+        cz = l0x * l5y - l0y * l5x
+        side = (sx4 * cx + sy4 * cy + sz4 * cz) - tp4 * (q0 + q5)
+        bb = l0x * l5x + l0y * l5y + l0z * l5z
+        dd = l0x * dx4 + l0y * dy4 + l0z * dz4
+        ee = l5x * dx4 + l5y * dy4 + l5z * dz4
+        qq = q0 * q5
+        den = qq - bb * bb
+        sn = dd * q5 - bb * ee
+        tn = bb * dd - q0 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l1y * l2z - l1z * l2y
+        cy = l1z * l2x - l1x * l2z
+        cz = l1x * l2y - l1y * l2x
+        side = (sx5 * cx + sy5 * cy + sz5 * cz) - tp5 * (q1 + q2)
+        bb = l1x * l2x + l1y * l2y + l1z * l2z
+        dd = l1x * dx5 + l1y * dy5 + l1z * dz5
+        ee = l2x * dx5 + l2y * dy5 + l2z * dz5
+        qq = q1 * q2
+        den = qq - bb * bb
+        sn = dd * q2 - bb * ee
+        tn = bb * dd - q1 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l1y * l3z - l1z * l3y
+        cy = l1z * l3x - l1x * l3z
+        cz = l1x * l3y - l1y * l3x
+        side = (sx6 * cx + sy6 * cy + sz6 * cz) - tp6 * (q1 + q3)
+        bb = l1x * l3x + l1y * l3y + l1z * l3z
+        dd = l1x * dx6 + l1y * dy6 + l1z * dz6
+        ee = l3x * dx6 + l3y * dy6 + l3z * dz6
+        qq = q1 * q3
+        den = qq - bb * bb
+        sn = dd * q3 - bb * ee
+        tn = bb * dd - q1 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l1y * l4z - l1z * l4y
+        cy = l1z * l4x - l1x * l4z
+        cz = l1x * l4y - l1y * l4x
+        side = (sx7 * cx + sy7 * cy + sz7 * cz) - tp7 * (q1 + q4)
+        bb = l1x * l4x + l1y * l4y + l1z * l4z
+        dd = l1x * dx7 + l1y * dy7 + l1z * dz7
+        ee = l4x * dx7 + l4y * dy7 + l4z * dz7
+        qq = q1 * q4
+        den = qq - bb * bb
+        sn = dd * q4 - bb * ee
+        tn = bb * dd - q1 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l1y * l5z - l1z * l5y
+        cy = l1z * l5x - l1x * l5z
+        cz = l1x * l5y - l1y * l5x
+        side = (sx8 * cx + sy8 * cy + sz8 * cz) - tp8 * (q1 + q5)
+        bb = l1x * l5x + l1y * l5y + l1z * l5z
+        dd = l1x * dx8 + l1y * dy8 + l1z * dz8
+        ee = l5x * dx8 + l5y * dy8 + l5z * dz8
+        qq = q1 * q5
+        den = qq - bb * bb
+        sn = dd * q5 - bb * ee
+        tn = bb * dd - q1 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l2y * l3z - l2z * l3y
+        cy = l2z * l3x - l2x * l3z
+        cz = l2x * l3y - l2y * l3x
+        side = (sx9 * cx + sy9 * cy + sz9 * cz) - tp9 * (q2 + q3)
+        bb = l2x * l3x + l2y * l3y + l2z * l3z
+        dd = l2x * dx9 + l2y * dy9 + l2z * dz9
+        ee = l3x * dx9 + l3y * dy9 + l3z * dz9
+        qq = q2 * q3
+        den = qq - bb * bb
+        sn = dd * q3 - bb * ee
+        tn = bb * dd - q2 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l2y * l4z - l2z * l4y
+        cy = l2z * l4x - l2x * l4z
+        cz = l2x * l4y - l2y * l4x
+        side = (sx10 * cx + sy10 * cy + sz10 * cz) - tp10 * (q2 + q4)
+        bb = l2x * l4x + l2y * l4y + l2z * l4z
+        dd = l2x * dx10 + l2y * dy10 + l2z * dz10
+        ee = l4x * dx10 + l4y * dy10 + l4z * dz10
+        qq = q2 * q4
+        den = qq - bb * bb
+        sn = dd * q4 - bb * ee
+        tn = bb * dd - q2 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l2y * l5z - l2z * l5y
+        cy = l2z * l5x - l2x * l5z
+        cz = l2x * l5y - l2y * l5x
+        side = (sx11 * cx + sy11 * cy + sz11 * cz) - tp11 * (q2 + q5)
+        bb = l2x * l5x + l2y * l5y + l2z * l5z
+        dd = l2x * dx11 + l2y * dy11 + l2z * dz11
+        ee = l5x * dx11 + l5y * dy11 + l5z * dz11
+        qq = q2 * q5
+        den = qq - bb * bb
+        sn = dd * q5 - bb * ee
+        tn = bb * dd - q2 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l3y * l4z - l3z * l4y
+        cy = l3z * l4x - l3x * l4z
+        cz = l3x * l4y - l3y * l4x
+        side = (sx12 * cx + sy12 * cy + sz12 * cz) - tp12 * (q3 + q4)
+        bb = l3x * l4x + l3y * l4y + l3z * l4z
+        dd = l3x * dx12 + l3y * dy12 + l3z * dz12
+        ee = l4x * dx12 + l4y * dy12 + l4z * dz12
+        qq = q3 * q4
+        den = qq - bb * bb
+        sn = dd * q4 - bb * ee
+        tn = bb * dd - q3 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l3y * l5z - l3z * l5y
+        cy = l3z * l5x - l3x * l5z
+        cz = l3x * l5y - l3y * l5x
+        side = (sx13 * cx + sy13 * cy + sz13 * cz) - tp13 * (q3 + q5)
+        bb = l3x * l5x + l3y * l5y + l3z * l5z
+        dd = l3x * dx13 + l3y * dy13 + l3z * dz13
+        ee = l5x * dx13 + l5y * dy13 + l5z * dz13
+        qq = q3 * q5
+        den = qq - bb * bb
+        sn = dd * q5 - bb * ee
+        tn = bb * dd - q3 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        cx = l4y * l5z - l4z * l5y
+        cy = l4z * l5x - l4x * l5z
+        cz = l4x * l5y - l4y * l5x
+        side = (sx14 * cx + sy14 * cy + sz14 * cz) - tp14 * (q4 + q5)
+        bb = l4x * l5x + l4y * l5y + l4z * l5z
+        dd = l4x * dx14 + l4y * dy14 + l4z * dz14
+        ee = l5x * dx14 + l5y * dy14 + l5z * dz14
+        qq = q4 * q5
+        den = qq - bb * bb
+        sn = dd * q5 - bb * ee
+        tn = bb * dd - q4 * ee
+        hd = 0.5 * den
+        o1 = abs(sn - hd)
+        o2 = abs(tn - hd)
+        off = (o1 if o1 > o2 else o2) - hw * den
+        v = den - 1e-09 * qq
+        off = v if v < off else off
+        v = side if side > off else off
+        plaus = v if v < plaus else plaus
+        B[3904 + k] = plaus

@@ -15,7 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from ..errors import ArgumentError, ArgumentTypeError, ShapeError
-from ..kinematics.inverse import cond2, kinematics_arrays, raise_singular, unreachable_error
+from ..kinematics.inverse import (_CROSSING_MARGIN, _plausible_data, check_reachable, cond2, kinematics_arrays,
+                                  raise_singular, unreachable_error)
 from ..model.hexapod import Hexapod
 from ..model.loads import ExternalLoad, stack_loads
 
@@ -93,6 +94,39 @@ def pack_loads(loads: Sequence[ExternalLoad], n: int) -> np.ndarray:
     return ext
 
 
+#: Tolerances of the in-kernel plausibility screen: its margins are shrunk by these (relative)
+#: so that rounding (its leg vectors are computed differently from ``kinematics_arrays``) can
+#: only send a pose to the exact check, never let an implausible one through.
+_SIDE_TOL = 1e-9
+_LENGTH_TOL = 1e-9
+_INSIDE_SLACK = 1e-6
+
+
+def pack_plausibility(hexapod: Hexapod) -> np.ndarray:
+    """The lean kernel's plausibility table (``_lanes_gen.PLAUS``) for a hexapod without leg limits.
+
+    The data of :func:`hexadyn.kinematics.inverse.check_reachable`, with each pair's base
+    offset signed by its neutral signed volume (zero for the pairs not checked, whose
+    tolerance is -1 so that they always pass) and the tolerances above.  Cached on the hexapod.
+    """
+    cached = hexapod.__dict__.get("_lean_plausible")
+    if cached is not None:
+        return cached
+    data = _plausible_data(hexapod)
+    pairs = np.empty((15, 4))
+    pairs[:, :3] = data.d * (np.sign(data.side0) * data.valid)[:, None]
+    pairs[:, 3] = np.where(data.valid, 0.5 * _SIDE_TOL * np.linalg.norm(data.d, axis=1), -1.0)
+    if data.has_plane:
+        plane = np.concatenate([data.normal, data.base_height, _SIDE_TOL * (np.abs(data.base_height) + data.long)])
+    else:
+        plane = np.concatenate([np.zeros(3), np.ones(6), np.zeros(6)])
+    lengths = np.concatenate([(data.short * (1 + _LENGTH_TOL)) ** 2, (data.long * (1 - _LENGTH_TOL)) ** 2])
+    margin = _CROSSING_MARGIN - _INSIDE_SLACK
+    table = np.concatenate([pairs.ravel(), plane, lengths, data.d.ravel(), [0.5 - margin]]).astype(np.float64)
+    object.__setattr__(hexapod, "_lean_plausible", table)
+    return table
+
+
 def _limits(hexapod: Hexapod) -> tuple[np.ndarray, np.ndarray]:
     if hexapod.leg_limits is None:
         return np.empty(0), np.empty(0)
@@ -120,11 +154,15 @@ def _threads(parallel: bool | None, n: int) -> int:
     return 0 if threads < 2 else 4 * threads
 
 
-def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time, outputs, out, parallel):
+def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time, outputs, out, parallel,
+               name="motion"):
     """Fast path on validated (N, 6) arrays; returns (forces, lengths, speeds, singular).
 
     ``outputs`` a set of names from :data:`OUTPUTS`; ``out`` a mapping name -> (N, 6) buffer.
-    Raises as :func:`~hexadyn.inverse_dynamics` does, with the same messages.
+    Raises as :func:`~hexadyn.inverse_dynamics` does, with the same messages.  Without leg
+    limits the kernel screens plausibility in the same pass; only if some pose fails the
+    cheap screen does the exact check (:func:`~hexadyn.kinematics.inverse.check_reachable`,
+    whose error names ``name``) run over the batch.
     """
     from .._kernels import lean  # here: numba loads with the first computation, not at import
 
@@ -136,15 +174,19 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
     C = pack_constants(hexapod, g)
     ext = pack_loads(loads, n)
     lo, hi = _limits(hexapod)
+    P = pack_plausibility(hexapod) if hexapod.leg_limits is None else np.empty(0)
     screen = lean.SCREEN * float(max_condition)
     chunks = _threads(parallel, n)
-    args = (q, qd, qdd, C, ext, lo, hi, forces, lengths, speeds, np.empty(0))
+    args = (q, qd, qdd, C, ext, lo, hi, P, forces, lengths, speeds, np.empty(0))
     cand = np.empty(CANDIDATE_ROOM * max(chunks, 1), dtype=np.int64)
     if chunks:
         res = lean.lean_batch_parallel(*args, cand, flags, screen, chunks)
     else:
         res = lean.lean_batch(*args, cand, flags, screen)
-    candidates, unreachable, first_n, first_leg, first_length = res
+    candidates, unreachable, first_n, first_leg, first_length, suspects = res
+    if suspects:  # the exact plausibility check, as the full path runs it (raises there)
+        L, _, _, J = kinematics_arrays(hexapod, q)
+        check_reachable(hexapod, L, time, q, jacobian=J, euler=True, name=name)
     if candidates < 0 or candidates > cand.shape[0]:  # more candidates than room: again, with room for all
         cand = np.empty(n, dtype=np.int64)
         candidates = lean.lean_batch(*args, cand, flags, screen)[0]

@@ -31,7 +31,7 @@ from ..errors import ArgumentError, ModelError, MotionTypeError, ShapeError, opt
 from ..model.actuators import Actuator
 from .actuation import ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
-from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, kinematics_arrays, raise_singular, singular_samples
+from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
 from .fast import LegForceResult, check_outputs, solve_lean
 from ..kinematics.motion import POSE_COLUMNS, Motion
@@ -373,10 +373,7 @@ def _fast(hexapod, motion, loads, g, max_condition, on_singular, outputs, out, p
     names, out = check_outputs(outputs, out)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
     loads = tuple(loads)
-    if hexapod.legs is None:
-        if hexapod.leg_limits is None:  # the lean kernel checks leg limits, not plausibility
-            L, _, _, J = kinematics_arrays(hexapod, q)
-            check_reachable(hexapod, L, motion.time, q, jacobian=J, euler=True, name="motion")
+    if hexapod.legs is None:  # the lean kernel checks leg limits or plausibility in its pass
         forces, lengths, speeds, singular = solve_lean(
             hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time, names, out, parallel
         )
