@@ -17,8 +17,10 @@ import os
 import re
 import time
 
+import numba
 import numpy as np
 from _timing import best_of
+from numba import njit, prange
 from bench_inverse_dynamics import numpy_per_pose, random_motion
 
 import hexadyn
@@ -53,6 +55,54 @@ def kernel_flops() -> dict[str, int]:
     return counts
 
 
+def _screen_outside(hexapod, motion, load, out):
+    """The fast path as it was before the screen moved into the kernel (issue 13, part 1)."""
+    from hexadyn.kinematics.inverse import check_reachable, kinematics_arrays
+
+    L, _, _, J = kinematics_arrays(hexapod, motion.pose)
+    check_reachable(hexapod, L, motion.time, motion.pose, jacobian=J, euler=True, name="motion")
+    return inverse_dynamics(hexapod.with_leg_limits((1e-9, 1e9)), motion, loads=load, outputs=("leg_forces",),
+                            parallel=False, out={"leg_forces": out})
+
+
+def best_pair(fn1, fn2, repeat: int) -> tuple[float, float]:
+    """Best wall times of fn1 and fn2, interleaved (both see the same load of the machine)."""
+    b1 = b2 = np.inf
+    for _ in range(repeat):
+        b1 = min(b1, best_of(fn1, 1))
+        b2 = min(b2, best_of(fn2, 1))
+    return b1, b2
+
+
+@njit
+def _spin_range(a, b):
+    s = 0.0
+    for i in range(a, b):
+        v = float(i)
+        for _ in range(50):
+            v = v * 0.999999 + 1e-7
+        s += v
+    return s
+
+
+def _spin(n):
+    return _spin_range(0, n)
+
+
+@njit(parallel=True)
+def _spin_chunks(n, chunks):
+    per = (n + chunks - 1) // chunks
+    out = np.zeros(chunks)
+    for c in prange(chunks):
+        out[c] = _spin_range(c * per, min(n, (c + 1) * per))
+    return out.sum()
+
+
+def _spin_parallel(n):
+    with numba.parallel_chunksize(1):
+        return _spin_chunks(n, 8 * numba.get_num_threads())
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="smaller sizes (smoke run)")
@@ -72,11 +122,16 @@ def main() -> None:
     inverse_dynamics(hexapod, warm, loads=load)
     ff = FeedForward(hexapod, loads=load)
     ff(warm.pose[0])
+    _spin(10), _spin_parallel(10)
+    spin_each = best_of(lambda: _spin(200_000), 3) / 200_000
 
     print(f"hexadyn {hexadyn.__version__} fast-path benchmark (massless legs, payload, one external load); "
           f"numba threads: {__import__('numba').get_num_threads()}, cpus: {os.cpu_count()}; best of {reps}")
     motion = random_motion(hexapod, n_big, rng)
     out = np.empty((n_big, 6))
+    L0 = hexapod.neutral_leg_lengths
+    limited = hexapod.with_leg_limits(np.column_stack([0.2 * L0, 3.0 * L0]))  # wide: never reached
+    inverse_dynamics(limited, warm, loads=load, outputs=forces_only, parallel=False)
     cases = [
         ("today: inverse_dynamics (full result)", lambda: inverse_dynamics(hexapod, motion, loads=load)),
         ("fast path, forces only, 1 thread",
@@ -84,6 +139,10 @@ def main() -> None:
         ("  the same into out= buffers",
          lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=forces_only, parallel=False,
                                   out={"leg_forces": out})),
+        ("  with leg limits (no plausibility screen)",
+         lambda: inverse_dynamics(limited, motion, loads=load, outputs=forces_only, parallel=False,
+                                  out={"leg_forces": out})),
+        ("  screen outside the kernel (before #13.1)", lambda: _screen_outside(hexapod, motion, load, out)),
         ("fast path, forces+lengths+speeds, 1 thr",
          lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=full, parallel=False)),
     ]
@@ -106,13 +165,19 @@ def main() -> None:
     print(f"forces only, into out= (best of wall and cpu): {rate / 1e6:.2f} M/s = {rate / SCALAR_BOUND:.0%} of the scalar bound "
           f"({SCALAR_BOUND / 1e6:.1f} M/s), {rate / SIMD_BOUND:.0%} of the SIMD bound ({SIMD_BOUND / 1e6:.0f} M/s)")
 
-    print(f"\n{'threads (forces only, into out=)':<42}{'N':>10}{'1 thread':>11}{'all':>11}{'ratio':>10}")
+    print(f"\n{'threads (forces only, into out=), wall':<42}{'N':>10}{'1 thread':>11}{'all':>11}{'ratio':>10}"
+          f"{'machine':>10}")
+    print("(machine: the same ratio for a trivially parallel loop of the same duration, measured alongside: what "
+          "the shared cores gave at that moment)")
     for n in (10_000, 100_000, n_big):
         m = motion[:n] if n < n_big else motion
         buf = {"leg_forces": np.empty((n, 6))}
-        t1 = best_of(lambda: inverse_dynamics(hexapod, m, loads=load, outputs=forces_only, parallel=False, out=buf), reps)
-        t2 = best_of(lambda: inverse_dynamics(hexapod, m, loads=load, outputs=forces_only, parallel=True, out=buf), reps)
-        print(f"{'':<42}{n:>10}{n / t1 / 1e6:>9.2f}M/s{n / t2 / 1e6:>8.2f}M/s{t1 / t2:>9.2f}x")
+        t1, t2 = best_pair(lambda: inverse_dynamics(hexapod, m, loads=load, outputs=forces_only, parallel=False, out=buf),
+                           lambda: inverse_dynamics(hexapod, m, loads=load, outputs=forces_only, parallel=True, out=buf),
+                           3 * reps)
+        work = max(1, int(t1 / spin_each))  # about as long as the single-thread run
+        r1, r2 = best_pair(lambda: _spin(work), lambda: _spin_parallel(work), 3 * reps)
+        print(f"{'':<42}{n:>10}{n / t1 / 1e6:>9.2f}M/s{n / t2 / 1e6:>8.2f}M/s{t1 / t2:>9.2f}x{r1 / r2:>9.2f}x")
     del motion, out
 
     one = random_motion(hexapod, 1, rng)

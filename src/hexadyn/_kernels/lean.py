@@ -211,14 +211,16 @@ def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, s
                         chunks):
     """As :func:`lean_batch`, the poses split into ``chunks`` ranges run on numba's threads.
 
-    Each chunk keeps its candidates in its share of ``cand``; they are gathered to the front
-    in pose order.  Returns ``candidates = -1`` if a chunk ran out of room.
+    Call it under ``numba.parallel_chunksize(1)``: the chunks are then handed out one at a
+    time (a dynamic schedule), so a thread slowed by other load on its core takes fewer.  Each chunk keeps
+    its candidates in its share of ``cand``; they are gathered to the front in pose order.
+    Returns ``candidates = -1`` if a chunk ran out of room.
     """
     n = pose.shape[0]
     per = (n + chunks - 1) // chunks
     per = (per + W - 1) // W * W
     room = cand.shape[0] // chunks
-    res = np.zeros((chunks, 6))
+    res = np.zeros((chunks, 8))  # a row of 64 bytes per chunk: one cache line each
     for c in prange(chunks):
         start = min(c * per, n)
         stop = min(start + per, n)

@@ -25,9 +25,12 @@ __all__ = ["OUTPUTS", "LegForceResult", "PARALLEL_MIN_POSES"]
 #: Quantities the fast path can return (``inverse_dynamics(..., outputs=...)``).
 OUTPUTS = ("leg_forces", "leg_lengths", "leg_velocities")
 
-#: Batch size from which ``parallel=None`` runs the fast path on all of numba's threads:
-#: below it, waking the threads costs more than they save (measured: benchmarks/bench_fast_path.py).
-PARALLEL_MIN_POSES = 200_000
+#: Batch size from which ``parallel=None`` runs the fast path on all of numba's threads.
+#: Once numba's threads exist (the first parallel call starts them, about 7 ms) waking them
+#: costs tens of microseconds, and 2 threads already halve the time of 10,000 poses on an
+#: idle machine; on a loaded one a thread may wait for its core, so the default stays above
+#: that (measured: benchmarks/bench_fast_path.py).
+PARALLEL_MIN_POSES = 50_000
 
 #: Room per thread for the indices of poses the condition screen passes on to the SVD
 #: (normally none; when more, the batch runs once more with room for all).
@@ -144,6 +147,13 @@ def _buffer(out: Mapping[str, np.ndarray], name: str, n: int) -> np.ndarray:
     return arr
 
 
+#: Poses per chunk of the parallel kernel (0.2-0.5 ms of work on one core): chunks small
+#: enough that the dynamic schedule balances threads slowed by other load, large enough
+#: that handing them out costs nothing.  At most CHUNKS_PER_THREAD chunks per thread.
+CHUNK_POSES = 4096
+CHUNKS_PER_THREAD = 32
+
+
 def _threads(parallel: bool | None, n: int) -> int:
     """Chunks for the parallel kernel (0: run serially)."""
     if parallel is False or (parallel is None and n < PARALLEL_MIN_POSES):
@@ -151,7 +161,9 @@ def _threads(parallel: bool | None, n: int) -> int:
     import numba
 
     threads = numba.get_num_threads()
-    return 0 if threads < 2 else 4 * threads
+    if threads < 2:
+        return 0
+    return int(min(max(-(-n // CHUNK_POSES), threads), CHUNKS_PER_THREAD * threads))
 
 
 def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time, outputs, out, parallel,
@@ -180,7 +192,10 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
     args = (q, qd, qdd, C, ext, lo, hi, P, forces, lengths, speeds, np.empty(0))
     cand = np.empty(CANDIDATE_ROOM * max(chunks, 1), dtype=np.int64)
     if chunks:
-        res = lean.lean_batch_parallel(*args, cand, flags, screen, chunks)
+        import numba
+
+        with numba.parallel_chunksize(1):  # dynamic schedule: one chunk at a time per thread
+            res = lean.lean_batch_parallel(*args, cand, flags, screen, chunks)
     else:
         res = lean.lean_batch(*args, cand, flags, screen)
     candidates, unreachable, first_n, first_leg, first_length, suspects = res
