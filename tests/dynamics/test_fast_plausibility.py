@@ -138,3 +138,61 @@ def test_forces_do_not_depend_on_the_screen(seed, monkeypatch):
     assert np.all(_margins(fresh, m.pose) <= 0.0)
     checked = inverse_dynamics(fresh, m, outputs=("leg_forces",), on_singular="nan").leg_forces
     np.testing.assert_array_equal(screened, checked)
+
+
+# -- leg_forces of one pose: the pre-bound call ------------------------------------------------
+def _leg_model(rng):
+    from hexadyn import LegModel
+
+    return LegModel(cylinder_mass=rng.uniform(0.1, 1.0), cylinder_com=rng.uniform(0.02, 0.1),
+                    piston_mass=rng.uniform(0.05, 0.5), piston_com=rng.uniform(0.02, 0.1))
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_one_pose_leg_forces_are_the_full_paths_bit_for_bit(seed):
+    rng = np.random.default_rng(400 + seed)
+    hexapod = random_hexapod(rng)
+    variants = [hexapod, hexapod.with_leg_limits((1e-3, 10.0)), hexapod.with_legs(_leg_model(rng))]
+    for h in variants:
+        q = random_poses(rng, h, 20)
+        qd, qdd = rng.normal(0, 1, (20, 6)), rng.normal(0, 9, (20, 6))
+        gravity = float(rng.uniform(0, 20))
+        full = leg_forces(h, q, qd, qdd, gravity=gravity)  # the batch form: the full path
+        for k in range(20):
+            np.testing.assert_array_equal(leg_forces(h, q[k], qd[k], qdd[k], gravity=gravity), full[k])
+        np.testing.assert_array_equal(leg_forces(h, q[0]), leg_forces(h, q[:1])[0])
+
+
+def _same_error(fn_one, fn_full, kind):
+    with pytest.raises(kind) as one:
+        fn_one()
+    with pytest.raises(kind) as full:
+        fn_full()
+    assert type(one.value) is type(full.value)
+    assert str(one.value) == str(full.value)
+
+
+def test_one_pose_leg_forces_errors_are_the_full_paths(tanaka):
+    """The reference: the same call with lists (not float64 arrays), which takes the full path."""
+    from hexadyn import ModelError, MotionError, SingularPoseError
+
+    def both(h, pose, rate=None, kind=UnreachablePoseError, **kw):
+        _same_error(lambda: leg_forces(h, pose, rate, **kw),
+                    lambda: leg_forces(h, pose.tolist(), None if rate is None else rate.tolist(), **kw), kind)
+
+    bad = tanaka.neutral_pose.copy()
+    bad[2] = np.nan
+    both(tanaka, bad, kind=MotionError)
+    rate = np.zeros(6)
+    rate[4] = np.inf
+    both(tanaka, tanaka.neutral_pose, rate, kind=MotionError)
+    both(tanaka, tanaka.neutral_pose + [0, 0, -0.2, 0, 0, 0])  # through the base plane
+    both(tanaka, tanaka.neutral_pose + [11 * tanaka.neutral_leg_lengths.max(), 0, 0, 0, 0, 0])  # too long
+    both(tanaka.with_leg_limits((0.18, 0.21)), tanaka.neutral_pose + [0, 0, 0.05, 0, 0, 0])
+    both(tanaka, tanaka.neutral_pose, kind=ModelError, max_condition=0.5)
+    both(tanaka, tanaka.neutral_pose, kind=ModelError, gravity=float("nan"))
+    wide = tanaka.with_leg_limits((0.01, 1.0))  # yaw 90 deg: singular (implausible without limits)
+    sing = wide.neutral_pose.copy()
+    sing[5] = np.pi / 2
+    both(wide, sing, kind=SingularPoseError)
+    both(tanaka, sing, kind=SingularPoseError)

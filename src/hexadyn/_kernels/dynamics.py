@@ -4,9 +4,12 @@ legs' inertia, the actuator forces from ``J^T F = w``).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
+from . import lean
 from ._jit import JIT
 from .geometry import _legs, _load_sample
 from .linalg import _solve_wrenches
@@ -248,3 +251,107 @@ def inverse_dynamics_batch(
         cond1[n] = _solve_wrenches(J, n, M, rhs, force_parts)
         for i in range(6):
             forces[n, i] = force_parts[0, n, i] + force_parts[1, n, i] + force_parts[2, n, i]
+
+
+# -- one pose, pre-bound (leg_forces) ---------------------------------------------------------
+#: Layout of a one-pose state (see ``dynamics.inverse._one_pose_state``): joints a, b (6, 3);
+#: mass, COM (3,), inertia (3, 3), gravity (3,); legs (6, 6) and has_legs; leg limits (flag,
+#: lo, hi); the condition screen max_condition / 6; the plausibility flag, the lean kernel's
+#: constants C (52,) and its plausibility table P (lean.PLAUS_SIZE,).
+OP_A, OP_B, OP_MASS, OP_COM, OP_I, OP_G = 0, 18, 36, 37, 40, 49
+OP_LEGS, OP_HAS_LEGS, OP_LIMITS, OP_LO, OP_HI, OP_SCREEN, OP_PLAUS, OP_C = 52, 88, 89, 90, 96, 102, 103, 104
+OP_P = OP_C + lean.N_CONSTANTS
+OP_SIZE = OP_P + lean.PLAUS_SIZE
+#: Scratch floats of :func:`one_pose_forces`, before the lean block buffer.
+_OP_SCRATCH = 6 * 3 + 36 + 2 * 18 + 6 + 54 + 3 + 9 + 12 + 72 + 36 + 18 + 12
+
+
+@njit(**JIT)
+def one_pose_forces(state, pose, rate, accel, out):
+    """Leg forces of one pose (6,) into out (6,), exactly as :func:`inverse_dynamics_batch`.
+
+    The same per-sample steps on views of one scratch allocation (so the forces are the
+    batch kernel's, bit for bit).  Returns 0 if the pose is finite, within the leg limits (or
+    passes the lean plausibility screen, hexapods without limits) and clearly non-singular
+    (1-norm condition number of J^T below ``max_condition / 6``); else 1 and the caller takes
+    the full path, which raises or flags exactly as before.
+    """
+    for j in range(6):
+        if not (math.isfinite(pose[j]) and math.isfinite(rate[j]) and math.isfinite(accel[j])):
+            return 1
+    has_legs = state[OP_HAS_LEGS] != 0.0
+    s = np.empty(_OP_SCRATCH + (lean.N_IN + lean.N_OUT) * lean.W)
+    o = 0
+    lengths = s[o:o + 6].reshape((1, 6))
+    speeds = s[o + 6:o + 12].reshape((1, 6))
+    accels = s[o + 12:o + 18].reshape((1, 6))
+    o += 18
+    J = s[o:o + 36].reshape((1, 6, 6))
+    o += 36
+    wrench = s[o:o + 18].reshape((3, 1, 6))
+    parts = s[o + 18:o + 36].reshape((3, 1, 6))
+    o += 36
+    cond1 = s[o:o + 1]
+    o += 6
+    leg_q = s[o:o + 54].reshape((3, 1, 6, 3))
+    o += 54
+    p = s[o:o + 3]
+    R = s[o + 3:o + 12].reshape((3, 3))
+    tw = s[o + 12:o + 18]
+    twa = s[o + 18:o + 24]
+    o += 24
+    M = s[o:o + 72].reshape((6, 12))
+    o += 72
+    vA = s[o:o + 18].reshape((6, 3))
+    aA = s[o + 18:o + 36].reshape((6, 3))
+    o += 36
+    rhs = s[o:o + 18].reshape((3, 6))
+    o += 18
+    leg_in = s[o:o + 6]
+    leg_g = s[o + 6:o + 12]
+    o += 12
+    a = state[OP_A:OP_A + 18].reshape((6, 3))
+    b = state[OP_B:OP_B + 18].reshape((6, 3))
+    com = state[OP_COM:OP_COM + 3]
+    inertia = state[OP_I:OP_I + 9].reshape((3, 3))
+    legs = state[OP_LEGS:OP_LEGS + 36].reshape((6, 6))
+    gx, gy, gz = state[OP_G], state[OP_G + 1], state[OP_G + 2]
+    q2, qd2, qdd2 = pose.reshape((1, 6)), rate.reshape((1, 6)), accel.reshape((1, 6))
+    no_force = state[0:0].reshape((0, 1, 3))
+    _load_sample(q2, qd2, qdd2, 0, True, p, R, tw, twa)
+    _legs(p, R, tw, twa, 0, a, b, lengths, speeds, accels, J, vA, aA)
+    _platform_wrenches(R, tw, twa, state[OP_MASS], com, inertia, gx, gy, gz, wrench, 0)
+    _load_wrench(R, no_force, no_force, state[0:0].reshape((0, 3)), np.zeros(0, dtype=np.bool_), 0, wrench, 0)
+    for k in range(3):
+        for i in range(6):
+            rhs[k, i] = wrench[k, 0, i]
+    if has_legs:
+        for k in range(6):
+            leg_in[k] = 0.0
+            leg_g[k] = 0.0
+        _leg_dynamics(0, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz, leg_q, leg_in, leg_g)
+        for i in range(6):
+            rhs[0, i] += leg_in[i]
+            rhs[1, i] += leg_g[i]
+    cond1[0] = _solve_wrenches(J, 0, M, rhs, parts)
+    for i in range(6):
+        out[i] = parts[0, 0, i] + parts[1, 0, i] + parts[2, 0, i]
+    if state[OP_LIMITS] != 0.0:
+        for i in range(6):
+            if lengths[0, i] < state[OP_LO + i] or lengths[0, i] > state[OP_HI + i]:
+                return 1
+    if state[OP_PLAUS] != 0.0:
+        B = s[_OP_SCRATCH:]
+        for r in range(3):
+            B[r * lean.W] = pose[r]
+        for j in range(3):
+            sn, cs = lean.sincos(pose[3 + j]) if abs(pose[3 + j]) <= lean.TRIG_LIMIT else (
+                math.sin(pose[3 + j]), math.cos(pose[3 + j]))
+            B[(3 + 2 * j) * lean.W] = cs
+            B[(4 + 2 * j) * lean.W] = sn
+        lean.lane_plausible(B, 1, state[OP_C:OP_C + lean.N_CONSTANTS], state[OP_P:OP_P + lean.PLAUS_SIZE])
+        if not B[lean._OUT_PLAUS * lean.W] > 0.0:
+            return 1
+    if not cond1[0] < state[OP_SCREEN]:
+        return 1
+    return 0

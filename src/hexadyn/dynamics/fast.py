@@ -222,6 +222,89 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
     return forces, (lengths if "leg_lengths" in outputs else None), (speeds if "leg_velocities" in outputs else None), singular
 
 
+_F8 = np.dtype(np.float64)
+_ZERO6 = np.zeros(6)  # the rates and accelerations of a static pose (the kernel only reads it)
+#: Bound one-pose states kept per hexapod (one per gravity and max_condition used).
+_ONE_POSE_STATES = 8
+
+
+def _vec6(x) -> bool:
+    return type(x) is np.ndarray and x.dtype is _F8 and x.shape == (6,) and x.flags.c_contiguous
+
+
+def _one_pose_state(hexapod: Hexapod, gravity, max_condition, gravity_vector, check_max_condition) -> np.ndarray:
+    """The constants of :func:`hexadyn._kernels.dynamics.one_pose_forces` (OP_SIZE,), cached."""
+    from .._kernels import dynamics as kd
+
+    states = hexapod.__dict__.get("_one_pose")
+    if states is None:
+        states = {}
+        object.__setattr__(hexapod, "_one_pose", states)
+    key = (gravity, max_condition)
+    st = states.get(key)
+    if st is not None:
+        return st
+    mc = check_max_condition(max_condition)  # in the full path's order: its errors first
+    g = gravity_vector(gravity)
+    body = hexapod.moving_body
+    st = np.zeros(kd.OP_SIZE)
+    st[kd.OP_A:kd.OP_A + 18] = hexapod.platform_joints.ravel()
+    st[kd.OP_B:kd.OP_B + 18] = hexapod.base_joints.ravel()
+    st[kd.OP_MASS] = body.mass
+    st[kd.OP_COM:kd.OP_COM + 3] = body.com
+    st[kd.OP_I:kd.OP_I + 9] = body.inertia.ravel()
+    st[kd.OP_G:kd.OP_G + 3] = g
+    if hexapod.legs is not None:
+        st[kd.OP_LEGS:kd.OP_LEGS + 36] = hexapod.legs.as_array().ravel()
+        st[kd.OP_HAS_LEGS] = 1.0
+    if hexapod.leg_limits is not None:
+        st[kd.OP_LIMITS] = 1.0
+        st[kd.OP_LO:kd.OP_LO + 6] = hexapod.leg_limits[:, 0]
+        st[kd.OP_HI:kd.OP_HI + 6] = hexapod.leg_limits[:, 1]
+    else:
+        st[kd.OP_PLAUS] = 1.0
+        st[kd.OP_P:kd.OP_SIZE] = pack_plausibility(hexapod)
+    st[kd.OP_SCREEN] = mc / 6.0  # as singular_samples: only cond1 >= max / 6 needs the SVD
+    st[kd.OP_C:kd.OP_P] = pack_constants(hexapod, g)
+    if len(states) >= _ONE_POSE_STATES:
+        states.clear()
+    states[key] = st
+    return st
+
+
+def one_pose_forces(hexapod: Hexapod, pose, rate, accel, gravity, max_condition, gravity_vector,
+                    check_max_condition) -> np.ndarray | None:
+    """Leg forces of one plain pose (6,) without loads, pre-bound; None: take the full path.
+
+    Only float64 (6,) arrays (rates None or such) and a plain number for gravity and
+    max_condition; the state is built (and the arguments validated, with the full path's
+    functions ``gravity_vector`` and ``check_max_condition``) once per hexapod and values.
+    The forces are the full kernel's bit for bit; any pose that is not clearly fine
+    (non-finite, off the limits, not passing the plausibility screen, near singular) returns
+    None, so that the full path raises exactly as before.
+    """
+    if not (_vec6(pose) and (rate is None or _vec6(rate)) and (accel is None or _vec6(accel))
+            and type(gravity) in _NUMBER and type(max_condition) in _NUMBER):
+        return None
+    states = hexapod.__dict__.get("_one_pose")
+    st = states.get((gravity, max_condition)) if states is not None else None
+    if st is None:
+        st = _one_pose_state(hexapod, gravity, max_condition, gravity_vector, check_max_condition)
+    kernel = _KERNEL[0]
+    if kernel is None:
+        from .._kernels.dynamics import one_pose_forces as kernel  # numba loads with the first call
+
+        _KERNEL[0] = kernel
+    out = np.empty(6)
+    if kernel(st, pose, _ZERO6 if rate is None else rate, _ZERO6 if accel is None else accel, out):
+        return None
+    return out
+
+
+_NUMBER = (float, int)
+_KERNEL = [None]
+
+
 def check_outputs(outputs, out) -> tuple[frozenset, Mapping]:
     """Validate ``outputs=`` and ``out=`` of :func:`~hexadyn.inverse_dynamics`."""
     names = (outputs,) if isinstance(outputs, str) else tuple(outputs)

@@ -33,7 +33,7 @@ from .actuation import ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
-from .fast import LegForceResult, check_outputs, solve_lean
+from .fast import LegForceResult, check_outputs, one_pose_forces, solve_lean
 from ..kinematics.motion import POSE_COLUMNS, Motion
 from ..kinematics.sampling import warn_if_undersampled
 from ..kinematics.singular import find_crossing, check_crossings
@@ -579,9 +579,15 @@ def leg_forces(
 
     Same physics and checks as :func:`inverse_dynamics` (it raises on singular or
     unreachable poses) without building the full result; rates and accelerations default to
-    zero (statics).
+    zero (statics).  One float64 pose (6,) without loads takes a pre-bound compiled call (the
+    same computation, the constants bound once per hexapod, gravity and max_condition).
     """
     hexapod = as_hexapod(hexapod)
+    if not loads:  # one plain pose: pre-bound, the same kernel steps (None: not clearly fine)
+        forces = one_pose_forces(hexapod, pose, pose_rate, pose_accel, gravity, max_condition, gravity_vector,
+                                 check_max_condition)
+        if forces is not None:
+            return forces
     q, qd, qdd = _motion_arrays(pose, pose_rate, pose_accel)
     max_condition = check_max_condition(max_condition)
     forces = _solve(hexapod, q, qd, qdd, loads, gravity_vector(gravity), max_condition, "raise", None,
