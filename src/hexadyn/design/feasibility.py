@@ -186,18 +186,28 @@ def feasible(
     :func:`scaled_condition_number` (None: unchecked; it is the costly part).
     """
     hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
-    q, _ = as_batch(si_pose(pose, "pose"), (6,), "pose")
+    lean = not float(clearance) > 0.0  # the common path: stroke and joint angles, SIMD lanes
+    # a plain float64 (N, 6) array goes to the lean kernel as it is (it checks finiteness)
+    plain = lean and type(pose) is np.ndarray and pose.dtype == np.float64 and pose.ndim == 2 and \
+        pose.shape[0] >= 1 and pose.shape[1] == 6 and pose.flags.c_contiguous
+    q = pose if plain else as_batch(si_pose(pose, "pose"), (6,), "pose")[0]
     lmin, lmax = stroke_bounds(hexapod, limits)
     bc, pc = joints.cosines()
     n = q.shape[0]
-    code = np.empty(n, np.int8)
-    leg = np.empty(n, np.int8)
-    _kernels.feasibility_batch(q, hexapod.platform_joints, hexapod.base_joints, lmin, lmax, joints.base_axes, bc,
-                               joints.platform_axes, pc, float(clearance), code, leg)
-    code = code.astype(np.int64)
-    leg = leg.astype(np.int64)
-    other = np.where(code == 5, leg % 8 + 1, 0)
-    leg = np.where(code == 5, leg // 8 + 1, np.where(code > 0, leg + 1, 0))
+    if lean:
+        code, leg, other = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n, np.int64)
+        if _kernels.feasibility_lean(q, hexapod.platform_joints, hexapod.base_joints, lmin, lmax, joints.base_axes, bc,
+                                     joints.platform_axes, pc, code, leg, other):
+            as_batch(q, (6,), "pose")  # not finite: raises the validation's error
+    else:
+        code = np.empty(n, np.int8)
+        leg = np.empty(n, np.int8)
+        _kernels.feasibility_batch(q, hexapod.platform_joints, hexapod.base_joints, lmin, lmax, joints.base_axes, bc,
+                                   joints.platform_axes, pc, float(clearance), code, leg)
+        code = code.astype(np.int64)
+        leg = leg.astype(np.int64)
+        other = np.where(code == 5, leg % 8 + 1, 0)
+        leg = np.where(code == 5, leg // 8 + 1, np.where(code > 0, leg + 1, 0))
     if max_condition is not None:
         check = np.flatnonzero(code == 0)
         if check.size:
