@@ -101,16 +101,47 @@ def test_parallel_path_equals_serial_bit_for_bit(seed):
     _close(threads.leg_forces, inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity).leg_forces)
 
 
-def test_massive_legs_take_the_full_path(rng):
-    hexapod = random_hexapod(rng).with_legs(LegModel(cylinder_mass=1.5, cylinder_com=0.06, cylinder_inertia=3e-3,
-                                                      piston_mass=0.7, piston_com=0.08, piston_inertia=1.5e-3))
-    q = random_poses(rng, hexapod, 20)
-    motion = Motion(np.arange(20.0), q, rng.normal(size=(20, 6)), rng.normal(size=(20, 6)))
-    ref = inverse_dynamics(hexapod, motion)
-    fast = inverse_dynamics(hexapod, motion, outputs=FULL)
-    np.testing.assert_array_equal(fast.leg_forces, ref.leg_forces)
-    np.testing.assert_array_equal(fast.leg_lengths, ref.leg_lengths)
-    np.testing.assert_array_equal(fast.leg_velocities, ref.leg_velocities)
+def _random_legs(rng):
+    per_leg = rng.random() < 0.5
+    draw = (lambda lo, hi: rng.uniform(lo, hi, 6)) if per_leg else (lambda lo, hi: float(rng.uniform(lo, hi)))
+    return LegModel(cylinder_mass=draw(0.1, 2.0), cylinder_com=draw(0.02, 0.1), cylinder_inertia=draw(0, 5e-3),
+                    piston_mass=draw(0.05, 1.0), piston_com=draw(0.02, 0.1), piston_inertia=draw(0, 3e-3))
+
+
+@pytest.mark.parametrize("per_sample", [False, True])
+@pytest.mark.parametrize("seed", range(5))
+def test_massive_legs_agree_with_the_full_path(seed, per_sample):
+    """Legs with mass (issue 13): the lean kernel with the legs' wrench per sample."""
+    rng = np.random.default_rng(500 + seed)
+    n = int(rng.integers(1, 300))
+    hexapod, motion, loads, gravity = _random_case(rng, n, per_sample)
+    hexapod = hexapod.with_legs(_random_legs(rng))
+    ref = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan")
+    for parallel in (False, True):
+        fast = inverse_dynamics(hexapod, motion, loads=loads, gravity=gravity, on_singular="nan", outputs=FULL,
+                                parallel=parallel)
+        _close(fast.leg_forces, ref.leg_forces)
+        np.testing.assert_allclose(fast.leg_lengths, ref.leg_lengths, rtol=1e-14, atol=0)
+        np.testing.assert_allclose(fast.leg_velocities, ref.leg_velocities, rtol=0, atol=1e-13)
+        np.testing.assert_array_equal(fast.singular, ref.singular)
+
+
+def test_massive_legs_report_as_the_full_path(tanaka):
+    legs = LegModel(cylinder_mass=1.5, cylinder_com=0.06, cylinder_inertia=3e-3, piston_mass=0.7, piston_com=0.08,
+                    piston_inertia=1.5e-3)
+    heavy = tanaka.with_legs(legs).with_leg_limits((0.01, 1.0))
+    motion = _singular_motion(heavy)
+    with pytest.raises(SingularPoseError) as today:
+        inverse_dynamics(heavy, motion)
+    with pytest.raises(SingularPoseError) as fast:
+        inverse_dynamics(heavy, motion, outputs=("leg_forces",))
+    assert str(fast.value) == str(today.value)
+    low = Motion.at_rest(np.tile(tanaka.neutral_pose + [0, 0, -0.2, 0, 0, 0], (3, 1)))
+    with pytest.raises(UnreachablePoseError) as today:
+        inverse_dynamics(tanaka.with_legs(legs), low)
+    with pytest.raises(UnreachablePoseError) as fast:
+        inverse_dynamics(tanaka.with_legs(legs), low, outputs=("leg_forces",))
+    assert str(fast.value) == str(today.value)
 
 
 def _singular_motion(tanaka):

@@ -185,6 +185,12 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
     flags = (1 if lengths is not forces else 0) | (2 if speeds is not forces else 0)
     C = pack_constants(hexapod, g)
     ext = pack_loads(loads, n)
+    if hexapod.legs is not None:  # legs with mass: their wrench per sample joins the loads' terms
+        from .._kernels.dynamics import leg_wrench_ext
+
+        ext_in, ext = ext, np.empty((n, 21))
+        leg_wrench_ext(q, qd, qdd, hexapod.platform_joints, hexapod.base_joints, hexapod.legs.as_array(), g, ext_in,
+                       ext)
     lo, hi = _limits(hexapod)
     P = pack_plausibility(hexapod) if hexapod.leg_limits is None else np.empty(0)
     screen = lean.SCREEN * float(max_condition)

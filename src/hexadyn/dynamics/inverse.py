@@ -263,7 +263,7 @@ def inverse_dynamics(
         forces equal the full result's to 1e-12 relative (LU with one right-hand side, one
         pose per SIMD lane); singular and unreachable samples are reported identically (a
         cheap upper bound of the condition number screens, the SVD decides near
-        ``max_condition``).  Legs with mass take the full computation.
+        ``max_condition``).  Legs with mass add their inertia and weight per sample.
     out : mapping of str to ndarray, or ndarray, optional
         With ``outputs``: caller-owned (N, 6) float64 C-contiguous buffers to fill, by output
         name (an array alone is ``leg_forces``).  Nothing else of size N is allocated but a
@@ -373,20 +373,11 @@ def _fast(hexapod, motion, loads, g, max_condition, on_singular, outputs, out, p
     names, out = check_outputs(outputs, out)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
     loads = tuple(loads)
-    if hexapod.legs is None:  # the lean kernel checks leg limits or plausibility in its pass
-        forces, lengths, speeds, singular = solve_lean(
-            hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time, names, out, parallel
-        )
-    else:  # legs with mass: the full computation, then the quantities asked for
-        L, Ld, _, _, _, _, forces, singular, _, _ = _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time)
-        lengths = L if "leg_lengths" in names else None
-        speeds = Ld if "leg_velocities" in names else None
-        for name, arr in (("leg_forces", forces), ("leg_lengths", lengths), ("leg_velocities", speeds)):
-            if name in out:
-                out[name][...] = arr
-        forces = out.get("leg_forces", forces)
-        lengths = out.get("leg_lengths", lengths)
-        speeds = out.get("leg_velocities", speeds)
+    # the lean kernel checks leg limits or plausibility in its pass; legs with mass add their
+    # wrench per sample (dynamics.fast.solve_lean)
+    forces, lengths, speeds, singular = solve_lean(
+        hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time, names, out, parallel
+    )
     return LegForceResult(motion.time, forces, lengths, speeds, singular, g, float(max_condition))
 
 
