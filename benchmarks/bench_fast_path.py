@@ -24,7 +24,7 @@ from numba import njit, prange
 from bench_inverse_dynamics import numpy_per_pose, random_motion
 
 import hexadyn
-from hexadyn import ExternalLoad, FeedForward, RigidBody, inverse_dynamics, leg_forces
+from hexadyn import ExternalLoad, FeedForward, LegModel, RigidBody, inverse_dynamics, leg_forces
 
 #: Compute bounds of this machine for the massless inverse dynamics (issue 13): scalar with
 #: trig, div and sqrt counted, and with one pose per AVX-512 lane [poses/s per core].
@@ -132,6 +132,9 @@ def main() -> None:
     L0 = hexapod.neutral_leg_lengths
     limited = hexapod.with_leg_limits(np.column_stack([0.2 * L0, 3.0 * L0]))  # wide: never reached
     inverse_dynamics(limited, warm, loads=load, outputs=forces_only, parallel=False)
+    heavy = hexapod.with_legs(LegModel(cylinder_mass=1.5, cylinder_com=0.06, cylinder_inertia=3e-3, piston_mass=0.7,
+                                       piston_com=0.08, piston_inertia=1.5e-3))
+    inverse_dynamics(heavy, warm, loads=load, outputs=forces_only, parallel=False), inverse_dynamics(heavy, warm)
     cases = [
         ("today: inverse_dynamics (full result)", lambda: inverse_dynamics(hexapod, motion, loads=load)),
         ("fast path, forces only, 1 thread",
@@ -145,6 +148,10 @@ def main() -> None:
         ("  screen outside the kernel (before #13.1)", lambda: _screen_outside(hexapod, motion, load, out)),
         ("fast path, forces+lengths+speeds, 1 thr",
          lambda: inverse_dynamics(hexapod, motion, loads=load, outputs=full, parallel=False)),
+        ("legs with mass: inverse_dynamics (full)", lambda: inverse_dynamics(heavy, motion, loads=load)),
+        ("legs with mass: fast path, forces, 1 thr",
+         lambda: inverse_dynamics(heavy, motion, loads=load, outputs=forces_only, parallel=False,
+                                  out={"leg_forces": out})),
     ]
     rows = [(name, best_of(fn, reps), best_of(fn, reps, time.process_time)) for name, fn in cases]
     n_np = 2000
@@ -188,9 +195,16 @@ def main() -> None:
     t_ff = best_of(lambda: [ff(q, qd, qdd) for _ in range(k)], reps) / k
     t_kernel = best_of(lambda: [ff.kernel(ff.state, q, qd, qdd, f6) for _ in range(k)], reps) / k
     t_lf = best_of(lambda: [leg_forces(hexapod, q, qd, qdd, loads=load) for _ in range(2000)], reps) / 2000
+    plain = hexapod  # no loads: the pre-bound one-pose call
+    ql, qdl, qddl = q.tolist(), qd.tolist(), qdd.tolist()
+    t_plain = best_of(lambda: [leg_forces(plain, q, qd, qdd) for _ in range(k)], reps) / k
+    t_list = best_of(lambda: [leg_forces(plain, ql, qdl, qddl) for _ in range(2000)], reps) / 2000
     print(f"\n{'one pose':<42}{'us per call':>12}")
     for name, t in (("FeedForward(...)(q, qd, qdd, out=f)", t_ff_out), ("FeedForward(...)(q, qd, qdd)", t_ff),
-                    ("ff.kernel(ff.state, ...) from Python", t_kernel), ("leg_forces(hexapod, q, qd, qdd)", t_lf)):
+                    ("ff.kernel(ff.state, ...) from Python", t_kernel),
+                    ("leg_forces(hexapod, q, qd, qdd), no loads", t_plain),
+                    ("  the same with lists (the full path)", t_list),
+                    ("leg_forces(..., loads=...) (full path)", t_lf)):
         print(f"{name:<42}{t * 1e6:>12.2f}")
     print(f"FeedForward vs leg_forces: {t_lf / t_ff_out:.0f}x")
 
