@@ -31,9 +31,9 @@ from ..errors import ArgumentError, ModelError, MotionTypeError, ShapeError, opt
 from ..model.actuators import Actuator
 from .actuation import ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
-from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, kinematics_arrays, raise_singular, singular_samples
+from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
 from ..model.loads import ExternalLoad, stack_loads
-from .fast import LegForceResult, check_outputs, solve_lean
+from .fast import LegForceResult, check_outputs, one_pose_forces, solve_lean
 from ..kinematics.motion import POSE_COLUMNS, Motion
 from ..kinematics.sampling import warn_if_undersampled
 from ..kinematics.singular import find_crossing, check_crossings
@@ -263,7 +263,7 @@ def inverse_dynamics(
         forces equal the full result's to 1e-12 relative (LU with one right-hand side, one
         pose per SIMD lane); singular and unreachable samples are reported identically (a
         cheap upper bound of the condition number screens, the SVD decides near
-        ``max_condition``).  Legs with mass take the full computation.
+        ``max_condition``).  Legs with mass add their inertia and weight per sample.
     out : mapping of str to ndarray, or ndarray, optional
         With ``outputs``: caller-owned (N, 6) float64 C-contiguous buffers to fill, by output
         name (an array alone is ``leg_forces``).  Nothing else of size N is allocated but a
@@ -373,23 +373,11 @@ def _fast(hexapod, motion, loads, g, max_condition, on_singular, outputs, out, p
     names, out = check_outputs(outputs, out)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
     loads = tuple(loads)
-    if hexapod.legs is None:
-        if hexapod.leg_limits is None:  # the lean kernel checks leg limits, not plausibility
-            L, _, _, J = kinematics_arrays(hexapod, q)
-            check_reachable(hexapod, L, motion.time, q, jacobian=J, euler=True, name="motion")
-        forces, lengths, speeds, singular = solve_lean(
-            hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time, names, out, parallel
-        )
-    else:  # legs with mass: the full computation, then the quantities asked for
-        L, Ld, _, _, _, _, forces, singular, _, _ = _solve(hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time)
-        lengths = L if "leg_lengths" in names else None
-        speeds = Ld if "leg_velocities" in names else None
-        for name, arr in (("leg_forces", forces), ("leg_lengths", lengths), ("leg_velocities", speeds)):
-            if name in out:
-                out[name][...] = arr
-        forces = out.get("leg_forces", forces)
-        lengths = out.get("leg_lengths", lengths)
-        speeds = out.get("leg_velocities", speeds)
+    # the lean kernel checks leg limits or plausibility in its pass; legs with mass add their
+    # wrench per sample (dynamics.fast.solve_lean)
+    forces, lengths, speeds, singular = solve_lean(
+        hexapod, q, qd, qdd, loads, g, max_condition, on_singular, motion.time, names, out, parallel
+    )
     return LegForceResult(motion.time, forces, lengths, speeds, singular, g, float(max_condition))
 
 
@@ -582,9 +570,15 @@ def leg_forces(
 
     Same physics and checks as :func:`inverse_dynamics` (it raises on singular or
     unreachable poses) without building the full result; rates and accelerations default to
-    zero (statics).
+    zero (statics).  One float64 pose (6,) without loads takes a pre-bound compiled call (the
+    same computation, the constants bound once per hexapod, gravity and max_condition).
     """
     hexapod = as_hexapod(hexapod)
+    if not loads:  # one plain pose: pre-bound, the same kernel steps (None: not clearly fine)
+        forces = one_pose_forces(hexapod, pose, pose_rate, pose_accel, gravity, max_condition, gravity_vector,
+                                 check_max_condition)
+        if forces is not None:
+            return forces
     q, qd, qdd = _motion_arrays(pose, pose_rate, pose_accel)
     max_condition = check_max_condition(max_condition)
     forces = _solve(hexapod, q, qd, qdd, loads, gravity_vector(gravity), max_condition, "raise", None,
