@@ -61,8 +61,23 @@ def random_body(rng, mass_range=(0.5, 20.0), com_scale=0.1) -> RigidBody:
 
 
 def random_poses(rng, hexapod: Hexapod, n: int, trans=0.04, rot=np.deg2rad(12)) -> np.ndarray:
-    off = np.concatenate([rng.uniform(-trans, trans, (n, 3)), rng.uniform(-rot, rot, (n, 3))], axis=1)
-    return hexapod.neutral_pose + off
+    """``n`` poses within ``trans`` [m] and ``rot`` [rad] of the neutral pose that hexadyn's
+    plausibility screen accepts (on a random 6-6 geometry a large offset can cross two legs;
+    such draws are redrawn, so that the tests' poses are physical ones)."""
+    from hexadyn.kinematics.inverse import implausible, kinematics_arrays
+
+    def draw(k):
+        off = np.concatenate([rng.uniform(-trans, trans, (k, 3)), rng.uniform(-rot, rot, (k, 3))], axis=1)
+        return hexapod.neutral_pose + off
+
+    q = draw(n)
+    for _ in range(100):
+        L, _, _, J = kinematics_arrays(hexapod, q)
+        bad = implausible(hexapod, L, J)
+        if bad is None:
+            return q
+        q[bad[0]] = draw(1)[0]
+    raise AssertionError("random_poses: no plausible poses within these offsets of the neutral pose")
 
 
 @pytest.fixture
