@@ -46,6 +46,7 @@ __all__ = [
     "as_int",
     "as_bool",
     "as_choice",
+    "as_names",
     "as_instance",
     "as_limits",
     "per_leg",
@@ -311,6 +312,38 @@ def as_choice(value, name: str, choices, *, error=ArgumentError):
     listed = (" or ".join(repr(c) for c in choices) if len(choices) <= 2
               else "one of " + ", ".join(repr(c) for c in choices))
     raise error(f"{name}: expected {listed}, got {_given(value)}")
+
+
+def as_names(value, name: str, choices, *, error=ArgumentError, unique: bool = True,
+             fold_case: bool = False) -> tuple[str, ...]:
+    """One name or a sequence of names, each one of ``choices``, as a non-empty tuple.
+
+    ``as_names("pose", "outputs", OUTPUTS) == ("pose",)``.  Anything else (None, a number, a
+    mapping, a name that is not a choice, an empty sequence, or with ``unique`` a name given
+    twice) is an error naming ``name`` and listing the choices.  ``fold_case``: names are
+    compared (and returned) in lower case.
+    """
+    listed = ", ".join(repr(c) for c in choices)
+    if isinstance(value, str):
+        names = (value,)
+    elif isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim == 1):
+        names = tuple(value.tolist() if isinstance(value, np.ndarray) else value)
+    else:
+        raise type_error_for(error)(f"{name}: expected a name or a sequence of names from {listed}, got {_given(value)}")
+    if not names:
+        raise error(f"{name}: give at least one of {listed}")
+    for item in names:
+        if not isinstance(item, str):
+            raise type_error_for(error)(f"{name}: expected names from {listed}, got {_given(item)} in {_given(value)}")
+        if fold_case and item.lower() in choices:
+            continue
+        if item not in choices:
+            raise error(f"{name}: unknown {item!r}; expected one of {listed}")
+    if fold_case:
+        names = tuple(n.lower() for n in names)
+    if unique and len(set(names)) != len(names):
+        raise error(f"{name}: {_given(value)} names one twice")
+    return names
 
 
 def as_instance(value, name: str, cls, *, error=ArgumentError, hint: str = ""):

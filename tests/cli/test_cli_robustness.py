@@ -97,18 +97,62 @@ def test_stale_temporary_folder_is_removed_by_the_next_run(tmp_path):
     assert sorted(os.listdir(tmp_path / "out")) == ["config.toml", "legs.csv", "summary.json"]
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
-def test_read_only_folder_names_the_out_path(tmp_path):
+def _refuse_temporary_folders(monkeypatch):
+    """Make creating any ``*.tmp`` folder fail as a read-only parent makes it fail (EACCES),
+    for every user: root bypasses file modes, so a chmod alone proves nothing under CI."""
+    import pathlib
+
+    real_mkdir = pathlib.Path.mkdir
+
+    def mkdir(self, *args, **kwargs):
+        if self.name.endswith(".tmp"):
+            raise PermissionError(13, "Permission denied", str(self))
+        return real_mkdir(self, *args, **kwargs)
+
+    monkeypatch.setattr(pathlib.Path, "mkdir", mkdir)
+
+
+@pytest.mark.parametrize("how", ["read-only parent", "parent is a file"])
+def test_unwritable_out_folder_names_the_out_path(tmp_path, monkeypatch, how):
+    """The error names --out as the user gave it, never the temporary folder, and leaves
+    nothing behind.  Runs as root too (CI): EACCES is injected where the temporary folder is
+    made, and ENOTDIR (a path component that is a regular file) stops root as well."""
+    (tmp_path / "rig.toml").write_text(HEAD + motion(), encoding="utf-8")
+    if how == "read-only parent":
+        (tmp_path / "locked").mkdir()
+        _refuse_temporary_folders(monkeypatch)
+        reason = "Permission denied"
+    else:
+        (tmp_path / "locked").write_text("a file, not a folder", encoding="utf-8")
+        reason = "Not a directory"
+    before = sorted(os.listdir(tmp_path))
+    code, _, err = run_cli("run", "rig.toml", "--out", "locked/out", "--no-plots", cwd=tmp_path)
+    assert code == 2, err
+    assert "locked/out" in err and ".tmp" not in err and reason in err, err
+    assert len(err.strip().splitlines()) == 1, err
+    assert sorted(os.listdir(tmp_path)) == before
+    if (tmp_path / "locked").is_dir():
+        assert os.listdir(tmp_path / "locked") == []
+
+
+def test_read_only_folder_for_real_names_the_out_path(tmp_path):
+    """The same with a real read-only folder: as root the write succeeds (root ignores the
+    mode), which is fine too; the test checks the contract either way, never skips."""
     (tmp_path / "rig.toml").write_text(HEAD + motion(), encoding="utf-8")
     locked = tmp_path / "locked"
     locked.mkdir()
     locked.chmod(0o555)
     try:
         code, _, err = run_cli("run", "rig.toml", "--out", "locked/out", "--no-plots", cwd=tmp_path)
+        left = sorted(os.listdir(locked))
     finally:
         locked.chmod(0o755)
-    assert code == 2
-    assert "locked/out" in err and ".tmp" not in err, err
+    if code == 0:  # root: the folder's mode did not stop the write
+        assert left == ["out"] and (locked / "out" / "summary.json").is_file(), err
+    else:
+        assert code == 2, err
+        assert "locked/out" in err and ".tmp" not in err, err
+        assert left == [], left
 
 
 def test_os_errors_name_the_out_path_not_the_temporary_one(tmp_path, monkeypatch):

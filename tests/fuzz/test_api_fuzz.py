@@ -19,6 +19,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import hexadyn
+import hexadyn.dynamics.modes
 from hexadyn import (
     ExternalLoad,
     Hexapod,
@@ -53,7 +54,9 @@ SCALARS = [None, "abc", "90 mm", "", b"1", 10**400, -(10**400), 1e300, -1e300, f
 def mutations(valid):
     """Bad variants of a valid value: generic junk, and arrays of its shape with a bad element."""
     out = list(SCALARS)
-    arr = np.asarray(valid) if not isinstance(valid, (Hexapod, RigidBody, Motion, str)) else None
+    plain = not isinstance(valid, (Hexapod, RigidBody, Motion, str, dict)) and not (
+        isinstance(valid, (list, tuple)) and any(isinstance(v, (Motion, ExternalLoad, str)) for v in valid))
+    arr = np.asarray(valid) if plain else None
     if arr is not None and arr.dtype.kind in "if" and arr.size:
         shape = arr.shape
         flat = arr.astype(float).ravel()
@@ -160,12 +163,133 @@ CASES.update({
     "design.check_motion": (hexadyn.design.check_motion, dict(hexapod=HEX, motion=MOTION, limits=LIMITS,
                                                               clearance=0.0, gravity=9.81), {}),
     "design.workspace_volume": (hexadyn.design.workspace_volume, dict(hexapod=HEX, limits=LIMITS, samples=256,
-                                                                      replicates=2, seed=0, keep_points=0), {}),
+                                                                      replicates=2, seed=0, keep_points=0,
+                                                                      orientation=(0.0, 0.0, 0.1)), {}),
     "design.scaled_condition_number": (hexadyn.design.scaled_condition_number, dict(hexapod=HEX, pose=POSE), {}),
     "design.payload_capacity": (hexadyn.design.payload_capacity, dict(hexapod=HEX, limits=LIMITS,
                                                                       com=[0.0, 0.0, 0.0], gravity=9.81),
                                 {"limits": ("limits", "force"), "com": ("com", "inertia")}),
 })
+
+
+# -- the modules the first fuzz never saw: fast path, streaming, feed-forward, stiffness,
+#    modes, linearisation, the rest of hexadyn.design, presets ----------------------------
+HC = HEX.with_actuator(hexadyn.Actuator(stiffness=2e6, damping=200.0))  # compliant legs: modes exist
+FF = hexadyn.FeedForward(HEX)
+LIN = hexadyn.linearize(HC, HEX.neutral_pose)
+N_MOTION = len(MOTION)
+LIMITS_F = hexadyn.ActuatorLimits(stroke=(0.15, 0.26), force=300.0, speed=0.3, min_frequency=10.0, min_stiffness=1e3)
+WORKSPACE = hexadyn.design.workspace_volume(HEX, LIMITS, samples=256, replicates=2, seed=0, keep_points=256)
+STIFF = dict(geometric=True, loads=(), gravity=9.81)
+
+
+def _chunks(**kw):
+    """The stream consumed: its errors may come at the first chunk."""
+    return list(hexadyn.inverse_dynamics_chunks(**kw))
+
+
+def _motion_chunks(size):
+    return list(MOTION.chunks(size))
+
+
+def _feedforward(**kw):
+    return hexadyn.FeedForward(**kw)
+
+
+CASES.update({
+    "FeedForward": (_feedforward, dict(hexapod=HEX, gravity=9.81, loads=(), max_condition=1e6), {}),
+    "FeedForward.__call__": (FF.__call__, dict(pose=POSE, pose_rate=np.zeros(6), pose_accel=np.zeros(6),
+                                               out=np.empty(6)), {}),
+    "inverse_dynamics(outputs)": (hexadyn.inverse_dynamics,
+                                  dict(hexapod=HEX, motion=MOTION, loads=(), gravity=9.81, max_condition=1e6,
+                                       on_singular="raise", outputs=("leg_forces", "leg_lengths"),
+                                       out={"leg_forces": np.empty((N_MOTION, 6))}, parallel=False),
+                                  {"gravity": ("gravity",), "loads": ("loads",), "out": ("out", "leg_forces")}),
+    "inverse_dynamics(out=array)": (hexadyn.inverse_dynamics,
+                                    dict(hexapod=HEX, motion=MOTION, outputs="leg_forces", out=np.empty((N_MOTION, 6))),
+                                    {"out": ("out", "leg_forces")}),
+    "inverse_dynamics_chunks": (_chunks, dict(hexapod=HEX, motion_chunks=list(MOTION.chunks(4)), loads=(),
+                                              gravity=9.81, max_condition=1e6, on_singular="raise",
+                                              outputs=("leg_forces",), parallel=False),
+                                {"motion_chunks": ("motion_chunks", "motion")}),
+    "Motion.chunks": (_motion_chunks, dict(size=4), {}),
+    "Motion.at": (MOTION.at, dict(time=[0.05, 0.1]), {}),
+    "Hexapod.with_neutral_pose": (HEX.with_neutral_pose, dict(pose=HEX.neutral_pose), {"pose": ("pose", "neutral_pose")}),
+    "Hexapod.with_actuator": (HEX.with_actuator, dict(actuator=hexadyn.Actuator(stiffness=2e6)), {}),
+    "Hexapod.with_legs": (HEX.with_legs, dict(legs=LegModel(cylinder_mass=0.5, cylinder_com=0.1, cylinder_inertia=0.001,
+                                                            piston_mass=0.3, piston_com=0.1, piston_inertia=0.001)),
+                          {"legs": ("legs", "LegModel")}),
+    "Actuator(compliant)": (hexadyn.Actuator, dict(stiffness=2e6, damping=200.0,
+                                                   hydraulic=hexadyn.HydraulicCylinder(bore=0.05, rod=0.025)), {}),
+    "ActuatorLimits(stiffness)": (hexadyn.ActuatorLimits, dict(stroke=(0.15, 0.26), min_frequency=10.0,
+                                                               min_stiffness=1e3), {}),
+    "presets.tanaka2015": (presets.tanaka2015, dict(neutral_height=0.25), {"neutral_height": ("neutral_height", "height")}),
+    "presets.get": (presets.get, dict(name="tanaka2015", neutral_height=0.25),
+                    {"neutral_height": ("neutral_height", "height")}),
+    "stiffness_matrix": (hexadyn.stiffness_matrix, dict(hexapod=HC, pose=POSES, max_condition=1e6, **STIFF), {}),
+    "modes": (hexadyn.modes, dict(hexapod=HC, pose=POSES, max_condition=1e6, **STIFF), {}),
+    "dynamics.modes.mass_matrix": (hexadyn.dynamics.modes.mass_matrix, dict(hexapod=HC, pose=POSES, max_condition=1e6),
+                                   {}),
+    "linearize": (hexadyn.linearize, dict(hexapod=HC, pose=POSE, inputs="leg_forces", outputs=("pose", "leg_lengths"),
+                                          max_condition=1e6, **STIFF), {}),
+    "LinearModel.frequency_response": (LIN.frequency_response, dict(frequencies=[1.0, 10.0]), {}),
+    "design.stiffness_eigenvalues": (hexadyn.design.stiffness_eigenvalues, dict(hexapod=HC, pose=POSES,
+                                                                                length_scale=0.2, **STIFF), {}),
+    "design.stiffness_along_motion": (hexadyn.design.stiffness_along_motion,
+                                      dict(hexapod=HC, motion=MOTION, length_scale=0.2, loads=(), gravity=9.81), {}),
+    "design.stiffness_map": (hexadyn.design.stiffness_map, dict(hexapod=HC, workspace=WORKSPACE, axis="z", value=0.25,
+                                                                resolution=4, length_scale=0.2, loads=(), gravity=9.81),
+                             {"value": ("value",)}),
+    "design.stiffness_violation": (hexadyn.design.stiffness_violation,
+                                   dict(hexapod=HC, limits=LIMITS_F, pose=POSES, loads=(), gravity=9.81,
+                                        length_scale=0.2), {}),
+    "design.JointLimits": (hexadyn.design.JointLimits, dict(base_max_angle=0.8, platform_max_angle=0.8,
+                                                            base_axes=(0.0, 0.0, 1.0), platform_axes=(0.0, 0.0, -1.0)),
+                           {}),
+    "design.nearest_singularity": (hexadyn.design.nearest_singularity, dict(hexapod=HEX, motion=MOTION,
+                                                                            length_scale=0.2), {}),
+    "design.orientation_workspace": (hexadyn.design.orientation_workspace,
+                                     dict(hexapod=HEX, limits=LIMITS, position=HEX.neutral_pose[:3],
+                                          bounds=(0.5, 0.5, 1.0), joints=None, clearance=0.0, max_condition=1e3,
+                                          samples=256, seed=0), {}),
+    "design.travel_ranges": (hexadyn.design.travel_ranges,
+                             dict(hexapod=HEX, limits=LIMITS, joints=None, clearance=0.0, max_condition=1e3,
+                                  axes=("x", "roll"), start=HEX.neutral_pose, span=0.2, steps=50, tol=1e-6), {}),
+    "design.inscribed_sphere": (hexadyn.design.inscribed_sphere,
+                                dict(hexapod=HEX, limits=LIMITS, joints=None, clearance=0.0, max_condition=1e3,
+                                     points=256, tol=1e-6, seed=0), {}),
+    "design.inscribed_box": (hexadyn.design.inscribed_box,
+                             dict(hexapod=HEX, limits=LIMITS, aspect=(1.0, 1.0, 1.0), joints=None, clearance=0.0,
+                                  max_condition=1e3, resolution=3, tol=1e-6), {}),
+    "design.motion_envelope": (hexadyn.design.motion_envelope,
+                               dict(hexapod=HEX, limits=LIMITS, frequencies=(1.0,), axes=("x",), joints=None,
+                                    clearance=0.0, max_condition=1e3, loads=(), gravity=9.81, samples_per_period=32,
+                                    rtol=1e-3), {}),
+    "design.size_actuators": (hexadyn.design.size_actuators, dict(hexapod=HEX, duty_cycle=[MOTION], limits=LIMITS,
+                                                                  loads=(), gravity=9.81), {}),
+})
+#: Cases whose single call takes a noticeable fraction of a second: fuzzed with fewer examples.
+SLOW_CASES = {"design.motion_envelope"}
+
+#: Known contract violations in modules another change owns: (case, argument) -> (a value that
+#: shows it, where the fix goes).  The fuzz leaves these arguments out, and
+#: test_pending_violations_are_still_there asserts each still fails (strict xfail): when a fix
+#: lands, that test fails and its entry must be removed here, bringing the argument back in.
+PENDING = {
+    ("inverse_dynamics(outputs)", "loads"): (None, "dynamics/inverse.py:_fast: loads = as_loads(loads)"),
+    ("inverse_dynamics(outputs)", "outputs"): (3, "dynamics/fast.py:check_outputs: as_names(outputs, ...)"),
+    ("inverse_dynamics(out=array)", "outputs"): (1j, "dynamics/fast.py:check_outputs: as_names(outputs, ...)"),
+    ("inverse_dynamics_chunks", "loads"): (None, "dynamics/stream.py:inverse_dynamics_chunks: as_loads(loads)"),
+    ("inverse_dynamics_chunks", "outputs"): (3, "dynamics/fast.py:check_outputs: as_names(outputs, ...)"),
+    ("inverse_dynamics_chunks", "motion_chunks"): (None, "dynamics/stream.py:inverse_dynamics_chunks: refuse a "
+                                                        "non-iterable motion_chunks up front"),
+    ("design.motion_envelope", "frequencies"): ("abc", "design/envelope.py:motion_envelope: as_array(frequencies, "
+                                                       "(None,), 'frequencies', dim='frequency', gt=0)"),
+    ("design.size_actuators", "duty_cycle"): (None, "design/capacity.py:size_actuators: refuse a non-sequence "
+                                                    "duty_cycle and non-pair items naming duty_cycle[k]"),
+    ("design.size_actuators", "limits"): ("abc", "design/capacity.py:size_actuators: as_instance(limits, 'limits', "
+                                                 "ActuatorLimits) (or design_args)"),
+}
 
 #: Arguments whose every value is accepted: free text; and (case, argument) pairs not fuzzed
 #: because their large valid values are merely slow (a 1 GHz output rate of a simulation).
@@ -180,6 +304,7 @@ def check_contract(func, kwargs, arg, names):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         warnings.simplefilter("ignore", RuntimeWarning)  # overflow in user arithmetic is theirs
+        warnings.simplefilter("error", np.exceptions.ComplexWarning)  # a RuntimeWarning, but a dropped imaginary part is ours
         try:
             with np.errstate(all="ignore"):
                 func(**kwargs)
@@ -193,23 +318,39 @@ def check_contract(func, kwargs, arg, names):
             pytest.fail(f"{arg}={kwargs[arg]!r:.80}: {type(exc).__name__} escaped: {exc}"[:600])
 
 
-@pytest.mark.parametrize("case", sorted(CASES))
-@settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
-@given(data=st.data())
-def test_api_contract(case, data):
+def _fuzzed(case) -> list[str]:
+    """The arguments of a case that the fuzz replaces."""
+    valid = CASES[case][1]
+    return sorted(k for k in valid if k not in FREE and (case, k) not in SLOW and (case, k) not in PENDING)
+
+
+def _fuzz_one(case, data):
     func, valid, names = CASES[case]
-    arg = data.draw(st.sampled_from(sorted(k for k in valid if k not in FREE and (case, k) not in SLOW)),
-                    label="argument")
+    arg = data.draw(st.sampled_from(_fuzzed(case)), label="argument")
     value = data.draw(st.sampled_from(mutations(valid[arg])), label="value")
     kwargs = dict(valid, **{arg: value})
     check_contract(func, kwargs, arg, names.get(arg, (arg,)))
+
+
+@pytest.mark.parametrize("case", sorted(set(CASES) - SLOW_CASES))
+@settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_api_contract(case, data):
+    _fuzz_one(case, data)
+
+
+@pytest.mark.parametrize("case", sorted(SLOW_CASES))
+@settings(max_examples=8, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_api_contract_slow_cases(case, data):
+    _fuzz_one(case, data)
 
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_every_argument_survives_every_mutation_of_one_kind(case):
     """Deterministic sweep: every argument with the most common junk (None, a string, a huge int, complex)."""
     func, valid, names = CASES[case]
-    for arg in sorted(k for k in valid if k not in FREE and (case, k) not in SLOW):
+    for arg in _fuzzed(case):
         for value in (None, "abc", 10**400, 1j, float("nan"), _Opaque()):
             check_contract(func, dict(valid, **{arg: value}), arg, names.get(arg, (arg,)))
 
@@ -232,3 +373,11 @@ def test_wrong_objects_are_type_errors_naming_the_argument(func, kwargs, arg):
     with pytest.raises(TypeError, match=arg) as info:
         func(**kwargs)
     assert isinstance(info.value, HexadynError)
+
+
+@pytest.mark.parametrize("case, arg", sorted(PENDING))
+@pytest.mark.xfail(strict=True, reason="a known violation in a module another change owns (see PENDING)")
+def test_pending_violations_are_still_there(case, arg):
+    func, valid, names = CASES[case]
+    value, _ = PENDING[(case, arg)]
+    check_contract(func, dict(valid, **{arg: value}), arg, names.get(arg, (arg,)))

@@ -91,7 +91,8 @@ REQUIRED = [("schema_version",), ("motion", "sample_rate"), ("motion", "surge", 
 TABLES = [(), ("hexapod",), ("hexapod", "platform"), ("motion",), ("motion", "surge"), ("analysis",), ("load", 0),
           ("payload", 0)]
 WRONG_UNIT = {"length": "5 kg", "mass": "5 m", "time": "5 m", "frequency": "5 kg", "angle": "5 m",
-              "acceleration": "5 N", "dimensionless": "5 mm"}
+              "acceleration": "5 N", "dimensionless": "5 mm", "stiffness": "5 kg", "damping": "5 m",
+              "pressure": "5 m", "volume": "5 kg"}
 BIG = 10**400  # a TOML integer no float can hold
 
 
@@ -147,10 +148,10 @@ def _key_text(path) -> str:
     return out
 
 
-def mutations():
-    """(description, mutate(data) -> key named in the error, or None for file problems, must_fail)."""
+def mutations(leaves=LEAVES, vectors=VECTORS, required=REQUIRED, tables=TABLES, huge=HUGE_FAILS):
+    """(description, key path, bad value (KeyError: delete the key), must_fail)."""
     out = []
-    for path, (dim, rule) in LEAVES.items():
+    for path, (dim, rule) in leaves.items():
         for bad in (True, "abc", [1, 2], {"a": 1}):
             out.append((f"type {path} = {bad!r}", path, bad, True))
         out.append((f"unit {path}", path, WRONG_UNIT[dim], True))
@@ -159,10 +160,10 @@ def mutations():
         for bad in (float("nan"), float("inf"), -float("inf"), BIG, -BIG):
             out.append((f"range {path} = {bad!r:.12}", path, bad, True))
         for bad, fails in ((-1.0, rule in ("pos", "nonneg", "cond")), (0, rule in ("pos", "cond")),
-                           (1e300, path in HUGE_FAILS and path[-1] != "max_condition"),
+                           (1e300, path in huge and path[-1] != "max_condition"),
                            (1, rule == "cond")):
             out.append((f"range {path} = {bad!r}", path, bad, fails))
-    for path, n in VECTORS.items():
+    for path, n in vectors.items():
         out.append((f"shape {path} short", path, [0] * (n - 1), True))
         out.append((f"shape {path} long", path, [0] * (n + 1), True))
         out.append((f"shape {path} nested", path, [[0, 0, 0]] * n, True))
@@ -170,9 +171,9 @@ def mutations():
         out.append((f"type {path} strings", path, ["a", "b", "c"], True))
         out.append((f"range {path} nan", path, [0, float("nan"), 0], True))
         out.append((f"range {path} big", path, [0, BIG, 0], True))
-    for path in REQUIRED:
+    for path in required:
         out.append((f"missing {path}", path, KeyError, True))
-    for path in TABLES:
+    for path in tables:
         out.append((f"unknown key in {path}", path + ("sampel_rate",), "1 Hz", True))
     return out
 
@@ -182,8 +183,8 @@ FILE_PROBLEMS = ["missing", "directory", "empty", "binary", "not_toml", "motion_
                  "load_file_empty", "huge_samples"]
 
 
-def apply(path, value):
-    data = copy.deepcopy(BASE)
+def apply(path, value, base=BASE):
+    data = copy.deepcopy(base)
     parent = _parent(data, path)
     if value is KeyError:
         del parent[path[-1]]
@@ -292,4 +293,69 @@ def test_file_problems(tmp_path, problem, command):
     before = sorted(os.listdir(tmp_path))
     args = ("check", name) if command == "check" else ("run", name, "--out", "a/b/out", "--no-plots")
     code, _, err = run_cli(*args, cwd=tmp_path)
+    check_failure(code, err, name, key, must_fail, before, tmp_path)
+
+
+# -- hexadyn modes (the stiffness and modal analysis; a command the first fuzz never saw) ------
+MODES_BASE = {
+    "schema_version": 1,
+    "hexapod": {"preset": "tanaka2015", "neutral_height": "250 mm", "leg_limits": ["150 mm", "260 mm"]},
+    "legs": {"cylinder_mass": "1.0 kg", "cylinder_com": "70 mm", "cylinder_inertia": "2.5e3 kg*mm^2",
+             "piston_mass": "0.45 kg", "piston_com": "90 mm", "piston_inertia": "1.2e3 kg*mm^2"},
+    "actuator": {"hydraulic": {"bore": "32 mm", "rod": "18 mm"}},
+    "stiffness": {"leg_stiffness": "60 kN/mm", "leg_damping": "150 N*s/m", "bulk_modulus": "1.2 GPa",
+                  "dead_volume": ["15 cm^3", "12 cm^3"], "min_frequency": "150 Hz"},
+    "motion": {"duration": "0.5 s", "sample_rate": "20 Hz", "heave": {"amplitude": "10 mm", "frequency": "0.5 Hz"}},
+}
+MODES_LEAVES = {
+    ("stiffness", "leg_stiffness"): ("stiffness", "pos"),
+    ("stiffness", "leg_damping"): ("damping", "nonneg"),
+    ("stiffness", "bulk_modulus"): ("pressure", "pos"),
+    ("stiffness", "min_frequency"): ("frequency", "nonneg"),
+    ("actuator", "hydraulic", "bore"): ("length", "pos"),
+    ("legs", "piston_mass"): ("mass", "nonneg"),
+    ("motion", "duration"): ("time", "pos"),
+}
+MODES_VECTORS = {("stiffness", "dead_volume"): 2}
+MODES_REQUIRED = [("stiffness",), ("hexapod", "preset"), ("actuator", "hydraulic", "bore")]
+MODES_TABLES = [(), ("stiffness",), ("actuator", "hydraulic"), ("legs",)]
+#: A value that leaves the legs without a working oil column or platform stiffness is
+#: reported on the table that needs it.
+MODES_ALIASES = {("stiffness", "leg_stiffness"): ("stiffness",), ("stiffness", "bulk_modulus"): ("stiffness",),
+                 ("actuator", "hydraulic", "bore"): ("actuator.hydraulic", "stiffness"),
+                 ("legs", "piston_mass"): ("legs",), ("motion", "duration"): ("motion",)}
+MODES_MUTATIONS = [(d, p, v, fails and not (p == ("stiffness", "dead_volume") and v == 0))  # one volume for both sides
+                   for d, p, v, fails in mutations(MODES_LEAVES, MODES_VECTORS, MODES_REQUIRED, MODES_TABLES,
+                                                   {("motion", "duration")})]
+
+
+def test_modes_base_config_is_valid(tmp_path):
+    (tmp_path / "rig.toml").write_text(to_toml(MODES_BASE), encoding="utf-8")
+    code, out, err = run_cli("modes", "rig.toml", "--out", "out", "--no-plots", cwd=tmp_path)
+    assert code == 0, err
+    assert (tmp_path / "out" / "modes.json").is_file()
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
+@given(mutation=st.sampled_from(MODES_MUTATIONS))
+def test_modes_contract_leaves_nothing(mutation):
+    _, path, value, must_fail = mutation
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        (folder / "rig.toml").write_text(to_toml(apply(path, value, MODES_BASE)), encoding="utf-8")
+        before = sorted(os.listdir(folder))
+        code, _, err = run_cli("modes", "rig.toml", "--out", "a/b/out", "--no-plots", cwd=folder)
+        if code == 0:
+            assert not must_fail, err
+            assert (folder / "a" / "b" / "out" / "modes.json").is_file()
+            return
+        key = _key_text(path[:-1] if value is KeyError and len(path) > 1 else path)
+        check_failure(code, err, "rig.toml", key, must_fail, before, folder, MODES_ALIASES.get(path, ()))
+
+
+@pytest.mark.parametrize("problem", ["missing", "directory", "empty", "binary", "not_toml", "huge_samples"])
+def test_modes_file_problems(tmp_path, problem):
+    name, key, must_fail = _write_case(tmp_path, problem)
+    before = sorted(os.listdir(tmp_path))
+    code, _, err = run_cli("modes", name, "--out", "a/b/out", "--no-plots", cwd=tmp_path)
     check_failure(code, err, name, key, must_fail, before, tmp_path)

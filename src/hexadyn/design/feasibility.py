@@ -24,17 +24,17 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _kernels
-from .._arrays import as_batch, as_float, as_instance
+from .._arrays import as_batch, as_float, as_instance, per_leg
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..dynamics.summary import LegSummary
-from ..errors import ArgumentError, ModelError, MotionError, _plain
+from ..errors import ModelError, MotionError
 from ..kinematics.inverse import cond2, implausible, jacobian, leg_lengths, leg_vectors
 from ..kinematics.motion import Motion
 from ..kinematics.rotation import rpy_matrix
 from ..kinematics.singular import find_crossing
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
-from ..units import si, si_pose
+from ..units import si_pose
 from ..model.loads import ExternalLoad
 
 __all__ = [
@@ -74,10 +74,10 @@ class JointLimits:
 
     def __post_init__(self):
         for name in ("base_axes", "platform_axes"):
-            axes = np.array(getattr(self, name), dtype=float)
-            if axes.shape == (3,):
+            axes, single = as_batch(getattr(self, name), (3,), f"JointLimits.{name}", error=ModelError)
+            if single:
                 axes = np.tile(axes, (6, 1))
-            if axes.shape != (6, 3) or not np.all(np.isfinite(axes)):
+            if axes.shape != (6, 3):
                 raise ModelError(f"JointLimits.{name}: expected (3,) or (6, 3) finite, got shape {axes.shape}")
             norm = np.linalg.norm(axes, axis=1)
             if np.any(norm == 0):
@@ -87,9 +87,7 @@ class JointLimits:
             value = getattr(self, name)
             if value is None:
                 continue
-            arr = np.broadcast_to(np.array(si(value, "angle", f"JointLimits.{name}"), dtype=float), (6,)).copy()
-            if not np.all((arr > 0) & (arr <= np.pi)):
-                raise ModelError(f"JointLimits.{name}: every angle must be in (0, pi] rad, got {arr.tolist()}")
+            arr = per_leg("JointLimits", name, value, "rad", positive=True, at_most=np.pi, dim="angle").copy()
             object.__setattr__(self, name, arr)
 
     def cosines(self) -> tuple[np.ndarray, np.ndarray]:
@@ -230,14 +228,14 @@ def scaled_condition_number(hexapod: Hexapod, pose: ArrayLike, *, length_scale: 
 
 
 def _length_scale(hexapod: Hexapod, length_scale: float | None) -> float:
-    Lc = float(np.linalg.norm(hexapod.platform_joints, axis=1).mean()) if length_scale is None else float(length_scale)
-    if not Lc > 0:
-        raise ArgumentError(f"length_scale: must be > 0 m, got {_plain(length_scale)}")
-    return Lc
+    if length_scale is None:
+        return float(np.linalg.norm(hexapod.platform_joints, axis=1).mean())
+    return as_float(length_scale, "length_scale", dim="length", positive=True)
 
 
 def nearest_singularity(hexapod: Hexapod, motion: Motion, *, length_scale: float | None = None) -> dict:
     """The sample of a motion closest to a singularity (largest scaled condition number)."""
+    as_instance(motion, "motion", Motion)
     c = scaled_condition_number(hexapod, motion.pose, length_scale=length_scale)
     i = int(np.argmax(c))
     return {"sample": i, "time_s": float(motion.time[i]), "condition_number": float(c[i]), "pose": motion.pose[i].copy()}

@@ -24,30 +24,34 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_batch
+from .._arrays import as_batch, as_choice, as_float, as_instance, as_int, check_memory
 from ..dynamics.inverse import STANDARD_GRAVITY, gravity_vector
 from ..dynamics.modes import mass_matrix, modes, natural_frequencies
 from ..dynamics.stiffness import _stiffness_parts, stiffness_matrix
-from ..errors import ArgumentError, ArgumentTypeError, ModelError
+from ..errors import ArgumentError, ModelError
 from ..kinematics.motion import Motion
 from ..model.actuators import ActuatorLimits
-from ..model.hexapod import MAX_CONDITION, Hexapod
-from ..model.loads import ExternalLoad
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod
+from ..model.loads import ExternalLoad, as_loads
+from .workspace import WorkspaceResult
 
 __all__ = ["stiffness_eigenvalues", "StiffnessTrace", "stiffness_along_motion", "StiffnessMap", "stiffness_map",
            "stiffness_violation"]
 
 
 def _scale(hexapod: Hexapod, length_scale: float | None) -> float:
-    ell = float(np.linalg.norm(hexapod.platform_joints, axis=1).mean()) if length_scale is None else float(length_scale)
-    if not ell > 0:
-        raise ArgumentError(f"length_scale: must be > 0 m, got {length_scale!r}")
-    return ell
+    if length_scale is None:
+        return float(np.linalg.norm(hexapod.platform_joints, axis=1).mean())
+    return as_float(length_scale, "length_scale", dim="length", positive=True)
 
 
 def _scaled_eigenvalues(K: np.ndarray, ell: float) -> np.ndarray:
     s = np.array([1.0, 1.0, 1.0, 1.0 / ell, 1.0 / ell, 1.0 / ell])
-    Ks = K * s[:, None] * s[None, :]
+    with np.errstate(over="ignore"):
+        Ks = K * s[:, None] * s[None, :]
+    if not np.all(np.isfinite(Ks)):
+        raise ArgumentError(f"length_scale: {ell:g} m is too small; the scaled stiffness overflows (give a length "
+                            "comparable to the platform's size, or None for the mean joint radius)")
     return np.linalg.eigvalsh(0.5 * (Ks + np.swapaxes(Ks, -1, -2)))
 
 
@@ -62,11 +66,12 @@ def stiffness_eigenvalues(
 ) -> np.ndarray:
     """Eigenvalues of the length-scaled stiffness ``S K S`` [N/m], ascending, (6,) or (N, 6)."""
     K = stiffness_matrix(hexapod, pose, geometric=geometric, loads=loads, gravity=gravity)
-    return _scaled_eigenvalues(K, _scale(hexapod, length_scale))
+    return _scaled_eigenvalues(K, _scale(as_hexapod(hexapod), length_scale))
 
 
 def _both(hexapod, poses, length_scale, loads, gravity, chunk=2048):
     """Lowest frequency [Hz] and smallest scaled stiffness eigenvalue [N/m], (N,) each."""
+    hexapod = as_hexapod(hexapod)
     if hexapod.actuator is None or not hexapod.actuator.compliant:
         raise ModelError("actuator: the lowest natural frequency needs leg stiffness: give Actuator(stiffness=...) "
                          "or a HydraulicCylinder(bulk_modulus=...)")
@@ -74,7 +79,7 @@ def _both(hexapod, poses, length_scale, loads, gravity, chunk=2048):
     f = np.empty(n)
     s = np.empty(n)
     ell = _scale(hexapod, length_scale)
-    loads = tuple(loads)
+    loads = as_loads(loads)
     per_sample = any(ld.samples > 1 for ld in loads)
     g = gravity_vector(gravity)
     for a in range(0, n, chunk):
@@ -143,10 +148,14 @@ def stiffness_along_motion(
     Each sample is treated as an equilibrium holding the static load there (the modes of the
     platform stopped at that pose); ``loads`` may have one row per sample.
     """
-    if not isinstance(motion, Motion):
-        raise ArgumentTypeError(f"motion: expected a hexadyn.Motion, got {type(motion).__name__}")
+    as_instance(motion, "motion", Motion)
     f, s = _both(hexapod, motion.pose, length_scale, loads, gravity)
     return StiffnessTrace(motion.time, f, s, _scale(hexapod, length_scale))
+
+
+#: Working memory of one map point (its feasibility check, stiffness and modes) [bytes], a
+#: generous estimate for the memory budget.
+_BYTES_PER_POINT = 4096
 
 
 @dataclass(frozen=True, eq=False)
@@ -182,8 +191,15 @@ def stiffness_map(
     slice (:meth:`~hexadyn.design.WorkspaceResult.slice`) gives the plane's points, at the
     workspace's orientation; only feasible points are evaluated.
     """
-    if axis not in ("x", "y", "z"):
-        raise ArgumentError(f"axis: expected the normal of the slice, x, y or z, got {axis!r}")
+    hexapod = as_hexapod(hexapod)
+    as_instance(workspace, "workspace", WorkspaceResult, hint="the result of hexadyn.design.workspace_volume")
+    if workspace._check is None:
+        raise ArgumentError("workspace: it is empty (volume 0, no feasible position): there is no slice to map")
+    axis = as_choice(axis, "axis", ("x", "y", "z"))
+    value = None if value is None else as_float(value, "value", dim="length")
+    resolution = as_int(resolution, "resolution", ge=2, le=10_000)
+    check_memory(resolution**2 * _BYTES_PER_POINT, f"a stiffness map of {resolution} x {resolution} points",
+                 "lower resolution")
     k = "xyz".index(axis)
     iu, iv = [j for j in range(3) if j != k]
     u, v, mask = workspace.slice(axis, value, resolution)
@@ -210,6 +226,9 @@ def stiffness_violation(
 ) -> str | None:
     """``"frequency"`` or ``"stiffness"`` if a pose breaks ``limits.min_frequency`` /
     ``limits.min_stiffness`` (an unstable pose breaks both), else None."""
+    hexapod = as_hexapod(hexapod)
+    if limits is not None:
+        as_instance(limits, "limits", ActuatorLimits)
     if limits is None or (limits.min_frequency is None and limits.min_stiffness is None):
         return None
     if hexapod.actuator is None or not hexapod.actuator.compliant:

@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_int, check_memory
+from .._arrays import as_array, as_float, as_int, as_names, check_memory
 from ..errors import ArgumentError, ModelError
-from ..kinematics.motion import AXES, axis_index
+from ..kinematics.motion import AXES, AXIS_ALIASES, axis_index
 from ..kinematics.rotation import rpy_matrix
 from ..model.actuators import ActuatorLimits
 from ..model.hexapod import Hexapod
@@ -120,6 +120,11 @@ class WorkspaceResult(Displayed):
         return u, v, mask
 
 
+#: Working memory of one tested pose (poses, leg vectors, Jacobian, feasibility) [bytes], a
+#: generous estimate for the memory budget.
+_BYTES_PER_POINT = 1024
+
+
 def workspace_volume(
     hexapod: Hexapod,
     limits: ActuatorLimits | None = None,
@@ -161,7 +166,7 @@ def workspace_volume(
     check_memory(samples * 8 * 24, f"a workspace estimate of {samples} sample points", "lower samples")
     seed = as_int(seed, "seed", ge=0)
     keep_points = as_int(keep_points, "keep_points", ge=0)
-    rpy = np.asarray(orientation, dtype=float)
+    rpy = as_array(orientation, (3,), "orientation", dim="angle")
     lmin, lmax = stroke_bounds(hexapod, limits)
     lo, hi = _position_box(hexapod, rpy, lmax)
     if np.any(hi <= lo):
@@ -216,9 +221,14 @@ def orientation_workspace(
     """
     from scipy.stats import qmc
 
-    p = hexapod.neutral_pose[:3] if position is None else np.asarray(position, dtype=float)
-    b = np.asarray(bounds, dtype=float)
-    u = qmc.Sobol(d=3, scramble=True, seed=seed).random_base2(int(np.ceil(np.log2(samples))))
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
+    p = hexapod.neutral_pose[:3] if position is None else as_array(position, (3,), "position", dim="length")
+    b = as_array(bounds, (3,), "bounds", dim="angle", gt=0.0, le=np.pi)
+    samples = as_int(samples, "samples", ge=1, le=2**40)
+    m = int(np.ceil(np.log2(samples)))
+    check_memory(2**m * _BYTES_PER_POINT, f"an orientation workspace of {samples} sample orientations", "lower samples")
+    seed = as_int(seed, "seed", ge=0)
+    u = qmc.Sobol(d=3, scramble=True, seed=seed).random_base2(m)
     rpy = (2 * u - 1) * b
     poses = np.concatenate([np.broadcast_to(p, (rpy.shape[0], 3)), rpy], axis=1)
     ok = feasible(hexapod, poses, limits, joints=joints, clearance=clearance, max_condition=max_condition).ok
@@ -256,8 +266,14 @@ def travel_ranges(
     for translations, pi for rotations), then the first crossing is refined by bisection to
     ``tol``.
     """
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
+    axes = as_names(axes, "axes", AXES + tuple(AXIS_ALIASES), unique=False, fold_case=True)
+    q0 = hexapod.neutral_pose if start is None else as_array(start, (6,), "start")
+    span = None if span is None else as_float(span, "span", positive=True)
+    steps = as_int(steps, "steps", ge=1, le=10**8)
+    check_memory((steps + 1) * _BYTES_PER_POINT, f"a travel scan of {steps} steps", "lower steps")
+    tol = as_float(tol, "tol", positive=True)
     lmin, lmax = stroke_bounds(hexapod, limits)
-    q0 = hexapod.neutral_pose if start is None else np.asarray(start, dtype=float)
 
     def check(poses):
         return feasible(hexapod, poses, limits, joints=joints, clearance=clearance, max_condition=max_condition).ok
@@ -355,6 +371,11 @@ def inscribed_sphere(
     Feasibility is tested on ``points`` sample points filling the ball and its surface;
     bisection on the radius to ``tol``.
     """
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
+    points = as_int(points, "points", ge=4, le=2**40)
+    check_memory(2 * points * _BYTES_PER_POINT, f"an inscribed sphere tested on {points} points", "lower points")
+    tol = as_float(tol, "tol", dim="length", positive=True)
+    seed = as_int(seed, "seed", ge=0)
     kw = dict(joints=joints, clearance=clearance, max_condition=max_condition)
     return _largest_about_neutral(hexapod, limits, kw, _ball_points(points, seed), _translation_reach(hexapod, limits, kw), tol)
 
@@ -375,9 +396,14 @@ def inscribed_box(
     The box's half-widths are ``s * aspect``; ``s`` is found by bisection, testing a
     ``resolution``^3 grid through the box (faces, edges and corners included).
     """
+    hexapod, limits, joints, clearance, max_condition = design_args(hexapod, limits, joints, clearance, max_condition)
+    aspect = as_array(aspect, (3,), "aspect", gt=0.0)
+    resolution = as_int(resolution, "resolution", ge=2, le=10**4)
+    check_memory(resolution**3 * _BYTES_PER_POINT, f"an inscribed box tested on {resolution}^3 points", "lower resolution")
+    tol = as_float(tol, "tol", dim="length", positive=True)
     g = np.linspace(-1, 1, resolution)
-    pts = np.stack(np.meshgrid(g, g, g, indexing="ij"), axis=-1).reshape(-1, 3) * np.asarray(aspect, dtype=float)
+    pts = np.stack(np.meshgrid(g, g, g, indexing="ij"), axis=-1).reshape(-1, 3) * aspect
     kw = dict(joints=joints, clearance=clearance, max_condition=max_condition)
-    upper = _translation_reach(hexapod, limits, kw) / max(float(np.max(aspect)), 1e-12)
+    upper = _translation_reach(hexapod, limits, kw) / float(np.max(aspect))
     s = _largest_about_neutral(hexapod, limits, kw, pts, upper, tol)
-    return s * np.asarray(aspect, dtype=float)
+    return s * aspect

@@ -12,10 +12,11 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import ArgumentError, ArgumentTypeError, ModelError, MotionError, ShapeError
+from .._arrays import _given, _real_array
+from ..errors import ArgumentTypeError, ModelError, MotionError, ShapeError
 from ..kinematics.inverse import raise_singular, unreachable_error
-from ..model.hexapod import MAX_CONDITION, Hexapod
-from ..model.loads import ExternalLoad
+from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
+from ..model.loads import ExternalLoad, as_loads
 from .fast import pack_constants, pack_loads
 from .inverse import STANDARD_GRAVITY, gravity_vector
 
@@ -26,16 +27,17 @@ _F8 = np.dtype(np.float64)
 
 
 def _vector(x, name: str) -> np.ndarray:
-    """x as a C-contiguous float64 vector (the kernel's only signature; no copy if it is one)."""
+    """x as a C-contiguous float64 vector (the kernel's only signature; no copy if it is one).
+
+    Anything else goes through the shared conversion (:mod:`hexadyn._arrays`: real numbers
+    only, no complex, strings or huge integers); the kernel checks the length and finiteness.
+    """
     if type(x) is np.ndarray and x.dtype is _F8 and x.ndim == 1 and x.flags.c_contiguous:
         return x
-    try:
-        arr = np.ascontiguousarray(x, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise MotionError(f"{name}: expected 6 numbers, got {x!r}") from None
+    arr = _real_array(x, name, "6 numbers", MotionError, None)
     if arr.ndim != 1:
         raise MotionError(f"{name}: expected shape (6,), got {arr.shape}; FeedForward takes one pose per call")
-    return arr
+    return np.ascontiguousarray(arr)
 
 
 class FeedForward:
@@ -90,13 +92,11 @@ class FeedForward:
         if hexapod.legs is not None:
             raise ModelError("FeedForward: the hexapod has legs with mass; FeedForward covers massless legs, "
                              "use hexadyn.leg_forces for legs with inertia")
-        loads = tuple(loads)
-        if any(isinstance(ld, ExternalLoad) and ld.samples > 1 for ld in loads):
+        loads = as_loads(loads)
+        if any(ld.samples > 1 for ld in loads):
             raise ModelError("FeedForward: loads must be constant (one row each); per-sample loads need "
                              "inverse_dynamics over the motion")
-        max_condition = float(max_condition)
-        if not max_condition > 1.0:
-            raise ArgumentError(f"max_condition: must be > 1, got {max_condition!r}")
+        max_condition = check_max_condition(max_condition)
         self.hexapod = hexapod
         self.gravity = gravity_vector(gravity)
         self.max_condition = max_condition
@@ -123,7 +123,7 @@ class FeedForward:
             out = np.empty(6)
         elif not (type(out) is np.ndarray and out.dtype is _F8 and out.ndim == 1 and out.flags.c_contiguous
                   and out.flags.writeable):
-            raise ShapeError(f"out: expected a writeable C-contiguous float64 array of shape (6,), got {out!r}")
+            raise ShapeError(f"out: expected a writeable C-contiguous float64 array of shape (6,), got {_given(out)}")
         status = self.kernel(self.state, q, qd, qdd, out)
         if status:
             raise self.describe(status, q, qd, qdd, out)

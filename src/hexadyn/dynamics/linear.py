@@ -32,10 +32,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_array
-from ..errors import ArgumentError, HexadynError, ModelError
+from .._arrays import as_array, as_batch, as_bool, as_names
+from ..errors import ArgumentError, HexadynError
 from ..kinematics.rotation import euler_rate_matrix, rpy_matrix
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod
 from ..model.loads import ExternalLoad
 from .inverse import STANDARD_GRAVITY, gravity_vector
 from .modes import mass_matrix
@@ -89,9 +89,16 @@ class LinearModel:
 
     def frequency_response(self, frequencies: ArrayLike) -> np.ndarray:
         """``C (j 2 pi f I - A)^-1 B + D``, shape (F, p, m), at frequencies f [Hz] (F,)."""
-        f = np.atleast_1d(np.asarray(frequencies, dtype=np.float64))
+        f, _ = as_batch(frequencies, (), "frequencies", dim="frequency", ge=0.0)
         eye = np.eye(self.A.shape[0])
-        return np.array([self.C @ np.linalg.solve(2j * np.pi * fk * eye - self.A, self.B) + self.D for fk in f])
+        out = []
+        for fk in f:
+            try:
+                out.append(self.C @ np.linalg.solve(2j * np.pi * fk * eye - self.A, self.B) + self.D)
+            except np.linalg.LinAlgError:
+                raise ArgumentError(f"frequencies: {fk:g} Hz is a pole of the model (j 2 pi f I - A is singular); "
+                                    "the response is infinite there") from None
+        return np.array(out)
 
     def to_statespace(self):
         """The model as a python-control ``StateSpace`` (``pip install control``)."""
@@ -101,18 +108,6 @@ class LinearModel:
             raise ImportError("LinearModel.to_statespace needs python-control: pip install control") from None
         return control.ss(self.A, self.B, self.C, self.D, states=list(self.state_names),
                           inputs=list(self.input_names), outputs=list(self.output_names))
-
-
-def _names(value, allowed, what):
-    names = (value,) if isinstance(value, str) else tuple(value)
-    if not names:
-        raise ArgumentError(f"{what}: give at least one of {', '.join(allowed)}")
-    for name in names:
-        if name not in allowed:
-            raise ArgumentError(f"{what}: unknown {name!r}; expected one of {', '.join(allowed)}")
-    if len(set(names)) != len(names):
-        raise ArgumentError(f"{what}: {names!r} names one twice")
-    return names
 
 
 def linearize(
@@ -145,14 +140,14 @@ def linearize(
     -------
     LinearModel
     """
-    if not isinstance(hexapod, Hexapod):
-        raise ModelError(f"hexapod: expected a Hexapod, got {type(hexapod).__name__}")
+    hexapod = as_hexapod(hexapod)
     try:
         q = as_array(pose, (6,), "pose")
     except HexadynError as exc:
         raise type(exc)(f"{exc} (linearize takes one pose)") from None
-    ins = _names(inputs, INPUTS, "inputs")
-    outs = _names(outputs, OUTPUTS, "outputs")
+    ins = as_names(inputs, "inputs", INPUTS)
+    outs = as_names(outputs, "outputs", OUTPUTS)
+    geometric = as_bool(geometric, "geometric")
     g = gravity_vector(gravity)
     c = leg_damping(hexapod)
     if "base_motion" in ins:

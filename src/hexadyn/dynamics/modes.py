@@ -24,10 +24,10 @@ from os import PathLike
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_batch
+from .._arrays import as_batch, as_bool
 from ..errors import ModelError
 from ..kinematics.rotation import rpy_matrix
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod
 from ..model._display import Displayed, span_text
 from ..model.loads import ExternalLoad
 from .inverse import STANDARD_GRAVITY, gravity_vector, task_space_dynamics
@@ -140,6 +140,7 @@ def mass_matrix(hexapod: Hexapod, pose: ArrayLike, *, max_condition: float = MAX
     (:func:`hexadyn.task_space_dynamics`), so the modes use exactly the inverse dynamics'
     inertia.
     """
+    hexapod = as_hexapod(hexapod)
     q, single = as_batch(pose, (6,), "pose")
     R = rpy_matrix(q[:, 3:])
     M, _, _ = task_space_dynamics(hexapod, q[:, :3], R, np.zeros((q.shape[0], 6)), gravity=0.0, max_condition=max_condition)
@@ -176,12 +177,12 @@ def modes(
     ModelError
         If the legs have no stiffness (the platform on force-source legs has no modes).
     """
-    if not isinstance(hexapod, Hexapod):
-        raise ModelError(f"hexapod: expected a Hexapod, got {type(hexapod).__name__}")
+    hexapod = as_hexapod(hexapod)
     if hexapod.actuator is None or not hexapod.actuator.compliant:
         raise ModelError("actuator: modes need leg stiffness: give Actuator(stiffness=...) or a "
                          "HydraulicCylinder(bulk_modulus=...)")
     q, single = as_batch(pose, (6,), "pose")
+    geometric = as_bool(geometric, "geometric")
     g = gravity_vector(gravity)
     K_e, K_g, J, _, _ = _stiffness_parts(hexapod, q, loads, g, max_condition)
     K = K_e + K_g if geometric else K_e

@@ -31,11 +31,11 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_batch
+from .._arrays import as_batch, as_bool
 from ..errors import ModelError
 from ..kinematics.inverse import kinematics_arrays
 from ..kinematics.rotation import rpy_matrix
-from ..model.hexapod import MAX_CONDITION, Hexapod
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod
 from ..model.loads import ExternalLoad, stack_loads
 from .inverse import STANDARD_GRAVITY, gravity_vector, leg_forces
 
@@ -122,6 +122,10 @@ def _stiffness_parts(hexapod, q, loads, g, max_condition):
     """Elastic and geometric stiffness (N, 6, 6), J, holding forces, leg stiffness (N, 6)."""
     L, _, _, J = kinematics_arrays(hexapod, q)
     k = leg_stiffness(hexapod, L)
+    if not np.all(np.isfinite(k)):
+        n, i = (int(v) for v in np.argwhere(~np.isfinite(k))[0])
+        raise ModelError(f"actuator: the stiffness of leg {i + 1} is {k[n, i]} N/m at pose sample {n} (overflow); "
+                         "check the actuator's stiffness, bulk_modulus, bore, rod and dead volumes")
     K_e = np.einsum("nki,nk,nkj->nij", J, k, J)
     F = leg_forces(hexapod, q, loads=loads, gravity=g, max_condition=max_condition)
     R = rpy_matrix(q[:, 3:])
@@ -178,9 +182,9 @@ def stiffness_matrix(
     UnreachablePoseError, SingularPoseError
         As :func:`hexadyn.leg_forces`.
     """
+    hexapod = as_hexapod(hexapod)
     q, single = as_batch(pose, (6,), "pose")
-    if not isinstance(hexapod, Hexapod):
-        raise ModelError(f"hexapod: expected a Hexapod, got {type(hexapod).__name__}")
+    geometric = as_bool(geometric, "geometric")
     g = gravity_vector(gravity)
     K_e, K_g, *_ = _stiffness_parts(hexapod, q, loads, g, max_condition)
     K = K_e + K_g if geometric else K_e

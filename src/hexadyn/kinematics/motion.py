@@ -14,8 +14,8 @@ from os import PathLike
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, check_memory, sample_count
-from ..errors import ArgumentError, MotionError, MotionTypeError, _plain
+from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, as_int, check_memory, sample_count
+from ..errors import MotionError, MotionTypeError, _plain
 from ..units import _is_quantity, si, si_pose
 
 __all__ = ["Motion", "Sinusoid", "AXES", "AXIS_ALIASES", "POSE_COLUMNS", "POSE_UNITS"]
@@ -168,9 +168,7 @@ class Motion:
 
         A generator of :class:`Motion`; feed it to :func:`~hexadyn.inverse_dynamics_chunks`.
         """
-        size = int(size)
-        if size < 1:
-            raise ArgumentError(f"size: must be >= 1, got {size}")
+        size = as_int(size, "size", ge=1)
         return (self[start:start + size] for start in range(0, len(self), size))
 
     def __getitem__(self, index) -> "Motion":
@@ -216,10 +214,10 @@ class Motion:
         """
         if self.definition is None:
             raise MotionError("Motion.at: this motion is given by its samples only (no analytic or spline definition)")
-        t = np.asarray(time, dtype=float).reshape(-1)
+        t, _ = as_batch(time, (), "time", dim="time", error=MotionError)
         t0, t1 = float(self.time[0]), float(self.time[-1])
         tol = 1e-9 * max(1.0, abs(t0), abs(t1))
-        if t.size and (t.min() < t0 - tol or t.max() > t1 + tol or not np.all(np.isfinite(t))):
+        if t.min() < t0 - tol or t.max() > t1 + tol:
             raise MotionError(f"Motion.at: times must lie in the motion's span [{t0:.6g}, {t1:.6g}] s, "
                               f"got {t.min():.6g} .. {t.max():.6g} s")
         q, qd, qdd = self.definition.evaluate(np.clip(t, t0, t1))

@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike
 from .._arrays import as_array, as_batch, as_instance, rewrap
 from ..errors import HexadynError, ModelError
 
-__all__ = ["ExternalLoad"]
+__all__ = ["ExternalLoad", "as_loads", "stack_loads"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -85,12 +85,9 @@ class ExternalLoad:
         )
 
 
-def stack_loads(loads, n_samples: int):
-    """Pack loads for the kernel: force, moment (K, M, 3); point (K, 3); in_platform (K,).
-
-    M is 1 when every load is constant, else ``n_samples``; a load whose row count is neither
-    1 nor ``n_samples`` is an error naming it.
-    """
+def as_loads(loads, name: str = "loads") -> tuple:
+    """``loads`` as a tuple of :class:`ExternalLoad`, or a TypeError-family
+    :class:`~hexadyn.errors.ModelError` naming ``name`` (or ``name[k]`` for a bad element)."""
     try:
         iterable = not isinstance(loads, (str, bytes, dict, ExternalLoad))
         loads = tuple(loads) if iterable else loads
@@ -98,9 +95,20 @@ def stack_loads(loads, n_samples: int):
         iterable = False
     if not iterable:
         hint = "wrap a single load in a list: loads=[load]" if isinstance(loads, ExternalLoad) else "or ()"
-        as_instance(loads, "loads", (tuple, list), error=ModelError, hint=f"a sequence of ExternalLoad; {hint}")
+        as_instance(loads, name, (tuple, list), error=ModelError, hint=f"a sequence of ExternalLoad; {hint}")
     for k, load in enumerate(loads):
-        as_instance(load, f"loads[{k}]", ExternalLoad, error=ModelError)
+        as_instance(load, f"{name}[{k}]", ExternalLoad, error=ModelError)
+    return loads
+
+
+def stack_loads(loads, n_samples: int):
+    """Pack loads for the kernel: force, moment (K, M, 3); point (K, 3); in_platform (K,).
+
+    M is 1 when every load is constant, else ``n_samples``; a load whose row count is neither
+    1 nor ``n_samples`` is an error naming it.
+    """
+    loads = as_loads(loads)
+    for k, load in enumerate(loads):
         if load.samples not in (1, n_samples):
             label = f" ({load.name})" if load.name else ""
             raise ModelError(

@@ -9,6 +9,8 @@ from collections.abc import Callable
 
 import numpy as np
 
+from .._arrays import as_float
+from ..errors import ModelError
 from .hexapod import Hexapod
 from .rigid_body import RigidBody
 
@@ -65,6 +67,7 @@ def tanaka2015(neutral_height: float = 0.25) -> Hexapod:
     to about 1e-3 relative, not to machine precision.  The paper gives no leg stroke, so no
     leg limits are set.
     """
+    neutral_height = as_float(neutral_height, "neutral_height", dim="length", error=ModelError)
     platform = RigidBody(
         mass=4.0,
         com=np.zeros(3),
