@@ -218,3 +218,31 @@ def test_sample_count_checks_before_allocating():
         sample_count(0.0, 100.0, names=("T", "rate"))
     with pytest.raises(ArgumentError, match="rate: must be a finite number in Hz"):
         sample_count(1.0, float("nan"), names=("T", "rate"))
+
+
+def test_names():
+    from hexadyn._arrays import as_names
+
+    assert as_names("pose", "outputs", ("pose", "twist")) == ("pose",)
+    assert as_names(["twist", "pose"], "outputs", ("pose", "twist")) == ("twist", "pose")
+    assert as_names(("X", "yaw"), "axes", ("x", "yaw"), fold_case=True) == ("x", "yaw")
+    for bad, kind in ((None, TypeError), (3, TypeError), ({"pose": 1}, TypeError), ([1], TypeError),
+                      ([], ValueError), (["force"], ValueError), (["pose", "pose"], ValueError)):
+        with pytest.raises(kind, match="outputs: ") as info:
+            as_names(bad, "outputs", ("pose", "twist"))
+        assert isinstance(info.value, HexadynError)
+
+
+def test_loads_are_a_sequence_of_external_loads():
+    from hexadyn import ExternalLoad
+    from hexadyn.errors import ModelError
+    from hexadyn.model.loads import as_loads
+
+    load = ExternalLoad(force=[0.0, 0.0, -1.0])
+    assert as_loads([load]) == (load,) and as_loads(()) == ()
+    with pytest.raises(TypeError, match=r"loads: .*wrap a single load in a list"):
+        as_loads(load)
+    with pytest.raises(ModelError, match=r"loads\[1\]: expected an ExternalLoad, got None"):
+        as_loads([load, None])
+    with pytest.raises(TypeError, match="loads: expected a tuple or a list, got None"):
+        as_loads(None)
