@@ -286,7 +286,7 @@ PENDING = {
     ("design.motion_envelope", "frequencies"): ("abc", "design/envelope.py:motion_envelope: as_array(frequencies, "
                                                        "(None,), 'frequencies', dim='frequency', gt=0)"),
     ("design.motion_envelope", "rtol"): ("abc", "design/envelope.py:motion_envelope: as_float(rtol, 'rtol', positive=True, "
-                                               "lt=1) (rtol=None loops forever today)"),
+                                               "lt=1)"),
     ("design.motion_envelope", "samples_per_period"): ("abc", "design/envelope.py:motion_envelope: as_int("
                                                                "samples_per_period, 'samples_per_period', ge=..., le=...)"),
     ("design.size_actuators", "duty_cycle"): (None, "design/capacity.py:size_actuators: refuse a non-sequence "

@@ -45,6 +45,8 @@ def bisect_limit(
     reason = None
     while hi - lo > (atol + rtol * hi if rtol else atol):
         mid = 0.5 * (lo + hi)
+        if not lo < mid < hi:  # no float between them: a tolerance below the resolution ends here
+            break
         v = violation(mid)
         if v is None:
             lo = mid
