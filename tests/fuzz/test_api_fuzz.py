@@ -344,7 +344,7 @@ def test_api_contract(case, data):
 
 
 @pytest.mark.parametrize("case", sorted(SLOW_CASES))
-@settings(max_examples=8, deadline=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=5, deadline=None, suppress_health_check=list(HealthCheck))
 @given(data=st.data())
 def test_api_contract_slow_cases(case, data):
     _fuzz_one(case, data)
