@@ -240,7 +240,8 @@ def test_killed_runs_leave_out_absent_or_complete_and_a_rerun_succeeds(tmp_path,
         outcomes.append((proc.returncode, outcome))
         if sig == signal.SIGINT and proc.returncode == 130:
             assert outcome == "absent" and err.strip() == "hexadyn: interrupted; no output was left behind", err
-            assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+            # (done<k>: an earlier attempt's complete output, moved aside by this test)
+            assert sorted(p for p in os.listdir(tmp_path) if not p.startswith("done")) == ["rig.toml"]
         if outcome == "complete":
             (tmp_path / "out").rename(tmp_path / f"done{attempt}")
     res = run_hexadyn("run", "rig.toml", "--out", "out", "--no-plots", cwd=tmp_path)
