@@ -185,14 +185,16 @@ def _wait_for_start(folder: Path, proc, timeout=60.0):
         time.sleep(0.02)
 
 
-def test_ctrl_c_prints_one_line_and_exits_130(tmp_path):
+@pytest.mark.parametrize("sig, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])
+def test_ctrl_c_and_sigterm_print_one_line_and_exit_128_plus_the_signal(tmp_path, sig, status):
+    """Ctrl-C (130) and a plain ``kill`` or ``timeout`` (SIGTERM, 143): one line, nothing left."""
     (tmp_path / "rig.toml").write_text(HEAD + motion("30 s", "1 kHz"), encoding="utf-8")
     proc = _start(("run", "rig.toml", "--out", "out", "--no-plots"), tmp_path, stdout=subprocess.PIPE,
                   stderr=subprocess.PIPE)
     _wait_for_start(tmp_path, proc)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     out, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    assert proc.returncode == status, err
     assert err.strip().splitlines() == ["hexadyn: interrupted; no output was left behind"], err
     assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
 

@@ -225,7 +225,7 @@ def test_out_buffers_are_filled_in_place(tanaka, rng):
 
 def test_outputs_are_validated(tanaka):
     motion = Motion.at_rest(tanaka.neutral_pose)
-    with pytest.raises(ValueError, match=r"outputs: unknown 'forces'; choose from \('leg_forces', 'leg_lengths', 'leg_velocities'\)"):
+    with pytest.raises(ValueError, match=r"outputs: unknown 'forces'; expected one of 'leg_forces', 'leg_lengths', 'leg_velocities'"):
         inverse_dynamics(tanaka, motion, outputs=("forces",))
     with pytest.raises(ValueError, match="outputs: must include 'leg_forces'"):
         inverse_dynamics(tanaka, motion, outputs=("leg_lengths",))

@@ -271,11 +271,9 @@ CASES.update({
 #: Cases whose single call takes a noticeable fraction of a second: fuzzed with fewer examples.
 SLOW_CASES = {"design.motion_envelope"}
 
-#: Known contract violations in modules another change owns: (case, argument) -> (a value that
-#: shows it, where the fix goes).  The fuzz leaves these arguments out, and
-#: test_pending_violations_are_still_there asserts each still fails (strict xfail): when a fix
-#: lands, that test fails and its entry must be removed here, bringing the argument back in.
-PENDING = {
+#: Contract violations found (and fixed) after the first pass: (case, argument) -> (the value
+#: that showed it, where the fix went); each is a regression test, and the fuzz covers them.
+FIXED = {
     ("inverse_dynamics(outputs)", "loads"): (None, "dynamics/inverse.py:_fast: loads = as_loads(loads)"),
     ("inverse_dynamics(outputs)", "outputs"): (3, "dynamics/fast.py:check_outputs: as_names(outputs, ...)"),
     ("inverse_dynamics(out=array)", "outputs"): (1j, "dynamics/fast.py:check_outputs: as_names(outputs, ...)"),
@@ -325,7 +323,7 @@ def check_contract(func, kwargs, arg, names):
 def _fuzzed(case) -> list[str]:
     """The arguments of a case that the fuzz replaces."""
     valid = CASES[case][1]
-    return sorted(k for k in valid if k not in FREE and (case, k) not in SLOW and (case, k) not in PENDING)
+    return sorted(k for k in valid if k not in FREE and (case, k) not in SLOW)
 
 
 def _fuzz_one(case, data):
@@ -380,9 +378,10 @@ def test_wrong_objects_are_type_errors_naming_the_argument(func, kwargs, arg):
     assert isinstance(info.value, HexadynError)
 
 
-@pytest.mark.parametrize("case, arg", sorted(PENDING))
-@pytest.mark.xfail(strict=True, reason="a known violation in a module another change owns (see PENDING)")
-def test_pending_violations_are_still_there(case, arg):
+@pytest.mark.parametrize("case, arg", sorted(FIXED))
+def test_former_violations_are_fixed(case, arg):
+    """The violations found at the boundary of the fast path, streaming and the design
+    analyses after issue 12's first pass, each with the value that showed it."""
     func, valid, names = CASES[case]
-    value, _ = PENDING[(case, arg)]
+    value, _ = FIXED[(case, arg)]
     check_contract(func, dict(valid, **{arg: value}), arg, names.get(arg, (arg,)))

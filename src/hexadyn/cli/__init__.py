@@ -16,38 +16,45 @@ import sys
 import threading
 from contextlib import contextmanager
 
-__all__ = ["main", "EXIT_USAGE", "EXIT_INTERRUPTED", "EXIT_PIPE"]
+__all__ = ["main", "EXIT_USAGE", "EXIT_INTERRUPTED", "EXIT_TERMINATED", "EXIT_PIPE"]
 
 #: Exit status of every bad input (as click uses for usage errors).
 EXIT_USAGE = 2
-#: Exit status after Ctrl-C (128 + SIGINT).
+#: Exit status after Ctrl-C (128 + SIGINT); after SIGTERM (``kill``, ``timeout``) it is 128 + 15.
 EXIT_INTERRUPTED = 130
+EXIT_TERMINATED = 128 + 15
 #: Exit status when stdout is a pipe whose reader has gone (128 + SIGPIPE).
 EXIT_PIPE = 128 + 13
 INTERRUPTED = "hexadyn: interrupted; no output was left behind"
 
 
 class _Interrupted(BaseException):
-    """Ctrl-C, raised by our SIGINT handler.  Not a KeyboardInterrupt, so that typer does not
-    turn it into a silent exit status; a BaseException, so that every ``finally`` and every
-    clean-up of temporary outputs still runs."""
+    """Ctrl-C or SIGTERM, raised by our signal handler.  Not a KeyboardInterrupt, so that
+    typer does not turn it into a silent exit status; a BaseException, so that every
+    ``finally`` and every clean-up of temporary outputs still runs.  ``status`` is the exit
+    status (128 + the signal)."""
+
+    def __init__(self, status: int = EXIT_INTERRUPTED):
+        super().__init__(status)
+        self.status = status
 
 
 @contextmanager
 def _interrupts():
-    """While the command runs, Ctrl-C raises :class:`_Interrupted` (main thread only)."""
+    """While the command runs, Ctrl-C and SIGTERM raise :class:`_Interrupted` (main thread only)."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
 
     def handler(signum, frame):
-        raise _Interrupted()
+        raise _Interrupted(EXIT_INTERRUPTED if signum == signal.SIGINT else EXIT_TERMINATED)
 
-    previous = signal.signal(signal.SIGINT, handler)
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for sig, old in previous.items():
+            signal.signal(sig, old)
 
 
 def _pipe_closed() -> bool:
@@ -144,9 +151,9 @@ def main(argv: list[str] | None = None) -> None:
     with _interrupts():
         try:
             _main(argv)
-        except _Interrupted:
+        except _Interrupted as exc:
             print(INTERRUPTED, file=sys.stderr)
-            sys.exit(EXIT_INTERRUPTED)
+            sys.exit(exc.status)
         except KeyboardInterrupt:  # Ctrl-C outside our handler (another thread's, say)
             print(INTERRUPTED, file=sys.stderr)
             sys.exit(EXIT_INTERRUPTED)

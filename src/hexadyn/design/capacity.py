@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..dynamics.summary import LegSummary, golden_maxima
-from ..errors import ModelError, optional_import
+from ..errors import ModelError, ModelTypeError, optional_import
 from ..kinematics.motion import Motion
 from ..kinematics.sampling import scan_times
 from ..model.actuators import ActuatorLimits
@@ -197,12 +197,18 @@ def size_actuators(
     RMS values are over every sample of the whole cycle.
     """
     pd = optional_import("pandas", "the sizing table")
+    hexapod, limits, _, _, _ = design_args(hexapod, limits)
+    if isinstance(duty_cycle, Motion) or not isinstance(duty_cycle, (list, tuple)) or not duty_cycle:
+        raise ModelTypeError(f"duty_cycle: expected a non-empty list of motions or (motion, payload) pairs, got "
+                             f"{type(duty_cycle).__name__}" + ("; pass [motion]" if isinstance(duty_cycle, Motion) else ""))
 
     summary = LegSummary()
     for k, item in enumerate(duty_cycle):
-        motion, payload = (item, None) if isinstance(item, Motion) else item
-        if not isinstance(motion, Motion):
-            raise ModelError(f"duty_cycle[{k}]: expected a Motion or (Motion, RigidBody or None), got {type(item).__name__}")
+        pair = isinstance(item, (list, tuple)) and len(item) == 2
+        motion, payload = (item, None) if isinstance(item, Motion) else (tuple(item) if pair else (None, None))
+        if not isinstance(motion, Motion) or not (payload is None or isinstance(payload, RigidBody)):
+            raise ModelTypeError(f"duty_cycle[{k}]: expected a Motion or (Motion, RigidBody or None), got "
+                                 f"{type(item).__name__}")
         h = hexapod if payload is None else hexapod.with_payload(payload)
         summary.add(inverse_dynamics(h, motion, loads=loads, gravity=gravity))
     d = summary.as_dict()

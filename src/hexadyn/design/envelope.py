@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Sequence
+from numbers import Real
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import optional_import
+from .._arrays import as_array, as_float, as_int, check_memory
+from ..errors import ArgumentError, optional_import
+from ..units import si
 from ..dynamics.inverse import STANDARD_GRAVITY, inverse_dynamics
 from ..dynamics.summary import LegSummary, peak_estimate
 from ..errors import SamplingWarning, UnreachablePoseError
@@ -178,6 +181,14 @@ def motion_envelope(
     travel range.
     """
     pd = optional_import("pandas", "the motion envelope table")
+    freqs = si(frequencies, "frequency", "frequencies", error=ArgumentError)
+    single = isinstance(freqs, Real) and not isinstance(freqs, (bool, np.bool_))
+    freqs = as_array([freqs] if single else freqs, (None,), "frequencies", gt=0)
+    rtol = as_float(rtol, "rtol", positive=True, lt=1)
+    samples_per_period = as_int(samples_per_period, "samples_per_period", ge=2, le=1_000_000)
+    # each bisection step holds one fine period (16 x samples_per_period) of inverse dynamics
+    check_memory(16 * samples_per_period * 8 * 200, f"the envelope's fine grid of {16 * samples_per_period} samples "
+                 "per period (samples_per_period)", "lower samples_per_period")
 
     rows = []
     geometric = dict(joints=joints, clearance=clearance, max_condition=max_condition)
@@ -186,7 +197,7 @@ def motion_envelope(
         name = AXES[axis_index(axis)]
         neg, pos = ranges[name]
         top = min(-neg, pos)
-        for f in np.atleast_1d(np.asarray(frequencies, dtype=float)):
+        for f in freqs:
             amp, binding = _largest_amplitude(hexapod, limits, name, f, top, geometric, loads, gravity, samples_per_period, rtol)
             w = 2 * np.pi * f
             rows.append({"axis": name, "frequency_Hz": float(f), "amplitude": amp,

@@ -14,6 +14,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from .._arrays import as_names
 from ..errors import ArgumentError, ArgumentTypeError, ShapeError
 from ..kinematics.inverse import (_CROSSING_MARGIN, _plausible_data, check_reachable, cond2, kinematics_arrays,
                                   raise_singular, unreachable_error)
@@ -313,10 +314,7 @@ _KERNEL = [None]
 
 def check_outputs(outputs, out) -> tuple[frozenset, Mapping]:
     """Validate ``outputs=`` and ``out=`` of :func:`~hexadyn.inverse_dynamics`."""
-    names = (outputs,) if isinstance(outputs, str) else tuple(outputs)
-    for name in names:
-        if name not in OUTPUTS:
-            raise ArgumentError(f"outputs: unknown {name!r}; choose from {OUTPUTS}")
+    names = as_names(outputs, "outputs", OUTPUTS, unique=False)
     if "leg_forces" not in names:
         raise ArgumentError("outputs: must include 'leg_forces'")
     if out is None:

@@ -32,7 +32,7 @@ from ..model.actuators import Actuator
 from .actuation import ActuatorResult, actuator_demand
 from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod, check_max_condition
 from ..kinematics.inverse import LegKinematics, _motion_arrays, check_reachable, raise_singular, singular_samples
-from ..model.loads import ExternalLoad, stack_loads
+from ..model.loads import ExternalLoad, as_loads, stack_loads
 from .fast import LegForceResult, check_outputs, one_pose_forces, solve_lean
 from ..kinematics.motion import POSE_COLUMNS, Motion
 from ..kinematics.sampling import warn_if_undersampled
@@ -372,7 +372,7 @@ def _fast(hexapod, motion, loads, g, max_condition, on_singular, outputs, out, p
     """The fast path of :func:`inverse_dynamics` (``outputs`` given)."""
     names, out = check_outputs(outputs, out)
     q, qd, qdd = motion.pose, motion.pose_rate, motion.pose_accel
-    loads = tuple(loads)
+    loads = as_loads(loads)
     # the lean kernel checks leg limits or plausibility in its pass; legs with mass add their
     # wrench per sample (dynamics.fast.solve_lean)
     forces, lengths, speeds, singular = solve_lean(
@@ -458,7 +458,8 @@ def _solve_kernel(hexapod, pose, rate, accel, euler, packed_loads, g, max_condit
     body = hexapod.moving_body
     has_legs = hexapod.legs is not None
     check_memory(n * _BYTES_PER_SAMPLE[has_legs], f"the inverse dynamics of {n} samples",
-                 "pass the motion in chunks (motion[i:j]), or lower its sample rate")
+                 "stream it in chunks (hexadyn.inverse_dynamics_chunks(hexapod, motion.chunks(n))), "
+                 "or lower its sample rate")
     legs = hexapod.legs.as_array() if has_legs else np.zeros((6, 6))
     leg_q = np.empty((3, n if has_legs else 0, 6, 3))
     L, Ld, Ldd, J = np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6)), np.empty((n, 6, 6))

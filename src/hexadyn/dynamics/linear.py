@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch, as_bool, as_names
-from ..errors import ArgumentError, HexadynError, ModelError, optional_import
+from ..errors import ArgumentError, HexadynError, optional_import
 from ..kinematics.rotation import euler_rate_matrix, rpy_matrix
 from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod
 from ..model.loads import ExternalLoad

@@ -16,9 +16,9 @@ from numpy.typing import ArrayLike
 
 from ..errors import ArgumentTypeError, ModelError, MotionError, SingularPoseError, UnreachablePoseError
 from ..kinematics.motion import Motion
-from ..model.hexapod import MAX_CONDITION, Hexapod
-from ..model.loads import ExternalLoad
-from .fast import LegForceResult
+from ..model.hexapod import MAX_CONDITION, Hexapod, as_hexapod
+from ..model.loads import ExternalLoad, as_loads
+from .fast import LegForceResult, check_outputs
 from .inverse import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics
 
 __all__ = ["inverse_dynamics_chunks"]
@@ -58,9 +58,16 @@ def inverse_dynamics_chunks(
         As ``inverse_dynamics``, for the first chunk with such a sample; the message and the
         ``samples`` / ``sample`` attributes count samples from the start of the stream.
     """
-    loads = tuple(loads)
+    hexapod = as_hexapod(hexapod)
+    loads = as_loads(loads)
+    if isinstance(motion_chunks, Motion) or not isinstance(motion_chunks, Iterable):
+        hint = "; pass motion.chunks(n) or [motion]" if isinstance(motion_chunks, Motion) else ""
+        raise ArgumentTypeError(f"motion_chunks: expected an iterable of hexadyn.Motion chunks, got "
+                                f"{type(motion_chunks).__name__}{hint}")
+    if outputs is not None:
+        check_outputs(outputs, None)
     for k, load in enumerate(loads):
-        if isinstance(load, ExternalLoad) and load.samples > 1:
+        if load.samples > 1:
             raise ModelError(f"loads[{k}]: has {load.samples} rows; streamed loads must be constant (one row)")
     return _stream(hexapod, motion_chunks, dict(loads=loads, gravity=gravity, max_condition=max_condition,
                                                 on_singular=on_singular, outputs=outputs, parallel=parallel))

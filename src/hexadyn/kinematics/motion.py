@@ -395,13 +395,14 @@ def _time_grid(duration, sample_rate, time) -> np.ndarray:
             raise MotionError("give either time, or duration and sample_rate, not both")
         t = as_array(time, (None,), "time", dim="time", error=MotionError)
         check_memory(t.size * MOTION_BYTES_PER_SAMPLE, f"a motion of {t.size} samples (time)",
-                     "build it in chunks of time, or sample it more coarsely")
+                     "build it in chunks of time and stream them (hexadyn.inverse_dynamics_chunks), "
+                     "or sample it more coarsely")
         return t
     if duration is None or sample_rate is None:
         raise MotionError("give duration [s] and sample_rate [Hz] (or explicit time samples)")
     n = sample_count(duration, sample_rate, bytes_per_sample=MOTION_BYTES_PER_SAMPLE, error=MotionError,
                      hint="lower the sample rate or the duration, or build the motion in chunks of time "
-                          "(Motion.sinusoidal(..., time=...))")
+                          "(Motion.sinusoidal(..., time=...)) streamed through hexadyn.inverse_dynamics_chunks")
     return np.arange(n) / as_float(sample_rate, "sample_rate", dim="frequency", error=MotionError)
 
 
