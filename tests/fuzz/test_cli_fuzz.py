@@ -359,3 +359,63 @@ def test_modes_file_problems(tmp_path, problem):
     before = sorted(os.listdir(tmp_path))
     code, _, err = run_cli("modes", name, "--out", "a/b/out", "--no-plots", cwd=tmp_path)
     check_failure(code, err, name, key, must_fail, before, tmp_path)
+
+
+# -- the other commands that read a config: workspace, envelope, simulate, report, export ------
+DESIGN = {"stroke": ["150 mm", "260 mm"], "speed": "0.5 m/s", "force": "300 N", "base_max_angle": "60 deg",
+          "platform_max_angle": "60 deg", "clearance": "10 mm", "frequencies": ["1 Hz"], "axes": ["x"],
+          "workspace_samples": 4096}
+SIMULATION = {"kind": "tracking", "length_noise": "0 um", "velocity_noise": "0 m/s", "seed": 0, "substeps": 2,
+              "controller": {"kp": "2e4 N/m", "kd": "300 N*s/m", "ki": "0 N/(m*s)"}}
+OTHER_BASE = dict(copy.deepcopy(BASE), design=DESIGN, simulation=SIMULATION)
+#: command -> its arguments after the config (the output inside folders it must not leave behind).
+OTHER_COMMANDS = {
+    "workspace": ("--out", "a/b/out", "--no-plots"),
+    "envelope": ("--out", "a/b/out", "--no-plots"),
+    "simulate": ("--out", "a/b/out", "--no-plots"),
+    "report": ("--out", "a/b/report.html"),
+    "export mjcf": ("--out", "a/b/hexapod.xml"),
+}
+OTHER_LEAVES = {**LEAVES, ("design", "clearance"): ("length", "nonneg"),
+                ("design", "base_max_angle"): ("angle", "pos"),
+                ("simulation", "length_noise"): ("length", "nonneg"),
+                ("simulation", "controller", "kp"): ("stiffness", "nonneg")}
+OTHER_MUTATIONS = mutations(leaves=OTHER_LEAVES,
+                            vectors={**VECTORS, ("design", "stroke"): 2},
+                            tables=TABLES + [("design",), ("simulation",), ("simulation", "controller")])
+
+
+@pytest.mark.parametrize("command", sorted(OTHER_COMMANDS))
+def test_other_commands_accept_the_base_config(tmp_path, command):
+    (tmp_path / "rig.toml").write_text(to_toml(OTHER_BASE), encoding="utf-8")
+    code, _, err = run_cli(*command.split(), "rig.toml", *OTHER_COMMANDS[command], cwd=tmp_path)
+    assert code == 0, err
+    assert (tmp_path / "a" / "b").is_dir()
+
+
+@pytest.mark.parametrize("command", sorted(OTHER_COMMANDS))
+@settings(max_examples=6, deadline=None, suppress_health_check=list(HealthCheck))
+@given(mutation=st.sampled_from(OTHER_MUTATIONS))
+def test_other_commands_contract_leaves_nothing(command, mutation):
+    """A malformed config exits 2 naming the file and the key, and leaves nothing behind; a
+    mutation of a table the command does not read may be accepted (the value is then unused
+    or valid for it), but never with another exit status."""
+    _, path, value, must_fail = mutation
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        (folder / "rig.toml").write_text(to_toml(apply(path, value, OTHER_BASE)), encoding="utf-8")
+        before = sorted(os.listdir(folder))
+        code, _, err = run_cli(*command.split(), "rig.toml", *OTHER_COMMANDS[command], cwd=folder)
+        if code == 0:
+            return
+        key = _key_text(path[:-1] if value is KeyError and len(path) > 1 else path)
+        check_failure(code, err, "rig.toml", key, False, before, folder, ALIASES.get(path, ()) + ("motion", "design"))
+
+
+@pytest.mark.parametrize("problem", ["missing", "directory", "empty", "binary", "not_toml"])
+@pytest.mark.parametrize("command", sorted(OTHER_COMMANDS))
+def test_other_commands_file_problems(tmp_path, problem, command):
+    name, key, must_fail = _write_case(tmp_path, problem)
+    before = sorted(os.listdir(tmp_path))
+    code, _, err = run_cli(*command.split(), name, *OTHER_COMMANDS[command], cwd=tmp_path)
+    check_failure(code, err, name, key, must_fail, before, tmp_path)

@@ -57,6 +57,29 @@ def _interrupts():
             signal.signal(sig, old)
 
 
+@contextmanager
+def _warnings_as_lines():
+    """hexadyn's own warnings (:class:`~hexadyn.SamplingWarning`) as one ``hexadyn: warning:``
+    line each on stderr, once per message, whatever the caller's warning filters; other
+    warnings as Python shows them."""
+    import warnings
+
+    from ..errors import SamplingWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("once", SamplingWarning)
+        shown = warnings.showwarning
+
+        def show(message, category, filename, lineno, file=None, line=None):
+            if issubclass(category, SamplingWarning):
+                print(f"hexadyn: warning: {_one_line(message)}", file=sys.stderr)
+            else:
+                shown(message, category, filename, lineno, file, line)
+
+        warnings.showwarning = show
+        yield
+
+
 def _pipe_closed() -> bool:
     """True if click/typer met a closed stdout pipe (they then wrap the streams so)."""
     return type(sys.stdout).__name__ == "PacifyFlushWrapper"
@@ -148,7 +171,7 @@ def _exit_internal(exc: Exception) -> None:
 def main(argv: list[str] | None = None) -> None:
     """Run the command line ``argv`` (default ``sys.argv[1:]``) and exit with its status."""
     _file_backend()
-    with _interrupts():
+    with _interrupts(), _warnings_as_lines():
         try:
             _main(argv)
         except _Interrupted as exc:
