@@ -375,6 +375,7 @@ OTHER_COMMANDS = {
     "simulate": ("--out", "a/b/out", "--no-plots"),
     "report": ("--out", "a/b/report.html"),
     "export mjcf": ("--out", "a/b/hexapod.xml"),
+    "config dump --config": ("--out", "a/b/full.toml"),
 }
 OTHER_LEAVES = {**LEAVES, ("design", "clearance"): ("length", "nonneg"),
                 ("design", "base_max_angle"): ("angle", "pos"),
