@@ -38,6 +38,7 @@ from .errors import (
     _plain,
     type_error_for,
 )
+from .units import DIMENSIONS, _a, _holds_quantity, _is_quantity, si
 
 __all__ = [
     "as_array",
@@ -100,16 +101,8 @@ def _in_unit(unit: str | None) -> str:
     return f" in {unit}" if unit else ""
 
 
-def _a(word: str) -> str:
-    return ("an " if word[:1].lower() in "aeiou" else "a ") + word
-
-
 def _dim_unit(dim: str | None) -> str | None:
-    if dim is None:
-        return None
-    from .units import DIMENSIONS
-
-    return DIMENSIONS.get(dim) or None
+    return None if dim is None else (DIMENSIONS.get(dim) or None)
 
 
 # -- pint quantities (the hook for units in the API) -----------------------------------------
@@ -119,8 +112,6 @@ def _quantity_free(value, name: str, dim: str | None, error):
     With ``dim`` None the argument takes plain numbers: a dimensionless Quantity gives its
     magnitude, any other Quantity is refused (a unit is never dropped silently).
     """
-    from .units import _holds_quantity, _is_quantity, si
-
     if dim is not None:
         return si(value, dim, name, error=error)
     if not _holds_quantity(value):

@@ -43,8 +43,8 @@ DIMENSIONS: dict[str, str] = {
 
 
 def _a(word: str) -> str:
-    """'a length', 'an angle'."""
-    return ("an " if word[:1] in "aeiou" else "a ") + word
+    """'a length', 'an angle', 'an ExternalLoad'."""
+    return ("an " if word[:1].lower() in "aeiou" else "a ") + word
 
 
 @lru_cache(maxsize=1)

@@ -205,7 +205,7 @@ def size_actuators(
     summary = LegSummary()
     for k, item in enumerate(duty_cycle):
         pair = isinstance(item, (list, tuple)) and len(item) == 2
-        motion, payload = (item, None) if isinstance(item, Motion) else (tuple(item) if pair else (None, None))
+        motion, payload = (item, None) if isinstance(item, Motion) else (item if pair else (None, None))
         if not isinstance(motion, Motion) or not (payload is None or isinstance(payload, RigidBody)):
             raise ModelTypeError(f"duty_cycle[{k}]: expected a Motion or (Motion, RigidBody or None), got "
                                  f"{type(item).__name__}")

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 
 from .._arrays import as_array, as_batch, as_choice, as_float, as_instance, as_int, check_memory, sample_count
 from ..errors import MotionError, MotionTypeError, _plain
-from ..units import _is_quantity, si, si_pose
+from ..units import _a, _is_quantity, si, si_pose
 
 __all__ = ["Motion", "Sinusoid", "AXES", "AXIS_ALIASES", "POSE_COLUMNS", "POSE_UNITS"]
 
@@ -37,10 +37,6 @@ def axis_index(name: str) -> int:
         valid = ", ".join(AXES + tuple(AXIS_ALIASES))
         raise MotionError(f"unknown axis {name!r}; valid axes: {valid}")
     return AXES.index(key)
-
-
-def _a(word):
-    return ("an " if word[0] in "aeiou" else "a ") + word
 
 
 def _sinusoid_si(value, name):

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -199,7 +200,7 @@ class _SinusoidalMotion:
     def max_step(self) -> float:
         return 1.0 / self.sample_rate if self.n > 1 else 0.0
 
-    @property
+    @cached_property
     def max_frequency(self) -> float:
         return self.build(0, 1).max_frequency
 
