@@ -187,7 +187,7 @@ def test_condition_bound_is_conservative(tanaka):
     C = pack_constants(tanaka, np.array([0, 0, -9.81]))
     F, bound = np.empty((n, 6)), np.empty(n)
     cand = np.empty(n, dtype=np.int64)
-    count = lean.lean_batch(q, motion.pose_rate, motion.pose_accel, C, pack_loads((), n), np.empty(0), np.empty(0),
+    count = lean.lean_batch(q, motion.pose_rate, motion.pose_accel, C, pack_loads((), n), np.empty(0), np.empty(0), np.empty(0),
                             np.empty(0), F, F, F, bound, cand, 4, 1e4)[0]
     np.testing.assert_array_equal(cand[:count], np.flatnonzero(~(bound < 1e4)))
     exact = inverse_dynamics(tanaka, motion, on_singular="nan").condition_number

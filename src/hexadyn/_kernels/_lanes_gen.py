@@ -73,11 +73,16 @@ def _rotation(e) -> None:
     e("R22 = ct * cf")
 
 
-def _wrench(e) -> None:
-    """The wrench q0..q5 the legs must supply at O' (base components)."""
+def _angular_acceleration(e) -> None:
+    # body angular acceleration, platform frame: the time derivative of w (paper Eq. 10)
     e("al0 = phdd - psdd * st - psd * ct * thd")
     e("al1 = thdd * cf + psdd * ct * sf - thd * sf * phd + psd * (cf * ct * phd - sf * st * thd)")
     e("al2 = -thdd * sf + psdd * ct * cf - thd * cf * phd - psd * (sf * ct * phd + cf * st * thd)")
+
+
+def _wrench(e) -> None:
+    """The wrench q0..q5 the legs must supply at O' (base components)."""
+    _angular_acceleration(e)
     # COM acceleration term in body axes: k = al x c + w x (w x c)
     e("t0 = w1 * c2 - w2 * c1")
     e("t1 = w2 * c0 - w0 * c2")
@@ -181,6 +186,82 @@ def forces_body() -> list[str]:
     return lines
 
 
+#: Layout of the leg-inertia table G (``LegModel.as_array().ravel()``): per leg the cylinder's
+#: mass, COM distance from B_i and transverse inertia, the piston's mass, COM distance from
+#: A_i and transverse inertia.
+LEGS = tuple(f"{v}{i}" for i in range(6) for v in ("mc", "ec", "ic", "mp", "ep", "ip"))
+
+
+def leg_wrench_body() -> list[str]:
+    """The legs' own inertia and weight, subtracted from the wrench rows e0-5 of each lane.
+
+    The Newton-Euler of each leg as :func:`hexadyn._kernels.dynamics._leg_dynamics` states
+    it (cylinder about B_i, piston along it, axial inertia neglected), from the platform
+    joint's velocity ``v_A = v + w x r`` and acceleration ``a_A = a + al x r + w x (w x r)``
+    (base components).  The inertial and gravity parts are summed before the projection
+    (the same wrench; the full path keeps them apart for its parts).  The legs supply
+    ``F u`` minus ``q_i = f_perp + m_p ((a_pis - g).u) u`` at A_i, so the platform's legs must
+    in addition supply the wrench of the q_i: it enters the external terms with a minus sign.
+    """
+    lines: list[str] = []
+    e = lines.append
+    _rotation_and_rates(e)
+    _angular_acceleration(e)
+    e("wb0 = R00 * w0 + R01 * w1 + R02 * w2")
+    e("wb1 = R10 * w0 + R11 * w1 + R12 * w2")
+    e("wb2 = R20 * w0 + R21 * w1 + R22 * w2")
+    e("ab0 = R00 * al0 + R01 * al1 + R02 * al2")
+    e("ab1 = R10 * al0 + R11 * al1 + R12 * al2")
+    e("ab2 = R20 * al0 + R21 * al1 + R22 * al2")
+    for k in range(6):
+        e(f"W{k} = 0.0")
+    for i in range(6):
+        _leg(e, i)
+        e(f"ux = A0_{i}")
+        e(f"uy = A1_{i}")
+        e(f"uz = A2_{i}")
+        e(f"tx = wb1 * r{i}z - wb2 * r{i}y")
+        e(f"ty = wb2 * r{i}x - wb0 * r{i}z")
+        e(f"tz = wb0 * r{i}y - wb1 * r{i}x")
+        e("vx = xd + tx")
+        e("vy = yd + ty")
+        e("vz = zd + tz")
+        e("Ld = ux * vx + uy * vy + uz * vz")
+        e(f"ax = xdd + (ab1 * r{i}z - ab2 * r{i}y) + (wb1 * tz - wb2 * ty)")
+        e(f"ay = ydd + (ab2 * r{i}x - ab0 * r{i}z) + (wb2 * tx - wb0 * tz)")
+        e(f"az = zdd + (ab0 * r{i}y - ab1 * r{i}x) + (wb0 * ty - wb1 * tx)")
+        e(f"Ldd = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - Ld * Ld) * inv{i}")
+        for c in "xyz":
+            e(f"ud{c} = (v{c} - Ld * u{c}) * inv{i}")
+        for c in "xyz":
+            e(f"udd{c} = (a{c} - Ldd * u{c} - 2.0 * Ld * ud{c}) * inv{i}")
+        e(f"sp = len{i} - ep{i}")
+        e(f"cm = ec{i} * mc{i}")
+        e(f"pm = sp * mp{i}")
+        e(f"it = ic{i} + ip{i}")
+        for c in "xyz":
+            e(f"ap{c} = Ldd * u{c} + 2.0 * Ld * ud{c} + sp * udd{c}")
+        # inertial and gravity parts together: X = e_c m_c a_cyl + (L - e_p) m_p a_pis
+        # + (I_c + I_p) u'' - (e_c m_c + (L - e_p) m_p) g, axial m_p (a_pis - g).u
+        e("mg = cm + pm")
+        for c, g in zip("xyz", ("g0", "g1", "g2")):
+            e(f"X{c} = cm * (ec{i} * udd{c}) + pm * ap{c} + it * udd{c} - mg * {g}")
+        e(f"axial = mp{i} * ((apx - g0) * ux + (apy - g1) * uy + (apz - g2) * uz)")
+        e("xu = Xx * ux + Xy * uy + Xz * uz")
+        for c in "xyz":
+            e(f"q{c} = (X{c} - xu * u{c}) * inv{i} + axial * u{c}")
+        e("W0 += qx")
+        e("W1 += qy")
+        e("W2 += qz")
+        e(f"W3 += r{i}y * qz - r{i}z * qy")
+        e(f"W4 += r{i}z * qx - r{i}x * qz")
+        e(f"W5 += r{i}x * qy - r{i}y * qx")
+    first = IN_ROWS.index("e0")
+    for k in range(6):
+        e(f"B[{(first + k) * W} + k] = e{k} - W{k}")
+    return lines
+
+
 def speeds_body() -> list[str]:
     lines: list[str] = []
     e = lines.append
@@ -274,9 +355,11 @@ def generated_source() -> str:
     forces = _kernel("lane_forces", "Lanes k < m of B: forces F0-5, lengths len0-5 and the condition bound.",
                      forces_body(), OUT_ROWS[:13])
     speeds = _kernel("lane_speeds", "Lanes k < m of B: leg speeds sp0-5.", speeds_body(), OUT_ROWS[13:19])
+    legs = _kernel("lane_leg_wrench", "Lanes k < m of B: the legs' inertia and weight, subtracted from rows e0-5.",
+                   leg_wrench_body(), (), "G", LEGS)
     plaus = _kernel("lane_plausible", "Lanes k < m of B: the plausibility margin plaus (> 0: plausible).",
                     plausibility_body(), ("plaus",), "P", PLAUS)
-    return MARKER + "\n\n" + forces + "\n\n" + speeds + "\n\n" + plaus
+    return MARKER + "\n\n" + forces + "\n\n" + speeds + "\n\n" + legs + "\n\n" + plaus
 
 
 def lean_path() -> Path:

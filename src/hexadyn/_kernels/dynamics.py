@@ -355,38 +355,3 @@ def one_pose_forces(state, pose, rate, accel, out):
     if not cond1[0] < state[OP_SCREEN]:
         return 1
     return 0
-
-
-@njit(**JIT)
-def leg_wrench_ext(pose, rate, accel, a, b, legs, gravity, ext_in, ext_out):
-    """The lean kernel's external-wrench rows (N, 21) with the legs' inertia and weight added.
-
-    For each sample, :func:`_leg_dynamics` (as :func:`inverse_dynamics_batch` runs it) gives
-    the wrench the legs' own inertia and weight need at O' (base components); it enters the
-    base-frame force and moment terms (columns 0-5) with a minus sign, since the lean kernel
-    solves for ``m (a_c - g) - f_ext``.  ``ext_in`` (1, 21) or (N, 21) the loads' terms.
-    """
-    p = np.empty(3)
-    R = np.empty((3, 3))
-    tw = np.empty(6)
-    twa = np.empty(6)
-    vA = np.empty((6, 3))
-    aA = np.empty((6, 3))
-    L = np.empty((1, 6))
-    Ld = np.empty((1, 6))
-    Ldd = np.empty((1, 6))
-    J = np.empty((1, 6, 6))
-    q = np.empty((3, 1, 6, 3))
-    leg_in = np.zeros(6)
-    leg_g = np.zeros(6)
-    gx, gy, gz = gravity[0], gravity[1], gravity[2]
-    per_sample = ext_in.shape[0] > 1
-    for n in range(pose.shape[0]):
-        _load_sample(pose, rate, accel, n, True, p, R, tw, twa)
-        _legs(p, R, tw, twa, 0, a, b, L, Ld, Ldd, J, vA, aA)
-        _leg_dynamics(0, R, a, L, Ld, Ldd, J, vA, aA, legs, gx, gy, gz, q, leg_in, leg_g)
-        row = n if per_sample else 0
-        for k in range(21):
-            ext_out[n, k] = ext_in[row, k]
-        for k in range(6):
-            ext_out[n, k] -= leg_in[k] + leg_g[k]

@@ -129,11 +129,12 @@ def _sincos_rows(B, m):
 
 
 @njit(**JIT)
-def _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, start, stop, screen):
+def _range(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths, speeds, bound, cand, flags, start, stop, screen):
     """Poses [start, stop): fill forces (N, 6), and lengths, speeds, bound if flags say so.
 
     ``flags``: 1 lengths (N, 6), 2 speeds (N, 6), 4 the condition bound (N,).  ``lo``, ``hi``
-    (6,) leg limits (empty: none).  ``P`` (PLAUS_SIZE,) the plausibility screen's table
+    (6,) leg limits (empty: none).  ``G`` (36,) the legs' inertia (``LegModel.as_array()``;
+    empty: massless legs).  ``P`` (PLAUS_SIZE,) the plausibility screen's table
     (empty: no screen).  The poses whose bound is not below ``screen`` (NaN included) are
     the candidates: their indices go to ``cand`` (K,) while it has room.  Returns
     ``(candidates, unreachable, first_n, first_leg, first_length, suspects)``: how many
@@ -146,6 +147,8 @@ def _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound,
     want_bound = flags & 4
     limits = lo.shape[0] == 6
     plausible = P.shape[0] == PLAUS_SIZE
+    legs = G.shape[0] == 36
+    shared_ext = ext.shape[0] == 1
     suspects = 0
     room = cand.shape[0]
     B = np.empty((N_IN + N_OUT) * W)
@@ -160,6 +163,12 @@ def _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound,
     for n0 in range(start, stop, W):
         m = min(W, stop - n0)
         _fill(pose, rate, accel, ext, n0, m, B)
+        if legs:  # the legs' wrench joins the external terms e0-5 of each lane
+            if shared_ext:  # (rows the previous block changed)
+                for r in range(6):
+                    for k in range(W):
+                        B[(_EXT + r) * W + k] = ext[0, r]
+            lane_leg_wrench(B, m, C, G)
         lane_forces(B, m, C)
         if want_speeds:
             lane_speeds(B, m, C)
@@ -200,14 +209,14 @@ def _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound,
 
 
 @njit(**JIT)
-def lean_batch(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, screen):
+def lean_batch(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths, speeds, bound, cand, flags, screen):
     """All N poses on one thread; see :func:`_range`.  ``candidates > cand.shape[0]``: overflow."""
-    return _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, 0,
+    return _range(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths, speeds, bound, cand, flags, 0,
                   pose.shape[0], screen)
 
 
 @njit(parallel=True, **JIT)
-def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound, cand, flags, screen,
+def lean_batch_parallel(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths, speeds, bound, cand, flags, screen,
                         chunks):
     """As :func:`lean_batch`, the poses split into ``chunks`` ranges run on numba's threads.
 
@@ -224,7 +233,7 @@ def lean_batch_parallel(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, s
     for c in prange(chunks):
         start = min(c * per, n)
         stop = min(start + per, n)
-        k, bad, fn, fi, fl, sus = _range(pose, rate, accel, C, ext, lo, hi, P, forces, lengths, speeds, bound,
+        k, bad, fn, fi, fl, sus = _range(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths, speeds, bound,
                                          cand[c * room:(c + 1) * room], flags, start, stop, screen)
         res[c, 0] = k
         res[c, 1] = bad
@@ -1206,6 +1215,465 @@ def lane_speeds(B, m, C):
         B[3712 + k] = sp3
         B[3776 + k] = sp4
         B[3840 + k] = sp5
+
+
+@njit(**JIT)
+def lane_leg_wrench(B, m, C, G):
+    """Lanes k < m of B: the legs' inertia and weight, subtracted from rows e0-5."""
+    a00 = C[0]
+    a01 = C[1]
+    a02 = C[2]
+    a10 = C[3]
+    a11 = C[4]
+    a12 = C[5]
+    a20 = C[6]
+    a21 = C[7]
+    a22 = C[8]
+    a30 = C[9]
+    a31 = C[10]
+    a32 = C[11]
+    a40 = C[12]
+    a41 = C[13]
+    a42 = C[14]
+    a50 = C[15]
+    a51 = C[16]
+    a52 = C[17]
+    b00 = C[18]
+    b01 = C[19]
+    b02 = C[20]
+    b10 = C[21]
+    b11 = C[22]
+    b12 = C[23]
+    b20 = C[24]
+    b21 = C[25]
+    b22 = C[26]
+    b30 = C[27]
+    b31 = C[28]
+    b32 = C[29]
+    b40 = C[30]
+    b41 = C[31]
+    b42 = C[32]
+    b50 = C[33]
+    b51 = C[34]
+    b52 = C[35]
+    g0 = C[49]
+    g1 = C[50]
+    g2 = C[51]
+    mc0 = G[0]
+    ec0 = G[1]
+    ic0 = G[2]
+    mp0 = G[3]
+    ep0 = G[4]
+    ip0 = G[5]
+    mc1 = G[6]
+    ec1 = G[7]
+    ic1 = G[8]
+    mp1 = G[9]
+    ep1 = G[10]
+    ip1 = G[11]
+    mc2 = G[12]
+    ec2 = G[13]
+    ic2 = G[14]
+    mp2 = G[15]
+    ep2 = G[16]
+    ip2 = G[17]
+    mc3 = G[18]
+    ec3 = G[19]
+    ic3 = G[20]
+    mp3 = G[21]
+    ep3 = G[22]
+    ip3 = G[23]
+    mc4 = G[24]
+    ec4 = G[25]
+    ic4 = G[26]
+    mp4 = G[27]
+    ep4 = G[28]
+    ip4 = G[29]
+    mc5 = G[30]
+    ec5 = G[31]
+    ic5 = G[32]
+    mp5 = G[33]
+    ep5 = G[34]
+    ip5 = G[35]
+    for k in range(m):
+        x = B[0 + k]
+        y = B[64 + k]
+        z = B[128 + k]
+        cf = B[192 + k]
+        sf = B[256 + k]
+        ct = B[320 + k]
+        st = B[384 + k]
+        cp = B[448 + k]
+        sp = B[512 + k]
+        xd = B[576 + k]
+        yd = B[640 + k]
+        zd = B[704 + k]
+        phd = B[768 + k]
+        thd = B[832 + k]
+        psd = B[896 + k]
+        xdd = B[960 + k]
+        ydd = B[1024 + k]
+        zdd = B[1088 + k]
+        phdd = B[1152 + k]
+        thdd = B[1216 + k]
+        psdd = B[1280 + k]
+        e0 = B[1344 + k]
+        e1 = B[1408 + k]
+        e2 = B[1472 + k]
+        e3 = B[1536 + k]
+        e4 = B[1600 + k]
+        e5 = B[1664 + k]
+        R00 = cp * ct
+        R01 = cp * st * sf - sp * cf
+        R02 = cp * st * cf + sp * sf
+        R10 = sp * ct
+        R11 = sp * st * sf + cp * cf
+        R12 = sp * st * cf - cp * sf
+        R20 = -st
+        R21 = ct * sf
+        R22 = ct * cf
+        w0 = phd - psd * st
+        w1 = thd * cf + psd * ct * sf
+        w2 = -thd * sf + psd * ct * cf
+        al0 = phdd - psdd * st - psd * ct * thd
+        al1 = thdd * cf + psdd * ct * sf - thd * sf * phd + psd * (cf * ct * phd - sf * st * thd)
+        al2 = -thdd * sf + psdd * ct * cf - thd * cf * phd - psd * (sf * ct * phd + cf * st * thd)
+        wb0 = R00 * w0 + R01 * w1 + R02 * w2
+        wb1 = R10 * w0 + R11 * w1 + R12 * w2
+        wb2 = R20 * w0 + R21 * w1 + R22 * w2
+        ab0 = R00 * al0 + R01 * al1 + R02 * al2
+        ab1 = R10 * al0 + R11 * al1 + R12 * al2
+        ab2 = R20 * al0 + R21 * al1 + R22 * al2
+        W0 = 0.0
+        W1 = 0.0
+        W2 = 0.0
+        W3 = 0.0
+        W4 = 0.0
+        W5 = 0.0
+        r0x = R00 * a00 + R01 * a01 + R02 * a02
+        r0y = R10 * a00 + R11 * a01 + R12 * a02
+        r0z = R20 * a00 + R21 * a01 + R22 * a02
+        l0x = x + r0x - b00
+        l0y = y + r0y - b01
+        l0z = z + r0z - b02
+        len0 = math.sqrt(l0x * l0x + l0y * l0y + l0z * l0z)
+        inv0 = 1.0 / len0
+        A0_0 = l0x * inv0
+        A1_0 = l0y * inv0
+        A2_0 = l0z * inv0
+        ux = A0_0
+        uy = A1_0
+        uz = A2_0
+        tx = wb1 * r0z - wb2 * r0y
+        ty = wb2 * r0x - wb0 * r0z
+        tz = wb0 * r0y - wb1 * r0x
+        vx = xd + tx
+        vy = yd + ty
+        vz = zd + tz
+        Ld = ux * vx + uy * vy + uz * vz
+        ax = xdd + (ab1 * r0z - ab2 * r0y) + (wb1 * tz - wb2 * ty)
+        ay = ydd + (ab2 * r0x - ab0 * r0z) + (wb2 * tx - wb0 * tz)
+        az = zdd + (ab0 * r0y - ab1 * r0x) + (wb0 * ty - wb1 * tx)
+        Ldd = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - Ld * Ld) * inv0
+        udx = (vx - Ld * ux) * inv0
+        udy = (vy - Ld * uy) * inv0
+        udz = (vz - Ld * uz) * inv0
+        uddx = (ax - Ldd * ux - 2.0 * Ld * udx) * inv0
+        uddy = (ay - Ldd * uy - 2.0 * Ld * udy) * inv0
+        uddz = (az - Ldd * uz - 2.0 * Ld * udz) * inv0
+        sp = len0 - ep0
+        cm = ec0 * mc0
+        pm = sp * mp0
+        it = ic0 + ip0
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        mg = cm + pm
+        Xx = cm * (ec0 * uddx) + pm * apx + it * uddx - mg * g0
+        Xy = cm * (ec0 * uddy) + pm * apy + it * uddy - mg * g1
+        Xz = cm * (ec0 * uddz) + pm * apz + it * uddz - mg * g2
+        axial = mp0 * ((apx - g0) * ux + (apy - g1) * uy + (apz - g2) * uz)
+        xu = Xx * ux + Xy * uy + Xz * uz
+        qx = (Xx - xu * ux) * inv0 + axial * ux
+        qy = (Xy - xu * uy) * inv0 + axial * uy
+        qz = (Xz - xu * uz) * inv0 + axial * uz
+        W0 += qx
+        W1 += qy
+        W2 += qz
+        W3 += r0y * qz - r0z * qy
+        W4 += r0z * qx - r0x * qz
+        W5 += r0x * qy - r0y * qx
+        r1x = R00 * a10 + R01 * a11 + R02 * a12
+        r1y = R10 * a10 + R11 * a11 + R12 * a12
+        r1z = R20 * a10 + R21 * a11 + R22 * a12
+        l1x = x + r1x - b10
+        l1y = y + r1y - b11
+        l1z = z + r1z - b12
+        len1 = math.sqrt(l1x * l1x + l1y * l1y + l1z * l1z)
+        inv1 = 1.0 / len1
+        A0_1 = l1x * inv1
+        A1_1 = l1y * inv1
+        A2_1 = l1z * inv1
+        ux = A0_1
+        uy = A1_1
+        uz = A2_1
+        tx = wb1 * r1z - wb2 * r1y
+        ty = wb2 * r1x - wb0 * r1z
+        tz = wb0 * r1y - wb1 * r1x
+        vx = xd + tx
+        vy = yd + ty
+        vz = zd + tz
+        Ld = ux * vx + uy * vy + uz * vz
+        ax = xdd + (ab1 * r1z - ab2 * r1y) + (wb1 * tz - wb2 * ty)
+        ay = ydd + (ab2 * r1x - ab0 * r1z) + (wb2 * tx - wb0 * tz)
+        az = zdd + (ab0 * r1y - ab1 * r1x) + (wb0 * ty - wb1 * tx)
+        Ldd = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - Ld * Ld) * inv1
+        udx = (vx - Ld * ux) * inv1
+        udy = (vy - Ld * uy) * inv1
+        udz = (vz - Ld * uz) * inv1
+        uddx = (ax - Ldd * ux - 2.0 * Ld * udx) * inv1
+        uddy = (ay - Ldd * uy - 2.0 * Ld * udy) * inv1
+        uddz = (az - Ldd * uz - 2.0 * Ld * udz) * inv1
+        sp = len1 - ep1
+        cm = ec1 * mc1
+        pm = sp * mp1
+        it = ic1 + ip1
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        mg = cm + pm
+        Xx = cm * (ec1 * uddx) + pm * apx + it * uddx - mg * g0
+        Xy = cm * (ec1 * uddy) + pm * apy + it * uddy - mg * g1
+        Xz = cm * (ec1 * uddz) + pm * apz + it * uddz - mg * g2
+        axial = mp1 * ((apx - g0) * ux + (apy - g1) * uy + (apz - g2) * uz)
+        xu = Xx * ux + Xy * uy + Xz * uz
+        qx = (Xx - xu * ux) * inv1 + axial * ux
+        qy = (Xy - xu * uy) * inv1 + axial * uy
+        qz = (Xz - xu * uz) * inv1 + axial * uz
+        W0 += qx
+        W1 += qy
+        W2 += qz
+        W3 += r1y * qz - r1z * qy
+        W4 += r1z * qx - r1x * qz
+        W5 += r1x * qy - r1y * qx
+        r2x = R00 * a20 + R01 * a21 + R02 * a22
+        r2y = R10 * a20 + R11 * a21 + R12 * a22
+        r2z = R20 * a20 + R21 * a21 + R22 * a22
+        l2x = x + r2x - b20
+        l2y = y + r2y - b21
+        l2z = z + r2z - b22
+        len2 = math.sqrt(l2x * l2x + l2y * l2y + l2z * l2z)
+        inv2 = 1.0 / len2
+        A0_2 = l2x * inv2
+        A1_2 = l2y * inv2
+        A2_2 = l2z * inv2
+        ux = A0_2
+        uy = A1_2
+        uz = A2_2
+        tx = wb1 * r2z - wb2 * r2y
+        ty = wb2 * r2x - wb0 * r2z
+        tz = wb0 * r2y - wb1 * r2x
+        vx = xd + tx
+        vy = yd + ty
+        vz = zd + tz
+        Ld = ux * vx + uy * vy + uz * vz
+        ax = xdd + (ab1 * r2z - ab2 * r2y) + (wb1 * tz - wb2 * ty)
+        ay = ydd + (ab2 * r2x - ab0 * r2z) + (wb2 * tx - wb0 * tz)
+        az = zdd + (ab0 * r2y - ab1 * r2x) + (wb0 * ty - wb1 * tx)
+        Ldd = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - Ld * Ld) * inv2
+        udx = (vx - Ld * ux) * inv2
+        udy = (vy - Ld * uy) * inv2
+        udz = (vz - Ld * uz) * inv2
+        uddx = (ax - Ldd * ux - 2.0 * Ld * udx) * inv2
+        uddy = (ay - Ldd * uy - 2.0 * Ld * udy) * inv2
+        uddz = (az - Ldd * uz - 2.0 * Ld * udz) * inv2
+        sp = len2 - ep2
+        cm = ec2 * mc2
+        pm = sp * mp2
+        it = ic2 + ip2
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        mg = cm + pm
+        Xx = cm * (ec2 * uddx) + pm * apx + it * uddx - mg * g0
+        Xy = cm * (ec2 * uddy) + pm * apy + it * uddy - mg * g1
+        Xz = cm * (ec2 * uddz) + pm * apz + it * uddz - mg * g2
+        axial = mp2 * ((apx - g0) * ux + (apy - g1) * uy + (apz - g2) * uz)
+        xu = Xx * ux + Xy * uy + Xz * uz
+        qx = (Xx - xu * ux) * inv2 + axial * ux
+        qy = (Xy - xu * uy) * inv2 + axial * uy
+        qz = (Xz - xu * uz) * inv2 + axial * uz
+        W0 += qx
+        W1 += qy
+        W2 += qz
+        W3 += r2y * qz - r2z * qy
+        W4 += r2z * qx - r2x * qz
+        W5 += r2x * qy - r2y * qx
+        r3x = R00 * a30 + R01 * a31 + R02 * a32
+        r3y = R10 * a30 + R11 * a31 + R12 * a32
+        r3z = R20 * a30 + R21 * a31 + R22 * a32
+        l3x = x + r3x - b30
+        l3y = y + r3y - b31
+        l3z = z + r3z - b32
+        len3 = math.sqrt(l3x * l3x + l3y * l3y + l3z * l3z)
+        inv3 = 1.0 / len3
+        A0_3 = l3x * inv3
+        A1_3 = l3y * inv3
+        A2_3 = l3z * inv3
+        ux = A0_3
+        uy = A1_3
+        uz = A2_3
+        tx = wb1 * r3z - wb2 * r3y
+        ty = wb2 * r3x - wb0 * r3z
+        tz = wb0 * r3y - wb1 * r3x
+        vx = xd + tx
+        vy = yd + ty
+        vz = zd + tz
+        Ld = ux * vx + uy * vy + uz * vz
+        ax = xdd + (ab1 * r3z - ab2 * r3y) + (wb1 * tz - wb2 * ty)
+        ay = ydd + (ab2 * r3x - ab0 * r3z) + (wb2 * tx - wb0 * tz)
+        az = zdd + (ab0 * r3y - ab1 * r3x) + (wb0 * ty - wb1 * tx)
+        Ldd = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - Ld * Ld) * inv3
+        udx = (vx - Ld * ux) * inv3
+        udy = (vy - Ld * uy) * inv3
+        udz = (vz - Ld * uz) * inv3
+        uddx = (ax - Ldd * ux - 2.0 * Ld * udx) * inv3
+        uddy = (ay - Ldd * uy - 2.0 * Ld * udy) * inv3
+        uddz = (az - Ldd * uz - 2.0 * Ld * udz) * inv3
+        sp = len3 - ep3
+        cm = ec3 * mc3
+        pm = sp * mp3
+        it = ic3 + ip3
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        mg = cm + pm
+        Xx = cm * (ec3 * uddx) + pm * apx + it * uddx - mg * g0
+        Xy = cm * (ec3 * uddy) + pm * apy + it * uddy - mg * g1
+        Xz = cm * (ec3 * uddz) + pm * apz + it * uddz - mg * g2
+        axial = mp3 * ((apx - g0) * ux + (apy - g1) * uy + (apz - g2) * uz)
+        xu = Xx * ux + Xy * uy + Xz * uz
+        qx = (Xx - xu * ux) * inv3 + axial * ux
+        qy = (Xy - xu * uy) * inv3 + axial * uy
+        qz = (Xz - xu * uz) * inv3 + axial * uz
+        W0 += qx
+        W1 += qy
+        W2 += qz
+        W3 += r3y * qz - r3z * qy
+        W4 += r3z * qx - r3x * qz
+        W5 += r3x * qy - r3y * qx
+        r4x = R00 * a40 + R01 * a41 + R02 * a42
+        r4y = R10 * a40 + R11 * a41 + R12 * a42
+        r4z = R20 * a40 + R21 * a41 + R22 * a42
+        l4x = x + r4x - b40
+        l4y = y + r4y - b41
+        l4z = z + r4z - b42
+        len4 = math.sqrt(l4x * l4x + l4y * l4y + l4z * l4z)
+        inv4 = 1.0 / len4
+        A0_4 = l4x * inv4
+        A1_4 = l4y * inv4
+        A2_4 = l4z * inv4
+        ux = A0_4
+        uy = A1_4
+        uz = A2_4
+        tx = wb1 * r4z - wb2 * r4y
+        ty = wb2 * r4x - wb0 * r4z
+        tz = wb0 * r4y - wb1 * r4x
+        vx = xd + tx
+        vy = yd + ty
+        vz = zd + tz
+        Ld = ux * vx + uy * vy + uz * vz
+        ax = xdd + (ab1 * r4z - ab2 * r4y) + (wb1 * tz - wb2 * ty)
+        ay = ydd + (ab2 * r4x - ab0 * r4z) + (wb2 * tx - wb0 * tz)
+        az = zdd + (ab0 * r4y - ab1 * r4x) + (wb0 * ty - wb1 * tx)
+        Ldd = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - Ld * Ld) * inv4
+        udx = (vx - Ld * ux) * inv4
+        udy = (vy - Ld * uy) * inv4
+        udz = (vz - Ld * uz) * inv4
+        uddx = (ax - Ldd * ux - 2.0 * Ld * udx) * inv4
+        uddy = (ay - Ldd * uy - 2.0 * Ld * udy) * inv4
+        uddz = (az - Ldd * uz - 2.0 * Ld * udz) * inv4
+        sp = len4 - ep4
+        cm = ec4 * mc4
+        pm = sp * mp4
+        it = ic4 + ip4
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        mg = cm + pm
+        Xx = cm * (ec4 * uddx) + pm * apx + it * uddx - mg * g0
+        Xy = cm * (ec4 * uddy) + pm * apy + it * uddy - mg * g1
+        Xz = cm * (ec4 * uddz) + pm * apz + it * uddz - mg * g2
+        axial = mp4 * ((apx - g0) * ux + (apy - g1) * uy + (apz - g2) * uz)
+        xu = Xx * ux + Xy * uy + Xz * uz
+        qx = (Xx - xu * ux) * inv4 + axial * ux
+        qy = (Xy - xu * uy) * inv4 + axial * uy
+        qz = (Xz - xu * uz) * inv4 + axial * uz
+        W0 += qx
+        W1 += qy
+        W2 += qz
+        W3 += r4y * qz - r4z * qy
+        W4 += r4z * qx - r4x * qz
+        W5 += r4x * qy - r4y * qx
+        r5x = R00 * a50 + R01 * a51 + R02 * a52
+        r5y = R10 * a50 + R11 * a51 + R12 * a52
+        r5z = R20 * a50 + R21 * a51 + R22 * a52
+        l5x = x + r5x - b50
+        l5y = y + r5y - b51
+        l5z = z + r5z - b52
+        len5 = math.sqrt(l5x * l5x + l5y * l5y + l5z * l5z)
+        inv5 = 1.0 / len5
+        A0_5 = l5x * inv5
+        A1_5 = l5y * inv5
+        A2_5 = l5z * inv5
+        ux = A0_5
+        uy = A1_5
+        uz = A2_5
+        tx = wb1 * r5z - wb2 * r5y
+        ty = wb2 * r5x - wb0 * r5z
+        tz = wb0 * r5y - wb1 * r5x
+        vx = xd + tx
+        vy = yd + ty
+        vz = zd + tz
+        Ld = ux * vx + uy * vy + uz * vz
+        ax = xdd + (ab1 * r5z - ab2 * r5y) + (wb1 * tz - wb2 * ty)
+        ay = ydd + (ab2 * r5x - ab0 * r5z) + (wb2 * tx - wb0 * tz)
+        az = zdd + (ab0 * r5y - ab1 * r5x) + (wb0 * ty - wb1 * tx)
+        Ldd = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - Ld * Ld) * inv5
+        udx = (vx - Ld * ux) * inv5
+        udy = (vy - Ld * uy) * inv5
+        udz = (vz - Ld * uz) * inv5
+        uddx = (ax - Ldd * ux - 2.0 * Ld * udx) * inv5
+        uddy = (ay - Ldd * uy - 2.0 * Ld * udy) * inv5
+        uddz = (az - Ldd * uz - 2.0 * Ld * udz) * inv5
+        sp = len5 - ep5
+        cm = ec5 * mc5
+        pm = sp * mp5
+        it = ic5 + ip5
+        apx = Ldd * ux + 2.0 * Ld * udx + sp * uddx
+        apy = Ldd * uy + 2.0 * Ld * udy + sp * uddy
+        apz = Ldd * uz + 2.0 * Ld * udz + sp * uddz
+        mg = cm + pm
+        Xx = cm * (ec5 * uddx) + pm * apx + it * uddx - mg * g0
+        Xy = cm * (ec5 * uddy) + pm * apy + it * uddy - mg * g1
+        Xz = cm * (ec5 * uddz) + pm * apz + it * uddz - mg * g2
+        axial = mp5 * ((apx - g0) * ux + (apy - g1) * uy + (apz - g2) * uz)
+        xu = Xx * ux + Xy * uy + Xz * uz
+        qx = (Xx - xu * ux) * inv5 + axial * ux
+        qy = (Xy - xu * uy) * inv5 + axial * uy
+        qz = (Xz - xu * uz) * inv5 + axial * uz
+        W0 += qx
+        W1 += qy
+        W2 += qz
+        W3 += r5y * qz - r5z * qy
+        W4 += r5z * qx - r5x * qz
+        W5 += r5x * qy - r5y * qx
+        B[1344 + k] = e0 - W0
+        B[1408 + k] = e1 - W1
+        B[1472 + k] = e2 - W2
+        B[1536 + k] = e3 - W3
+        B[1600 + k] = e4 - W4
+        B[1664 + k] = e5 - W5
 
 
 @njit(**JIT)

@@ -186,17 +186,13 @@ def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singula
     flags = (1 if lengths is not forces else 0) | (2 if speeds is not forces else 0)
     C = pack_constants(hexapod, g)
     ext = pack_loads(loads, n)
-    if hexapod.legs is not None:  # legs with mass: their wrench per sample joins the loads' terms
-        from .._kernels.dynamics import leg_wrench_ext
-
-        ext_in, ext = ext, np.empty((n, 21))
-        leg_wrench_ext(q, qd, qdd, hexapod.platform_joints, hexapod.base_joints, hexapod.legs.as_array(), g, ext_in,
-                       ext)
+    # legs with mass: the kernel adds their wrench per sample to the loads' terms
+    G = np.empty(0) if hexapod.legs is None else np.ascontiguousarray(hexapod.legs.as_array(), np.float64).ravel()
     lo, hi = _limits(hexapod)
     P = pack_plausibility(hexapod) if hexapod.leg_limits is None else np.empty(0)
     screen = lean.SCREEN * float(max_condition)
     chunks = _threads(parallel, n)
-    args = (q, qd, qdd, C, ext, lo, hi, P, forces, lengths, speeds, np.empty(0))
+    args = (q, qd, qdd, C, ext, G, lo, hi, P, forces, lengths, speeds, np.empty(0))
     cand = np.empty(CANDIDATE_ROOM * max(chunks, 1), dtype=np.int64)
     if chunks:
         import numba
