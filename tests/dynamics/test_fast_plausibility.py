@@ -22,10 +22,13 @@ def _hexapods(rng):
         yield random_hexapod(rng)
 
 
-def _margins(hexapod, q):
+def _margins(hexapod, q, split=False, modes=None):
     margin = np.empty(q.shape[0])
     C = fast.pack_constants(hexapod, np.zeros(3))
-    lean.plausibility_margins(np.ascontiguousarray(q), C, fast.pack_plausibility(hexapod), margin)
+    P = fast.pack_plausibility(hexapod).copy()
+    if modes is not None:
+        P[-15:] = modes
+    lean.plausibility_margins(np.ascontiguousarray(q), C, P, margin, split)
     return margin
 
 
@@ -50,6 +53,37 @@ def test_screen_never_passes_an_implausible_pose(seed):
         assert bad.any() and (~bad).any()  # both kinds are exercised
         assert np.all(margin[bad] <= 0.0), "the screen passed an implausible pose"
         assert np.mean(margin[~bad] > 0.0) > 0.5  # and it is not trivially "all suspect"
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_split_screen_decides_as_the_whole_screen(seed):
+    """The batches run the split screen (one test per pair first, both only where it fails in
+    a block of lanes): it clears exactly the poses the whole screen clears, whatever the
+    pair modes (each test's margin is at most the pair's), so also with random modes.
+
+    Blocks mix plausible and wild poses so that both the cheap test alone and its fallback
+    to both tests run.
+    """
+    rng = np.random.default_rng(70 + seed)
+    for hexapod in list(_hexapods(rng)) + [random_hexapod(rng) for _ in range(2)]:
+        mixed = np.concatenate([random_poses(rng, hexapod, 600), _wild_poses(rng, hexapod, 600)])
+        q = np.concatenate([random_poses(rng, hexapod, 640), mixed[rng.permutation(mixed.shape[0])]])
+        whole = _margins(hexapod, q)
+        assert (whole > 0).any() and (whole <= 0).any()
+        np.testing.assert_array_equal(_margins(hexapod, q, split=True) > 0, whole > 0)
+        modes = rng.choice([lean.SIDE_FIRST, lean.CLOSEST_FIRST, lean.BOTH], 15)
+        np.testing.assert_array_equal(_margins(hexapod, q, split=True, modes=modes) > 0, whole > 0)
+
+
+def test_split_screen_modes_follow_the_neutral_pose(tanaka):
+    """Tanaka's symmetric leg pairs meet at the neutral pose: their closest points decide."""
+    from hexadyn.kinematics.inverse import _plausible_data
+
+    data = _plausible_data(tanaka)
+    modes = fast.pack_plausibility(tanaka)[-15:]
+    assert lean.PLAUS_SIZE == fast.pack_plausibility(tanaka).shape[0]
+    np.testing.assert_array_equal(modes == lean.SIDE_FIRST, data.clear0 | ~data.valid)
+    assert (modes == lean.CLOSEST_FIRST).sum() == 9 and (modes == lean.SIDE_FIRST).sum() == 6
 
 
 @pytest.mark.parametrize("seed", range(4))

@@ -46,7 +46,14 @@ PLAUS = (
     + tuple(f"sh{i}" for i in range(6)) + tuple(f"lg{i}" for i in range(6))
     + tuple(f"{v}{p}" for p in range(len(PAIRS)) for v in ("dx", "dy", "dz"))
     + ("hw",)
+    + tuple(f"md{p}" for p in range(len(PAIRS)))
 )
+#: Rows of the split screen's scratch buffer S (see :func:`split_screen_source`): the leg
+#: vectors and squared lengths, a pair's margin, and the running margin.
+SPLIT_ROWS = tuple(f"l{i}{c}" for i in range(6) for c in "xyz") + tuple(f"sq{i}" for i in range(6)) + ("T", "plaus")
+#: Pair test modes of the split screen (``md`` in P): the signed volume first, the closest
+#: points first, or both at once.
+SIDE_FIRST, CLOSEST_FIRST, BOTH = 0, 1, 2
 #: A pair whose cross product's squared norm is below this fraction of |l_i|^2 |l_j|^2 (legs
 #: nearly parallel) counts as having its closest points on the legs.
 PARALLEL = 1e-9
@@ -335,6 +342,116 @@ def plausibility_body() -> list[str]:
     return lines
 
 
+def _pair_side(e, p: int, i: int, j: int) -> None:
+    e(f"cx = l{i}y * l{j}z - l{i}z * l{j}y")
+    e(f"cy = l{i}z * l{j}x - l{i}x * l{j}z")
+    e(f"cz = l{i}x * l{j}y - l{i}y * l{j}x")
+    e(f"side = (sx{p} * cx + sy{p} * cy + sz{p} * cz) - tp{p} * (sq{i} + sq{j})")
+
+
+def _pair_off(e, p: int, i: int, j: int) -> None:
+    e(f"bb = l{i}x * l{j}x + l{i}y * l{j}y + l{i}z * l{j}z")
+    e(f"dd = l{i}x * dx{p} + l{i}y * dy{p} + l{i}z * dz{p}")
+    e(f"ee = l{j}x * dx{p} + l{j}y * dy{p} + l{j}z * dz{p}")
+    e(f"qq = sq{i} * sq{j}")
+    e("den = qq - bb * bb")
+    e(f"sn = dd * sq{j} - bb * ee")
+    e(f"tn = bb * dd - sq{i} * ee")
+    # s = sn / den outside [mg, 1 - mg]: |sn - den / 2| > hw den (hw = 1/2 - mg); t alike
+    e("hd = 0.5 * den")
+    e("o1 = abs(sn - hd)")
+    e("o2 = abs(tn - hd)")
+    e("off = (o1 if o1 > o2 else o2) - hw * den")
+    e(f"v = den - {PARALLEL!r} * qq")
+    e("off = v if v < off else off")
+
+
+def split_screen_source() -> str:
+    """``lane_plausible_split``: the plausibility screen with one cheap test per leg pair.
+
+    The whole screen (:func:`plausibility_body`) computes both tests of every pair and keeps
+    the larger margin.  Most pairs are decided by one of them for a whole motion: the signed
+    volume for the pairs whose orientation at the neutral pose is clear, the closest points
+    for those whose lines meet there (symmetric designs).  So each pair runs the test its mode
+    ``md`` (:data:`SIDE_FIRST`, :data:`CLOSEST_FIRST`, :data:`BOTH`, chosen by the hexapod)
+    names first, over all lanes of the block, and only if that test fails in some lane both
+    tests, exactly as the whole screen.  A lane's margin is then > 0 exactly where the whole
+    screen's is: a test's margin is at most the pair's (the larger of the two), computed with
+    the same operations.  The leg vectors go to the scratch rows S so that each pair is its
+    own short lane loop (rows a compile-time stride apart: vectorised without alias checks).
+    """
+    S = {r: i * W for i, r in enumerate(SPLIT_ROWS)}
+    legs: list[str] = []
+    e = legs.append
+    _rotation(e)
+    for i in range(6):
+        e(f"r{i}x = R00 * a{i}0 + R01 * a{i}1 + R02 * a{i}2")
+        e(f"r{i}y = R10 * a{i}0 + R11 * a{i}1 + R12 * a{i}2")
+        e(f"r{i}z = R20 * a{i}0 + R21 * a{i}1 + R22 * a{i}2")
+        e(f"l{i}x = x + r{i}x - b{i}0")
+        e(f"l{i}y = y + r{i}y - b{i}1")
+        e(f"l{i}z = z + r{i}z - b{i}2")
+        e(f"sq{i} = l{i}x * l{i}x + l{i}y * l{i}y + l{i}z * l{i}z")
+    e("plaus = sq0 - sh0")
+    for i in range(6):
+        if i:
+            e(f"v = sq{i} - sh{i}")
+            e("plaus = v if v < plaus else plaus")
+        e(f"v = lg{i} - sq{i}")
+        e("plaus = v if v < plaus else plaus")
+    for i in range(6):
+        e(f"v = bh{i} + (l{i}x * n0 + l{i}y * n1 + l{i}z * n2) - th{i}")
+        e("plaus = v if v < plaus else plaus")
+    for r in SPLIT_ROWS:
+        if r != "T":
+            e(f"S[{S[r]} + k] = {r}")
+    used = set(" ".join(legs).replace("(", " ").replace(")", " ").split())
+    src = ["@njit(**JIT)", "def lane_plausible_split(B, m, C, P, S):",
+           '    """Lanes k < m of B: the plausibility margin plaus (> 0: plausible), one cheap test per pair."""']
+    src += [f"    {c} = C[{i}]" for i, c in enumerate(CONSTANTS) if c in used]
+    src += [f"    {c} = P[{i}]" for i, c in enumerate(PLAUS) if c in used]
+    src.append(f"    hw = P[{PLAUS.index('hw')}]")
+    src.append("    for k in range(m):")
+    src += [f"        {v} = B[{r * W} + k]" for r, v in enumerate(IN_ROWS) if v in used]
+    src += ["        " + x for x in legs]
+
+    def lane_loop(p: int, i: int, j: int, tests: str, indent: str) -> None:
+        body: list[str] = []
+        b = body.append
+        if tests != "off":
+            _pair_side(b, p, i, j)
+        if tests != "side":
+            _pair_off(b, p, i, j)
+        b({"side": "v = side", "off": "v = off", "both": "v = side if side > off else off"}[tests])
+        b(f"S[{S['T']} + k] = v")
+        if tests != "both":
+            b("bad += 0 if v > 0.0 else 1")
+        names = set(" ".join(body).replace("(", " ").replace(")", " ").split())
+        src.append(f"{indent}for k in range(m):")
+        src.extend(f"{indent}    {r} = S[{S[r]} + k]" for r in SPLIT_ROWS[:-2] if r in names)
+        src.extend(f"{indent}    {x}" for x in body)
+
+    for p, (i, j) in enumerate(PAIRS):
+        src.append(f"    # pair {p}: legs {i + 1} and {j + 1}")
+        src.append(f"    md = P[{PLAUS.index(f'md{p}')}]")
+        src += [f"    {v}{p} = P[{PLAUS.index(f'{v}{p}')}]" for v in ("sx", "sy", "sz", "tp", "dx", "dy", "dz")]
+        src.append("    bad = 0")
+        src.append(f"    if md == {SIDE_FIRST}:")
+        lane_loop(p, i, j, "side", "        ")
+        src.append(f"    elif md == {CLOSEST_FIRST}:")
+        lane_loop(p, i, j, "off", "        ")
+        src.append(f"    if bad or md == {BOTH}:")
+        lane_loop(p, i, j, "both", "        ")
+        src.append("    for k in range(m):")
+        src.append(f"        t = S[{S['T']} + k]")
+        src.append(f"        pl = S[{S['plaus']} + k]")
+        src.append(f"        S[{S['plaus']} + k] = t if t < pl else pl")
+    out = (len(IN_ROWS) + OUT_ROWS.index("plaus")) * W
+    src.append("    for k in range(m):")
+    src.append(f"        B[{out} + k] = S[{S['plaus']} + k]")
+    return "\n".join(src) + "\n"
+
+
 def _kernel(name: str, doc: str, lines: list[str], outputs: tuple[str, ...], table: str = "C",
             names: tuple[str, ...] = CONSTANTS) -> str:
     used = set(" ".join(lines).replace("(", " ").replace(")", " ").replace(",", " ").split())
@@ -359,7 +476,9 @@ def generated_source() -> str:
                    leg_wrench_body(), (), "G", LEGS)
     plaus = _kernel("lane_plausible", "Lanes k < m of B: the plausibility margin plaus (> 0: plausible).",
                     plausibility_body(), ("plaus",), "P", PLAUS)
-    return MARKER + "\n\n" + forces + "\n\n" + speeds + "\n\n" + legs + "\n\n" + plaus
+    return (MARKER + "\n\n" + forces + "\n\n" + speeds + "\n\n" + legs + "\n\n" + plaus + "\n\n"
+            + f"#: Pair test modes of lane_plausible_split (see _lanes_gen.SIDE_FIRST).\n"
+            + f"SIDE_FIRST, CLOSEST_FIRST, BOTH = {SIDE_FIRST}, {CLOSEST_FIRST}, {BOTH}\n\n\n" + split_screen_source())
 
 
 def lean_path() -> Path:

@@ -57,7 +57,9 @@ _OUT_SPEED = N_IN + 13
 _OUT_PLAUS = N_IN + 19
 N_OUT = 20
 #: Length of the plausibility screen's table P (_lanes_gen.PLAUS).
-PLAUS_SIZE = 133
+PLAUS_SIZE = 148
+#: Rows of the split screen's scratch buffer (_lanes_gen.SPLIT_ROWS).
+N_SPLIT = 26
 
 
 @njit(**JIT)
@@ -152,6 +154,7 @@ def _range(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths, speeds, bou
     suspects = 0
     room = cand.shape[0]
     B = np.empty((N_IN + N_OUT) * W)
+    S = np.empty(N_SPLIT * W)
     for r in range(21):
         for k in range(W):
             B[(_EXT + r) * W + k] = ext[0, r]
@@ -173,7 +176,7 @@ def _range(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths, speeds, bou
         if want_speeds:
             lane_speeds(B, m, C)
         if plausible:
-            lane_plausible(B, m, C, P)
+            lane_plausible_split(B, m, C, P, S)
             for k in range(m):
                 suspects += 0 if B[_OUT_PLAUS * W + k] > 0.0 else 1
         for k in range(m):
@@ -263,18 +266,23 @@ def lean_batch_parallel(pose, rate, accel, C, ext, G, lo, hi, P, forces, lengths
 
 
 @njit(**JIT)
-def plausibility_margins(pose, C, P, margin):
+def plausibility_margins(pose, C, P, margin, split):
     """The plausibility screen's margin of every pose (N, 6) into margin (N,) (for tests).
 
-    A pose with margin > 0 passes the screen (see ``_lanes_gen.plausibility_body``).
+    A pose with margin > 0 passes the screen (see ``_lanes_gen.plausibility_body``); with
+    ``split``, the margin of :func:`lane_plausible_split`, which the batches run.
     """
     n = pose.shape[0]
     B = np.zeros((N_IN + N_OUT) * W)
+    S = np.empty(N_SPLIT * W)
     ext = np.zeros((1, 21))
     for n0 in range(0, n, W):
         m = min(W, n - n0)
         _fill(pose, pose, pose, ext, n0, m, B)
-        lane_plausible(B, m, C, P)
+        if split:
+            lane_plausible_split(B, m, C, P, S)
+        else:
+            lane_plausible(B, m, C, P)
         for k in range(m):
             margin[n0 + k] = B[_OUT_PLAUS * W + k]
 
@@ -2230,3 +2238,1489 @@ def lane_plausible(B, m, C, P):
         v = side if side > off else off
         plaus = v if v < plaus else plaus
         B[3904 + k] = plaus
+
+
+#: Pair test modes of lane_plausible_split (see _lanes_gen.SIDE_FIRST).
+SIDE_FIRST, CLOSEST_FIRST, BOTH = 0, 1, 2
+
+
+@njit(**JIT)
+def lane_plausible_split(B, m, C, P, S):
+    """Lanes k < m of B: the plausibility margin plaus (> 0: plausible), one cheap test per pair."""
+    a00 = C[0]
+    a01 = C[1]
+    a02 = C[2]
+    a10 = C[3]
+    a11 = C[4]
+    a12 = C[5]
+    a20 = C[6]
+    a21 = C[7]
+    a22 = C[8]
+    a30 = C[9]
+    a31 = C[10]
+    a32 = C[11]
+    a40 = C[12]
+    a41 = C[13]
+    a42 = C[14]
+    a50 = C[15]
+    a51 = C[16]
+    a52 = C[17]
+    b00 = C[18]
+    b01 = C[19]
+    b02 = C[20]
+    b10 = C[21]
+    b11 = C[22]
+    b12 = C[23]
+    b20 = C[24]
+    b21 = C[25]
+    b22 = C[26]
+    b30 = C[27]
+    b31 = C[28]
+    b32 = C[29]
+    b40 = C[30]
+    b41 = C[31]
+    b42 = C[32]
+    b50 = C[33]
+    b51 = C[34]
+    b52 = C[35]
+    n0 = P[60]
+    n1 = P[61]
+    n2 = P[62]
+    bh0 = P[63]
+    bh1 = P[64]
+    bh2 = P[65]
+    bh3 = P[66]
+    bh4 = P[67]
+    bh5 = P[68]
+    th0 = P[69]
+    th1 = P[70]
+    th2 = P[71]
+    th3 = P[72]
+    th4 = P[73]
+    th5 = P[74]
+    sh0 = P[75]
+    sh1 = P[76]
+    sh2 = P[77]
+    sh3 = P[78]
+    sh4 = P[79]
+    sh5 = P[80]
+    lg0 = P[81]
+    lg1 = P[82]
+    lg2 = P[83]
+    lg3 = P[84]
+    lg4 = P[85]
+    lg5 = P[86]
+    hw = P[132]
+    for k in range(m):
+        x = B[0 + k]
+        y = B[64 + k]
+        z = B[128 + k]
+        cf = B[192 + k]
+        sf = B[256 + k]
+        ct = B[320 + k]
+        st = B[384 + k]
+        cp = B[448 + k]
+        sp = B[512 + k]
+        R00 = cp * ct
+        R01 = cp * st * sf - sp * cf
+        R02 = cp * st * cf + sp * sf
+        R10 = sp * ct
+        R11 = sp * st * sf + cp * cf
+        R12 = sp * st * cf - cp * sf
+        R20 = -st
+        R21 = ct * sf
+        R22 = ct * cf
+        r0x = R00 * a00 + R01 * a01 + R02 * a02
+        r0y = R10 * a00 + R11 * a01 + R12 * a02
+        r0z = R20 * a00 + R21 * a01 + R22 * a02
+        l0x = x + r0x - b00
+        l0y = y + r0y - b01
+        l0z = z + r0z - b02
+        sq0 = l0x * l0x + l0y * l0y + l0z * l0z
+        r1x = R00 * a10 + R01 * a11 + R02 * a12
+        r1y = R10 * a10 + R11 * a11 + R12 * a12
+        r1z = R20 * a10 + R21 * a11 + R22 * a12
+        l1x = x + r1x - b10
+        l1y = y + r1y - b11
+        l1z = z + r1z - b12
+        sq1 = l1x * l1x + l1y * l1y + l1z * l1z
+        r2x = R00 * a20 + R01 * a21 + R02 * a22
+        r2y = R10 * a20 + R11 * a21 + R12 * a22
+        r2z = R20 * a20 + R21 * a21 + R22 * a22
+        l2x = x + r2x - b20
+        l2y = y + r2y - b21
+        l2z = z + r2z - b22
+        sq2 = l2x * l2x + l2y * l2y + l2z * l2z
+        r3x = R00 * a30 + R01 * a31 + R02 * a32
+        r3y = R10 * a30 + R11 * a31 + R12 * a32
+        r3z = R20 * a30 + R21 * a31 + R22 * a32
+        l3x = x + r3x - b30
+        l3y = y + r3y - b31
+        l3z = z + r3z - b32
+        sq3 = l3x * l3x + l3y * l3y + l3z * l3z
+        r4x = R00 * a40 + R01 * a41 + R02 * a42
+        r4y = R10 * a40 + R11 * a41 + R12 * a42
+        r4z = R20 * a40 + R21 * a41 + R22 * a42
+        l4x = x + r4x - b40
+        l4y = y + r4y - b41
+        l4z = z + r4z - b42
+        sq4 = l4x * l4x + l4y * l4y + l4z * l4z
+        r5x = R00 * a50 + R01 * a51 + R02 * a52
+        r5y = R10 * a50 + R11 * a51 + R12 * a52
+        r5z = R20 * a50 + R21 * a51 + R22 * a52
+        l5x = x + r5x - b50
+        l5y = y + r5y - b51
+        l5z = z + r5z - b52
+        sq5 = l5x * l5x + l5y * l5y + l5z * l5z
+        plaus = sq0 - sh0
+        v = lg0 - sq0
+        plaus = v if v < plaus else plaus
+        v = sq1 - sh1
+        plaus = v if v < plaus else plaus
+        v = lg1 - sq1
+        plaus = v if v < plaus else plaus
+        v = sq2 - sh2
+        plaus = v if v < plaus else plaus
+        v = lg2 - sq2
+        plaus = v if v < plaus else plaus
+        v = sq3 - sh3
+        plaus = v if v < plaus else plaus
+        v = lg3 - sq3
+        plaus = v if v < plaus else plaus
+        v = sq4 - sh4
+        plaus = v if v < plaus else plaus
+        v = lg4 - sq4
+        plaus = v if v < plaus else plaus
+        v = sq5 - sh5
+        plaus = v if v < plaus else plaus
+        v = lg5 - sq5
+        plaus = v if v < plaus else plaus
+        v = bh0 + (l0x * n0 + l0y * n1 + l0z * n2) - th0
+        plaus = v if v < plaus else plaus
+        v = bh1 + (l1x * n0 + l1y * n1 + l1z * n2) - th1
+        plaus = v if v < plaus else plaus
+        v = bh2 + (l2x * n0 + l2y * n1 + l2z * n2) - th2
+        plaus = v if v < plaus else plaus
+        v = bh3 + (l3x * n0 + l3y * n1 + l3z * n2) - th3
+        plaus = v if v < plaus else plaus
+        v = bh4 + (l4x * n0 + l4y * n1 + l4z * n2) - th4
+        plaus = v if v < plaus else plaus
+        v = bh5 + (l5x * n0 + l5y * n1 + l5z * n2) - th5
+        plaus = v if v < plaus else plaus
+        S[0 + k] = l0x
+        S[64 + k] = l0y
+        S[128 + k] = l0z
+        S[192 + k] = l1x
+        S[256 + k] = l1y
+        S[320 + k] = l1z
+        S[384 + k] = l2x
+        S[448 + k] = l2y
+        S[512 + k] = l2z
+        S[576 + k] = l3x
+        S[640 + k] = l3y
+        S[704 + k] = l3z
+        S[768 + k] = l4x
+        S[832 + k] = l4y
+        S[896 + k] = l4z
+        S[960 + k] = l5x
+        S[1024 + k] = l5y
+        S[1088 + k] = l5z
+        S[1152 + k] = sq0
+        S[1216 + k] = sq1
+        S[1280 + k] = sq2
+        S[1344 + k] = sq3
+        S[1408 + k] = sq4
+        S[1472 + k] = sq5
+        S[1600 + k] = plaus
+    # pair 0: legs 1 and 2
+    md = P[133]
+    sx0 = P[0]
+    sy0 = P[1]
+    sz0 = P[2]
+    tp0 = P[3]
+    dx0 = P[87]
+    dy0 = P[88]
+    dz0 = P[89]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            sq0 = S[1152 + k]
+            sq1 = S[1216 + k]
+            cx = l0y * l1z - l0z * l1y
+            cy = l0z * l1x - l0x * l1z
+            cz = l0x * l1y - l0y * l1x
+            side = (sx0 * cx + sy0 * cy + sz0 * cz) - tp0 * (sq0 + sq1)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            sq0 = S[1152 + k]
+            sq1 = S[1216 + k]
+            bb = l0x * l1x + l0y * l1y + l0z * l1z
+            dd = l0x * dx0 + l0y * dy0 + l0z * dz0
+            ee = l1x * dx0 + l1y * dy0 + l1z * dz0
+            qq = sq0 * sq1
+            den = qq - bb * bb
+            sn = dd * sq1 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            sq0 = S[1152 + k]
+            sq1 = S[1216 + k]
+            cx = l0y * l1z - l0z * l1y
+            cy = l0z * l1x - l0x * l1z
+            cz = l0x * l1y - l0y * l1x
+            side = (sx0 * cx + sy0 * cy + sz0 * cz) - tp0 * (sq0 + sq1)
+            bb = l0x * l1x + l0y * l1y + l0z * l1z
+            dd = l0x * dx0 + l0y * dy0 + l0z * dz0
+            ee = l1x * dx0 + l1y * dy0 + l1z * dz0
+            qq = sq0 * sq1
+            den = qq - bb * bb
+            sn = dd * sq1 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 1: legs 1 and 3
+    md = P[134]
+    sx1 = P[4]
+    sy1 = P[5]
+    sz1 = P[6]
+    tp1 = P[7]
+    dx1 = P[90]
+    dy1 = P[91]
+    dz1 = P[92]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            sq0 = S[1152 + k]
+            sq2 = S[1280 + k]
+            cx = l0y * l2z - l0z * l2y
+            cy = l0z * l2x - l0x * l2z
+            cz = l0x * l2y - l0y * l2x
+            side = (sx1 * cx + sy1 * cy + sz1 * cz) - tp1 * (sq0 + sq2)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            sq0 = S[1152 + k]
+            sq2 = S[1280 + k]
+            bb = l0x * l2x + l0y * l2y + l0z * l2z
+            dd = l0x * dx1 + l0y * dy1 + l0z * dz1
+            ee = l2x * dx1 + l2y * dy1 + l2z * dz1
+            qq = sq0 * sq2
+            den = qq - bb * bb
+            sn = dd * sq2 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            sq0 = S[1152 + k]
+            sq2 = S[1280 + k]
+            cx = l0y * l2z - l0z * l2y
+            cy = l0z * l2x - l0x * l2z
+            cz = l0x * l2y - l0y * l2x
+            side = (sx1 * cx + sy1 * cy + sz1 * cz) - tp1 * (sq0 + sq2)
+            bb = l0x * l2x + l0y * l2y + l0z * l2z
+            dd = l0x * dx1 + l0y * dy1 + l0z * dz1
+            ee = l2x * dx1 + l2y * dy1 + l2z * dz1
+            qq = sq0 * sq2
+            den = qq - bb * bb
+            sn = dd * sq2 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 2: legs 1 and 4
+    md = P[135]
+    sx2 = P[8]
+    sy2 = P[9]
+    sz2 = P[10]
+    tp2 = P[11]
+    dx2 = P[93]
+    dy2 = P[94]
+    dz2 = P[95]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq0 = S[1152 + k]
+            sq3 = S[1344 + k]
+            cx = l0y * l3z - l0z * l3y
+            cy = l0z * l3x - l0x * l3z
+            cz = l0x * l3y - l0y * l3x
+            side = (sx2 * cx + sy2 * cy + sz2 * cz) - tp2 * (sq0 + sq3)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq0 = S[1152 + k]
+            sq3 = S[1344 + k]
+            bb = l0x * l3x + l0y * l3y + l0z * l3z
+            dd = l0x * dx2 + l0y * dy2 + l0z * dz2
+            ee = l3x * dx2 + l3y * dy2 + l3z * dz2
+            qq = sq0 * sq3
+            den = qq - bb * bb
+            sn = dd * sq3 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq0 = S[1152 + k]
+            sq3 = S[1344 + k]
+            cx = l0y * l3z - l0z * l3y
+            cy = l0z * l3x - l0x * l3z
+            cz = l0x * l3y - l0y * l3x
+            side = (sx2 * cx + sy2 * cy + sz2 * cz) - tp2 * (sq0 + sq3)
+            bb = l0x * l3x + l0y * l3y + l0z * l3z
+            dd = l0x * dx2 + l0y * dy2 + l0z * dz2
+            ee = l3x * dx2 + l3y * dy2 + l3z * dz2
+            qq = sq0 * sq3
+            den = qq - bb * bb
+            sn = dd * sq3 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 3: legs 1 and 5
+    md = P[136]
+    sx3 = P[12]
+    sy3 = P[13]
+    sz3 = P[14]
+    tp3 = P[15]
+    dx3 = P[96]
+    dy3 = P[97]
+    dz3 = P[98]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq0 = S[1152 + k]
+            sq4 = S[1408 + k]
+            cx = l0y * l4z - l0z * l4y
+            cy = l0z * l4x - l0x * l4z
+            cz = l0x * l4y - l0y * l4x
+            side = (sx3 * cx + sy3 * cy + sz3 * cz) - tp3 * (sq0 + sq4)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq0 = S[1152 + k]
+            sq4 = S[1408 + k]
+            bb = l0x * l4x + l0y * l4y + l0z * l4z
+            dd = l0x * dx3 + l0y * dy3 + l0z * dz3
+            ee = l4x * dx3 + l4y * dy3 + l4z * dz3
+            qq = sq0 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq0 = S[1152 + k]
+            sq4 = S[1408 + k]
+            cx = l0y * l4z - l0z * l4y
+            cy = l0z * l4x - l0x * l4z
+            cz = l0x * l4y - l0y * l4x
+            side = (sx3 * cx + sy3 * cy + sz3 * cz) - tp3 * (sq0 + sq4)
+            bb = l0x * l4x + l0y * l4y + l0z * l4z
+            dd = l0x * dx3 + l0y * dy3 + l0z * dz3
+            ee = l4x * dx3 + l4y * dy3 + l4z * dz3
+            qq = sq0 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 4: legs 1 and 6
+    md = P[137]
+    sx4 = P[16]
+    sy4 = P[17]
+    sz4 = P[18]
+    tp4 = P[19]
+    dx4 = P[99]
+    dy4 = P[100]
+    dz4 = P[101]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq0 = S[1152 + k]
+            sq5 = S[1472 + k]
+            cx = l0y * l5z - l0z * l5y
+            cy = l0z * l5x - l0x * l5z
+            cz = l0x * l5y - l0y * l5x
+            side = (sx4 * cx + sy4 * cy + sz4 * cz) - tp4 * (sq0 + sq5)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq0 = S[1152 + k]
+            sq5 = S[1472 + k]
+            bb = l0x * l5x + l0y * l5y + l0z * l5z
+            dd = l0x * dx4 + l0y * dy4 + l0z * dz4
+            ee = l5x * dx4 + l5y * dy4 + l5z * dz4
+            qq = sq0 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l0x = S[0 + k]
+            l0y = S[64 + k]
+            l0z = S[128 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq0 = S[1152 + k]
+            sq5 = S[1472 + k]
+            cx = l0y * l5z - l0z * l5y
+            cy = l0z * l5x - l0x * l5z
+            cz = l0x * l5y - l0y * l5x
+            side = (sx4 * cx + sy4 * cy + sz4 * cz) - tp4 * (sq0 + sq5)
+            bb = l0x * l5x + l0y * l5y + l0z * l5z
+            dd = l0x * dx4 + l0y * dy4 + l0z * dz4
+            ee = l5x * dx4 + l5y * dy4 + l5z * dz4
+            qq = sq0 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq0 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 5: legs 2 and 3
+    md = P[138]
+    sx5 = P[20]
+    sy5 = P[21]
+    sz5 = P[22]
+    tp5 = P[23]
+    dx5 = P[102]
+    dy5 = P[103]
+    dz5 = P[104]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            sq1 = S[1216 + k]
+            sq2 = S[1280 + k]
+            cx = l1y * l2z - l1z * l2y
+            cy = l1z * l2x - l1x * l2z
+            cz = l1x * l2y - l1y * l2x
+            side = (sx5 * cx + sy5 * cy + sz5 * cz) - tp5 * (sq1 + sq2)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            sq1 = S[1216 + k]
+            sq2 = S[1280 + k]
+            bb = l1x * l2x + l1y * l2y + l1z * l2z
+            dd = l1x * dx5 + l1y * dy5 + l1z * dz5
+            ee = l2x * dx5 + l2y * dy5 + l2z * dz5
+            qq = sq1 * sq2
+            den = qq - bb * bb
+            sn = dd * sq2 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            sq1 = S[1216 + k]
+            sq2 = S[1280 + k]
+            cx = l1y * l2z - l1z * l2y
+            cy = l1z * l2x - l1x * l2z
+            cz = l1x * l2y - l1y * l2x
+            side = (sx5 * cx + sy5 * cy + sz5 * cz) - tp5 * (sq1 + sq2)
+            bb = l1x * l2x + l1y * l2y + l1z * l2z
+            dd = l1x * dx5 + l1y * dy5 + l1z * dz5
+            ee = l2x * dx5 + l2y * dy5 + l2z * dz5
+            qq = sq1 * sq2
+            den = qq - bb * bb
+            sn = dd * sq2 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 6: legs 2 and 4
+    md = P[139]
+    sx6 = P[24]
+    sy6 = P[25]
+    sz6 = P[26]
+    tp6 = P[27]
+    dx6 = P[105]
+    dy6 = P[106]
+    dz6 = P[107]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq1 = S[1216 + k]
+            sq3 = S[1344 + k]
+            cx = l1y * l3z - l1z * l3y
+            cy = l1z * l3x - l1x * l3z
+            cz = l1x * l3y - l1y * l3x
+            side = (sx6 * cx + sy6 * cy + sz6 * cz) - tp6 * (sq1 + sq3)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq1 = S[1216 + k]
+            sq3 = S[1344 + k]
+            bb = l1x * l3x + l1y * l3y + l1z * l3z
+            dd = l1x * dx6 + l1y * dy6 + l1z * dz6
+            ee = l3x * dx6 + l3y * dy6 + l3z * dz6
+            qq = sq1 * sq3
+            den = qq - bb * bb
+            sn = dd * sq3 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq1 = S[1216 + k]
+            sq3 = S[1344 + k]
+            cx = l1y * l3z - l1z * l3y
+            cy = l1z * l3x - l1x * l3z
+            cz = l1x * l3y - l1y * l3x
+            side = (sx6 * cx + sy6 * cy + sz6 * cz) - tp6 * (sq1 + sq3)
+            bb = l1x * l3x + l1y * l3y + l1z * l3z
+            dd = l1x * dx6 + l1y * dy6 + l1z * dz6
+            ee = l3x * dx6 + l3y * dy6 + l3z * dz6
+            qq = sq1 * sq3
+            den = qq - bb * bb
+            sn = dd * sq3 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 7: legs 2 and 5
+    md = P[140]
+    sx7 = P[28]
+    sy7 = P[29]
+    sz7 = P[30]
+    tp7 = P[31]
+    dx7 = P[108]
+    dy7 = P[109]
+    dz7 = P[110]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq1 = S[1216 + k]
+            sq4 = S[1408 + k]
+            cx = l1y * l4z - l1z * l4y
+            cy = l1z * l4x - l1x * l4z
+            cz = l1x * l4y - l1y * l4x
+            side = (sx7 * cx + sy7 * cy + sz7 * cz) - tp7 * (sq1 + sq4)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq1 = S[1216 + k]
+            sq4 = S[1408 + k]
+            bb = l1x * l4x + l1y * l4y + l1z * l4z
+            dd = l1x * dx7 + l1y * dy7 + l1z * dz7
+            ee = l4x * dx7 + l4y * dy7 + l4z * dz7
+            qq = sq1 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq1 = S[1216 + k]
+            sq4 = S[1408 + k]
+            cx = l1y * l4z - l1z * l4y
+            cy = l1z * l4x - l1x * l4z
+            cz = l1x * l4y - l1y * l4x
+            side = (sx7 * cx + sy7 * cy + sz7 * cz) - tp7 * (sq1 + sq4)
+            bb = l1x * l4x + l1y * l4y + l1z * l4z
+            dd = l1x * dx7 + l1y * dy7 + l1z * dz7
+            ee = l4x * dx7 + l4y * dy7 + l4z * dz7
+            qq = sq1 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 8: legs 2 and 6
+    md = P[141]
+    sx8 = P[32]
+    sy8 = P[33]
+    sz8 = P[34]
+    tp8 = P[35]
+    dx8 = P[111]
+    dy8 = P[112]
+    dz8 = P[113]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq1 = S[1216 + k]
+            sq5 = S[1472 + k]
+            cx = l1y * l5z - l1z * l5y
+            cy = l1z * l5x - l1x * l5z
+            cz = l1x * l5y - l1y * l5x
+            side = (sx8 * cx + sy8 * cy + sz8 * cz) - tp8 * (sq1 + sq5)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq1 = S[1216 + k]
+            sq5 = S[1472 + k]
+            bb = l1x * l5x + l1y * l5y + l1z * l5z
+            dd = l1x * dx8 + l1y * dy8 + l1z * dz8
+            ee = l5x * dx8 + l5y * dy8 + l5z * dz8
+            qq = sq1 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l1x = S[192 + k]
+            l1y = S[256 + k]
+            l1z = S[320 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq1 = S[1216 + k]
+            sq5 = S[1472 + k]
+            cx = l1y * l5z - l1z * l5y
+            cy = l1z * l5x - l1x * l5z
+            cz = l1x * l5y - l1y * l5x
+            side = (sx8 * cx + sy8 * cy + sz8 * cz) - tp8 * (sq1 + sq5)
+            bb = l1x * l5x + l1y * l5y + l1z * l5z
+            dd = l1x * dx8 + l1y * dy8 + l1z * dz8
+            ee = l5x * dx8 + l5y * dy8 + l5z * dz8
+            qq = sq1 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq1 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 9: legs 3 and 4
+    md = P[142]
+    sx9 = P[36]
+    sy9 = P[37]
+    sz9 = P[38]
+    tp9 = P[39]
+    dx9 = P[114]
+    dy9 = P[115]
+    dz9 = P[116]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq2 = S[1280 + k]
+            sq3 = S[1344 + k]
+            cx = l2y * l3z - l2z * l3y
+            cy = l2z * l3x - l2x * l3z
+            cz = l2x * l3y - l2y * l3x
+            side = (sx9 * cx + sy9 * cy + sz9 * cz) - tp9 * (sq2 + sq3)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq2 = S[1280 + k]
+            sq3 = S[1344 + k]
+            bb = l2x * l3x + l2y * l3y + l2z * l3z
+            dd = l2x * dx9 + l2y * dy9 + l2z * dz9
+            ee = l3x * dx9 + l3y * dy9 + l3z * dz9
+            qq = sq2 * sq3
+            den = qq - bb * bb
+            sn = dd * sq3 - bb * ee
+            tn = bb * dd - sq2 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            sq2 = S[1280 + k]
+            sq3 = S[1344 + k]
+            cx = l2y * l3z - l2z * l3y
+            cy = l2z * l3x - l2x * l3z
+            cz = l2x * l3y - l2y * l3x
+            side = (sx9 * cx + sy9 * cy + sz9 * cz) - tp9 * (sq2 + sq3)
+            bb = l2x * l3x + l2y * l3y + l2z * l3z
+            dd = l2x * dx9 + l2y * dy9 + l2z * dz9
+            ee = l3x * dx9 + l3y * dy9 + l3z * dz9
+            qq = sq2 * sq3
+            den = qq - bb * bb
+            sn = dd * sq3 - bb * ee
+            tn = bb * dd - sq2 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 10: legs 3 and 5
+    md = P[143]
+    sx10 = P[40]
+    sy10 = P[41]
+    sz10 = P[42]
+    tp10 = P[43]
+    dx10 = P[117]
+    dy10 = P[118]
+    dz10 = P[119]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq2 = S[1280 + k]
+            sq4 = S[1408 + k]
+            cx = l2y * l4z - l2z * l4y
+            cy = l2z * l4x - l2x * l4z
+            cz = l2x * l4y - l2y * l4x
+            side = (sx10 * cx + sy10 * cy + sz10 * cz) - tp10 * (sq2 + sq4)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq2 = S[1280 + k]
+            sq4 = S[1408 + k]
+            bb = l2x * l4x + l2y * l4y + l2z * l4z
+            dd = l2x * dx10 + l2y * dy10 + l2z * dz10
+            ee = l4x * dx10 + l4y * dy10 + l4z * dz10
+            qq = sq2 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq2 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq2 = S[1280 + k]
+            sq4 = S[1408 + k]
+            cx = l2y * l4z - l2z * l4y
+            cy = l2z * l4x - l2x * l4z
+            cz = l2x * l4y - l2y * l4x
+            side = (sx10 * cx + sy10 * cy + sz10 * cz) - tp10 * (sq2 + sq4)
+            bb = l2x * l4x + l2y * l4y + l2z * l4z
+            dd = l2x * dx10 + l2y * dy10 + l2z * dz10
+            ee = l4x * dx10 + l4y * dy10 + l4z * dz10
+            qq = sq2 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq2 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 11: legs 3 and 6
+    md = P[144]
+    sx11 = P[44]
+    sy11 = P[45]
+    sz11 = P[46]
+    tp11 = P[47]
+    dx11 = P[120]
+    dy11 = P[121]
+    dz11 = P[122]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq2 = S[1280 + k]
+            sq5 = S[1472 + k]
+            cx = l2y * l5z - l2z * l5y
+            cy = l2z * l5x - l2x * l5z
+            cz = l2x * l5y - l2y * l5x
+            side = (sx11 * cx + sy11 * cy + sz11 * cz) - tp11 * (sq2 + sq5)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq2 = S[1280 + k]
+            sq5 = S[1472 + k]
+            bb = l2x * l5x + l2y * l5y + l2z * l5z
+            dd = l2x * dx11 + l2y * dy11 + l2z * dz11
+            ee = l5x * dx11 + l5y * dy11 + l5z * dz11
+            qq = sq2 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq2 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l2x = S[384 + k]
+            l2y = S[448 + k]
+            l2z = S[512 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq2 = S[1280 + k]
+            sq5 = S[1472 + k]
+            cx = l2y * l5z - l2z * l5y
+            cy = l2z * l5x - l2x * l5z
+            cz = l2x * l5y - l2y * l5x
+            side = (sx11 * cx + sy11 * cy + sz11 * cz) - tp11 * (sq2 + sq5)
+            bb = l2x * l5x + l2y * l5y + l2z * l5z
+            dd = l2x * dx11 + l2y * dy11 + l2z * dz11
+            ee = l5x * dx11 + l5y * dy11 + l5z * dz11
+            qq = sq2 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq2 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 12: legs 4 and 5
+    md = P[145]
+    sx12 = P[48]
+    sy12 = P[49]
+    sz12 = P[50]
+    tp12 = P[51]
+    dx12 = P[123]
+    dy12 = P[124]
+    dz12 = P[125]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq3 = S[1344 + k]
+            sq4 = S[1408 + k]
+            cx = l3y * l4z - l3z * l4y
+            cy = l3z * l4x - l3x * l4z
+            cz = l3x * l4y - l3y * l4x
+            side = (sx12 * cx + sy12 * cy + sz12 * cz) - tp12 * (sq3 + sq4)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq3 = S[1344 + k]
+            sq4 = S[1408 + k]
+            bb = l3x * l4x + l3y * l4y + l3z * l4z
+            dd = l3x * dx12 + l3y * dy12 + l3z * dz12
+            ee = l4x * dx12 + l4y * dy12 + l4z * dz12
+            qq = sq3 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq3 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            sq3 = S[1344 + k]
+            sq4 = S[1408 + k]
+            cx = l3y * l4z - l3z * l4y
+            cy = l3z * l4x - l3x * l4z
+            cz = l3x * l4y - l3y * l4x
+            side = (sx12 * cx + sy12 * cy + sz12 * cz) - tp12 * (sq3 + sq4)
+            bb = l3x * l4x + l3y * l4y + l3z * l4z
+            dd = l3x * dx12 + l3y * dy12 + l3z * dz12
+            ee = l4x * dx12 + l4y * dy12 + l4z * dz12
+            qq = sq3 * sq4
+            den = qq - bb * bb
+            sn = dd * sq4 - bb * ee
+            tn = bb * dd - sq3 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 13: legs 4 and 6
+    md = P[146]
+    sx13 = P[52]
+    sy13 = P[53]
+    sz13 = P[54]
+    tp13 = P[55]
+    dx13 = P[126]
+    dy13 = P[127]
+    dz13 = P[128]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq3 = S[1344 + k]
+            sq5 = S[1472 + k]
+            cx = l3y * l5z - l3z * l5y
+            cy = l3z * l5x - l3x * l5z
+            cz = l3x * l5y - l3y * l5x
+            side = (sx13 * cx + sy13 * cy + sz13 * cz) - tp13 * (sq3 + sq5)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq3 = S[1344 + k]
+            sq5 = S[1472 + k]
+            bb = l3x * l5x + l3y * l5y + l3z * l5z
+            dd = l3x * dx13 + l3y * dy13 + l3z * dz13
+            ee = l5x * dx13 + l5y * dy13 + l5z * dz13
+            qq = sq3 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq3 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l3x = S[576 + k]
+            l3y = S[640 + k]
+            l3z = S[704 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq3 = S[1344 + k]
+            sq5 = S[1472 + k]
+            cx = l3y * l5z - l3z * l5y
+            cy = l3z * l5x - l3x * l5z
+            cz = l3x * l5y - l3y * l5x
+            side = (sx13 * cx + sy13 * cy + sz13 * cz) - tp13 * (sq3 + sq5)
+            bb = l3x * l5x + l3y * l5y + l3z * l5z
+            dd = l3x * dx13 + l3y * dy13 + l3z * dz13
+            ee = l5x * dx13 + l5y * dy13 + l5z * dz13
+            qq = sq3 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq3 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    # pair 14: legs 5 and 6
+    md = P[147]
+    sx14 = P[56]
+    sy14 = P[57]
+    sz14 = P[58]
+    tp14 = P[59]
+    dx14 = P[129]
+    dy14 = P[130]
+    dz14 = P[131]
+    bad = 0
+    if md == 0:
+        for k in range(m):
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq4 = S[1408 + k]
+            sq5 = S[1472 + k]
+            cx = l4y * l5z - l4z * l5y
+            cy = l4z * l5x - l4x * l5z
+            cz = l4x * l5y - l4y * l5x
+            side = (sx14 * cx + sy14 * cy + sz14 * cz) - tp14 * (sq4 + sq5)
+            v = side
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    elif md == 1:
+        for k in range(m):
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq4 = S[1408 + k]
+            sq5 = S[1472 + k]
+            bb = l4x * l5x + l4y * l5y + l4z * l5z
+            dd = l4x * dx14 + l4y * dy14 + l4z * dz14
+            ee = l5x * dx14 + l5y * dy14 + l5z * dz14
+            qq = sq4 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq4 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = off
+            S[1536 + k] = v
+            bad += 0 if v > 0.0 else 1
+    if bad or md == 2:
+        for k in range(m):
+            l4x = S[768 + k]
+            l4y = S[832 + k]
+            l4z = S[896 + k]
+            l5x = S[960 + k]
+            l5y = S[1024 + k]
+            l5z = S[1088 + k]
+            sq4 = S[1408 + k]
+            sq5 = S[1472 + k]
+            cx = l4y * l5z - l4z * l5y
+            cy = l4z * l5x - l4x * l5z
+            cz = l4x * l5y - l4y * l5x
+            side = (sx14 * cx + sy14 * cy + sz14 * cz) - tp14 * (sq4 + sq5)
+            bb = l4x * l5x + l4y * l5y + l4z * l5z
+            dd = l4x * dx14 + l4y * dy14 + l4z * dz14
+            ee = l5x * dx14 + l5y * dy14 + l5z * dz14
+            qq = sq4 * sq5
+            den = qq - bb * bb
+            sn = dd * sq5 - bb * ee
+            tn = bb * dd - sq4 * ee
+            hd = 0.5 * den
+            o1 = abs(sn - hd)
+            o2 = abs(tn - hd)
+            off = (o1 if o1 > o2 else o2) - hw * den
+            v = den - 1e-09 * qq
+            off = v if v < off else off
+            v = side if side > off else off
+            S[1536 + k] = v
+    for k in range(m):
+        t = S[1536 + k]
+        pl = S[1600 + k]
+        S[1600 + k] = t if t < pl else pl
+    for k in range(m):
+        B[3904 + k] = S[1600 + k]

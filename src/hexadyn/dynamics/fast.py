@@ -116,6 +116,8 @@ def pack_plausibility(hexapod: Hexapod) -> np.ndarray:
     cached = hexapod.__dict__.get("_lean_plausible")
     if cached is not None:
         return cached
+    from .._kernels import lean
+
     data = _plausible_data(hexapod)
     pairs = np.empty((15, 4))
     pairs[:, :3] = data.d * (np.sign(data.side0) * data.valid)[:, None]
@@ -126,7 +128,12 @@ def pack_plausibility(hexapod: Hexapod) -> np.ndarray:
         plane = np.concatenate([np.zeros(3), np.ones(6), np.zeros(6)])
     lengths = np.concatenate([(data.short * (1 + _LENGTH_TOL)) ** 2, (data.long * (1 - _LENGTH_TOL)) ** 2])
     margin = _CROSSING_MARGIN - _INSIDE_SLACK
-    table = np.concatenate([pairs.ravel(), plane, lengths, data.d.ravel(), [0.5 - margin]]).astype(np.float64)
+    # the split screen's first test per pair: the signed volume where the neutral pose's
+    # orientation is clear (or the pair is not checked), else the closest points where they
+    # are off the legs at the neutral pose, else both (see _lanes_gen.split_screen_source)
+    modes = np.where(data.clear0 | ~data.valid, lean.SIDE_FIRST,
+                     np.where(~data.inside0, lean.CLOSEST_FIRST, lean.BOTH))
+    table = np.concatenate([pairs.ravel(), plane, lengths, data.d.ravel(), [0.5 - margin], modes]).astype(np.float64)
     object.__setattr__(hexapod, "_lean_plausible", table)
     return table
 
