@@ -67,7 +67,7 @@ def test_generated_lanes_are_current():
     assert _lanes_gen.current(), "run python -m hexadyn._kernels._lanes_gen"
     assert (lean.W, lean.N_IN, lean.N_OUT) == (_lanes_gen.W, len(_lanes_gen.IN_ROWS), len(_lanes_gen.OUT_ROWS))
     assert lean.N_CONSTANTS == len(_lanes_gen.CONSTANTS)
-    codes = ("OK", "BAD_SHAPE", "NOT_FINITE", "UNREACHABLE", "SINGULAR")
+    codes = ("OK", "BAD_SHAPE", "NOT_FINITE", "UNREACHABLE", "SINGULAR", "IMPLAUSIBLE")
     assert [getattr(FeedForward, c) for c in codes] == [getattr(lean, c) for c in codes]
 
 
@@ -285,8 +285,11 @@ def test_feedforward_kernel_runs_inside_user_numba_code(tanaka, rng):
     assert loop(ff.state, q, qd, qdd, out) == FeedForward.OK
     np.testing.assert_array_equal(out, np.array([ff(q[i], qd[i], qdd[i]) for i in range(50)]))
     q[7] = tanaka.neutral_pose
-    q[7, 5] = np.pi / 2  # singular
-    assert loop(ff.state, q, qd, qdd, out) == FeedForward.SINGULAR
+    q[7, 5] = np.pi / 2  # singular; without leg limits not cleared by the plausibility screen
+    assert loop(ff.state, q, qd, qdd, out) == FeedForward.IMPLAUSIBLE
+    assert isinstance(ff.describe(FeedForward.IMPLAUSIBLE, q[7], qd[7], qdd[7]), SingularPoseError)
+    limited = FeedForward(tanaka.with_leg_limits((0.01, 1.0)))  # limits: no screen
+    assert loop(limited.state, q, qd, qdd, out) == FeedForward.SINGULAR
     assert np.isnan(out[7]).all()
 
 
@@ -320,6 +323,34 @@ def test_feedforward_errors_match_leg_forces(tanaka):
         ff(tanaka.neutral_pose, "fast")
     with pytest.raises(ShapeError, match="out: expected a writeable C-contiguous float64 array of shape"):
         ff(tanaka.neutral_pose, out=np.empty(6, dtype=np.float32))
+
+
+def test_feedforward_refuses_implausible_poses_as_leg_forces(tanaka, rng):
+    """Without leg limits FeedForward screens plausibility; what the screen does not clear,
+    leg_forces decides (the mirror-image assembly, crossing legs, absurd lengths)."""
+    ff = FeedForward(tanaka)
+    mirror = tanaka.neutral_pose * [1, 1, -1, 1, 1, 1]  # the platform below the base
+    long = tanaka.neutral_pose + [0, 0, 20 * tanaka.size, 0, 0, 0]
+    for pose in (mirror, long):
+        with pytest.raises(UnreachablePoseError) as today:
+            leg_forces(tanaka, pose)
+        with pytest.raises(UnreachablePoseError) as fast:
+            ff(pose)
+        assert str(fast.value) == str(today.value)
+        out = np.empty(6)
+        assert ff.kernel(ff.state, pose, np.zeros(6), np.zeros(6), out) == FeedForward.IMPLAUSIBLE
+        assert str(ff.describe(FeedForward.IMPLAUSIBLE, pose)) == str(today.value)
+    # yaw past 90 deg: pairs of legs change sides, which the screen does not clear, but a single
+    # pose has no previous sample to cross from: leg_forces accepts it, and so does FeedForward
+    turned = tanaka.neutral_pose + [0, 0, 0, 0, 0, np.pi / 2 + 0.3]
+    out = np.empty(6)
+    assert ff.kernel(ff.state, turned, np.zeros(6), np.zeros(6), out) == FeedForward.IMPLAUSIBLE
+    assert ff.describe(FeedForward.IMPLAUSIBLE, turned) is None
+    np.testing.assert_array_equal(ff(turned), leg_forces(tanaka, turned))
+    q = random_poses(rng, tanaka, 30)
+    _close(np.array([ff(p) for p in q]), leg_forces(tanaka, q))
+    out = np.empty(6)
+    assert ff.kernel(ff.state, q[0], np.zeros(6), np.zeros(6), out) == FeedForward.OK
 
 
 def test_feedforward_refuses_what_it_does_not_cover(tanaka):

@@ -75,6 +75,23 @@ def test_split_screen_decides_as_the_whole_screen(seed):
         np.testing.assert_array_equal(_margins(hexapod, q, split=True, modes=modes) > 0, whole > 0)
 
 
+@pytest.mark.parametrize("seed", range(2))
+def test_feedforward_screen_decides_as_the_whole_screen(seed):
+    """FeedForward's scalar one-pose screen flags (IMPLAUSIBLE) exactly the poses the whole
+    screen does not clear, checked before the condition number."""
+    from hexadyn import FeedForward
+
+    rng = np.random.default_rng(90 + seed)
+    for hexapod in _hexapods(rng):
+        q = np.concatenate([random_poses(rng, hexapod, 100), _wild_poses(rng, hexapod, 300)])
+        whole = _margins(hexapod, q)
+        ff = FeedForward(hexapod, max_condition=1e300)
+        out, zero = np.empty(6), np.zeros(6)
+        status = np.array([ff.kernel(ff.state, np.ascontiguousarray(p), zero, zero, out) for p in q])
+        assert (status == FeedForward.IMPLAUSIBLE).any() and (status == FeedForward.OK).any()
+        np.testing.assert_array_equal(status == FeedForward.IMPLAUSIBLE, ~(whole > 0))
+
+
 def test_split_screen_modes_follow_the_neutral_pose(tanaka):
     """Tanaka's symmetric leg pairs meet at the neutral pose: their closest points decide."""
     from hexadyn.kinematics.inverse import _plausible_data

@@ -478,7 +478,11 @@ def generated_source() -> str:
                     plausibility_body(), ("plaus",), "P", PLAUS)
     return (MARKER + "\n\n" + forces + "\n\n" + speeds + "\n\n" + legs + "\n\n" + plaus + "\n\n"
             + f"#: Pair test modes of lane_plausible_split (see _lanes_gen.SIDE_FIRST).\n"
-            + f"SIDE_FIRST, CLOSEST_FIRST, BOTH = {SIDE_FIRST}, {CLOSEST_FIRST}, {BOTH}\n\n\n" + split_screen_source())
+            + f"SIDE_FIRST, CLOSEST_FIRST, BOTH = {SIDE_FIRST}, {CLOSEST_FIRST}, {BOTH}\n"
+            + "#: Offsets in the plausibility table P (_lanes_gen.PLAUS) and the parallel-legs fraction.\n"
+            + "P_N, P_BH, P_TH, P_SH, P_LG, P_D, P_HW, P_MD = "
+            + ", ".join(str(PLAUS.index(k)) for k in ("n0", "bh0", "th0", "sh0", "lg0", "dx0", "hw", "md0")) + "\n"
+            + f"PARALLEL = {PARALLEL!r}\n\n\n" + split_screen_source())
 
 
 def lean_path() -> Path:

@@ -3,8 +3,10 @@
 The fast path of :func:`hexadyn.inverse_dynamics`.  Poses are processed in blocks of
 ``W`` = 64, one pose per SIMD lane: :func:`_fill` transposes a block of the (N, 6) inputs into
 a structure-of-arrays buffer (with a branch-free sine and cosine), the straight-line kernels
-generated at the end of this module (by :mod:`._lanes_gen`) compute the forces of every lane,
-and the results are copied out.  :func:`one_pose` is the same for one pose (FeedForward).
+generated at the end of this module (by :mod:`._lanes_gen`) compute the forces of every lane
+(``lane_forces``; before it ``lane_leg_wrench`` adds the wrench of legs with mass to the
+external terms, and after it ``lane_plausible_split`` screens the poses of a hexapod without
+leg limits), and the results are copied out.  :func:`one_pose` is the same for one pose (FeedForward).
 
 Everything a block touches lives in one flat buffer ``B`` whose row stride ``W`` is a
 compile-time constant, so LLVM can prove that the rows do not overlap and vectorises the lane
@@ -289,8 +291,9 @@ def plausibility_margins(pose, C, P, margin, split):
 
 # -- one pose, for FeedForward ----------------------------------------------------------------
 #: Layout of a FeedForward state array: constants C, external wrench, leg limits, settings,
-#: two info slots written by :func:`one_pose`, then the block buffer B (whose lane 0 holds the
-#: external wrench in its rows _EXT.., see :func:`new_state`).
+#: two info slots written by :func:`one_pose`, the plausibility table (a hexapod without leg
+#: limits), then the block buffer B (whose lane 0 holds the external wrench in its rows
+#: _EXT.., see :func:`new_state`).
 ST_C = 0
 ST_EXT = 52
 ST_LO = 73
@@ -299,16 +302,23 @@ ST_LIMITS = 85
 ST_SCREEN = 86
 ST_MAXCOND = 87
 ST_INFO = 88
-ST_B = 90
+ST_PLAUS = 90
+ST_P = 91
+ST_L = ST_P + PLAUS_SIZE  # scratch: the leg vectors and squared lengths of the pose (24,)
+ST_B = ST_L + 24
 STATE_SIZE = ST_B + (N_IN + N_OUT) * W
 
 #: Status codes of :func:`one_pose`.
-OK, BAD_SHAPE, NOT_FINITE, UNREACHABLE, SINGULAR = 0, 1, 2, 3, 4
+OK, BAD_SHAPE, NOT_FINITE, UNREACHABLE, SINGULAR, IMPLAUSIBLE = 0, 1, 2, 3, 4, 5
 
 
-def new_state(C, ext, lo, hi, screen, max_condition):
-    """A FeedForward state array (STATE_SIZE,) from the constants, ext (21,) and limits."""
+def new_state(C, ext, lo, hi, screen, max_condition, P):
+    """A FeedForward state array (STATE_SIZE,) from the constants, ext (21,), limits and the
+    plausibility table P (PLAUS_SIZE,; empty: not screened)."""
     st = np.zeros(STATE_SIZE)
+    if P.shape[0] == PLAUS_SIZE:
+        st[ST_PLAUS] = 1.0
+        st[ST_P:ST_P + PLAUS_SIZE] = P
     st[ST_C:ST_C + N_CONSTANTS] = C
     st[ST_EXT:ST_EXT + 21] = ext
     if lo.shape[0] == 6:
@@ -337,13 +347,80 @@ def cond2_one(pose, a, b):
     return c if math.isfinite(c) else np.inf
 
 
+@njit(inline="always", **JIT)
+def _side_margin(P, p, l, i, j):
+    """Pair p's (legs i, j) signed-volume margin (``_lanes_gen._pair_side``; > 0: it passes)."""
+    lix, liy, liz, ljx, ljy, ljz, sqi, sqj = l[3 * i], l[3 * i + 1], l[3 * i + 2], l[3 * j], l[3 * j + 1], l[
+        3 * j + 2], l[18 + i], l[18 + j]
+    cx, cy, cz = liy * ljz - liz * ljy, liz * ljx - lix * ljz, lix * ljy - liy * ljx
+    return (P[4 * p] * cx + P[4 * p + 1] * cy + P[4 * p + 2] * cz) - P[4 * p + 3] * (sqi + sqj)
+
+
+@njit(inline="always", **JIT)
+def _closest_margin(P, p, l, i, j):
+    """Pair p's (legs i, j) closest-points margin (``_lanes_gen._pair_off``; > 0: it passes)."""
+    lix, liy, liz, ljx, ljy, ljz, sqi, sqj = l[3 * i], l[3 * i + 1], l[3 * i + 2], l[3 * j], l[3 * j + 1], l[
+        3 * j + 2], l[18 + i], l[18 + j]
+    dx, dy, dz = P[P_D + 3 * p], P[P_D + 3 * p + 1], P[P_D + 3 * p + 2]
+    bb = lix * ljx + liy * ljy + liz * ljz
+    dd = lix * dx + liy * dy + liz * dz
+    ee = ljx * dx + ljy * dy + ljz * dz
+    qq = sqi * sqj
+    den = qq - bb * bb
+    hd = 0.5 * den
+    o1 = abs((dd * sqj - bb * ee) - hd)
+    o2 = abs((bb * dd - sqi * ee) - hd)
+    off = (o1 if o1 > o2 else o2) - P[P_HW] * den
+    v = den - PARALLEL * qq
+    return v if v < off else off
+
+
+@njit(**JIT)
+def _plausible_one(pose, ab, P, B, l):
+    """The plausibility screen of one pose, scalar (FeedForward); True: the pose passes.
+
+    The tests of ``_lanes_gen.plausibility_body`` with its table P; a pair passes if either
+    test does, the one its mode names tried first.  ``ab`` the joints a, b (36,); B the
+    block buffer with lane 0 filled (its cos and sin rows); ``l`` (24,) scratch for the leg
+    vectors and squared lengths.
+    """
+    cf, sf, ct, st, cp, sp = B[3 * W], B[4 * W], B[5 * W], B[6 * W], B[7 * W], B[8 * W]
+    R00, R01, R02 = cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf
+    R10, R11, R12 = sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf
+    R20, R21, R22 = -st, ct * sf, ct * cf
+    for i in range(6):
+        a0, a1, a2 = ab[3 * i], ab[3 * i + 1], ab[3 * i + 2]
+        lx = pose[0] + (R00 * a0 + R01 * a1 + R02 * a2) - ab[18 + 3 * i]
+        ly = pose[1] + (R10 * a0 + R11 * a1 + R12 * a2) - ab[19 + 3 * i]
+        lz = pose[2] + (R20 * a0 + R21 * a1 + R22 * a2) - ab[20 + 3 * i]
+        sq = lx * lx + ly * ly + lz * lz
+        if not (sq - P[P_SH + i] > 0.0 and P[P_LG + i] - sq > 0.0):
+            return False
+        if not P[P_BH + i] + (lx * P[P_N] + ly * P[P_N + 1] + lz * P[P_N + 2]) - P[P_TH + i] > 0.0:
+            return False
+        l[3 * i], l[3 * i + 1], l[3 * i + 2], l[18 + i] = lx, ly, lz, sq
+    p = 0
+    for i in range(6):
+        for j in range(i + 1, 6):
+            if P[P_MD + p] == CLOSEST_FIRST:
+                ok = _closest_margin(P, p, l, i, j) > 0.0 or _side_margin(P, p, l, i, j) > 0.0
+            else:
+                ok = _side_margin(P, p, l, i, j) > 0.0 or _closest_margin(P, p, l, i, j) > 0.0
+            if not ok:
+                return False
+            p += 1
+    return True
+
+
 @njit(**JIT)
 def one_pose(state, pose, rate, accel, out):
     """Leg forces of one pose into out (6,); returns a status code (OK ... SINGULAR).
 
     Validates in compiled code: shapes (BAD_SHAPE), finite input (NOT_FINITE, info[0] = the
-    index 0-17 of the first bad value), leg limits (UNREACHABLE, info = leg, length) and the
-    condition number (SINGULAR, info[1] = the exact condition number; out is NaN).
+    index 0-17 of the first bad value), leg limits (UNREACHABLE, info = leg, length), without
+    leg limits the plausibility screen (IMPLAUSIBLE: the pose did not pass the cheap screen,
+    the exact check decides; out holds its forces) and the condition number (SINGULAR,
+    info[1] = the exact condition number; out is NaN), in the full path's order.
     """
     if pose.shape[0] != 6 or rate.shape[0] != 6 or accel.shape[0] != 6 or out.shape[0] != 6:
         return BAD_SHAPE
@@ -373,6 +450,9 @@ def one_pose(state, pose, rate, accel, out):
                 state[ST_INFO] = i
                 state[ST_INFO + 1] = length
                 return UNREACHABLE
+    if state[ST_PLAUS] != 0.0 and not _plausible_one(pose, state[ST_C:ST_C + 36], state[ST_P:ST_P + PLAUS_SIZE],
+                                                     B, state[ST_L:ST_L + 24]):
+        return IMPLAUSIBLE
     if not (B[_OUT_BOUND * W] < state[ST_SCREEN]):
         a = state[ST_C:ST_C + 18].reshape((6, 3))
         b = state[ST_C + 18:ST_C + 36].reshape((6, 3))
@@ -2242,6 +2322,9 @@ def lane_plausible(B, m, C, P):
 
 #: Pair test modes of lane_plausible_split (see _lanes_gen.SIDE_FIRST).
 SIDE_FIRST, CLOSEST_FIRST, BOTH = 0, 1, 2
+#: Offsets in the plausibility table P (_lanes_gen.PLAUS) and the parallel-legs fraction.
+P_N, P_BH, P_TH, P_SH, P_LG, P_D, P_HW, P_MD = 60, 63, 69, 75, 81, 87, 132, 133
+PARALLEL = 1e-09
 
 
 @njit(**JIT)

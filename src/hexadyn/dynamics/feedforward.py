@@ -13,12 +13,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import _given, _real_array
-from ..errors import ArgumentTypeError, ModelError, MotionError, ShapeError
+from ..errors import ArgumentTypeError, HexadynError, ModelError, MotionError, ShapeError
 from ..kinematics.inverse import raise_singular, unreachable_error
 from ..model.hexapod import MAX_CONDITION, Hexapod, check_max_condition
 from ..model.loads import ExternalLoad, as_loads
-from .fast import pack_constants, pack_loads
-from .inverse import STANDARD_GRAVITY, gravity_vector
+from .fast import pack_constants, pack_loads, pack_plausibility
+from .inverse import STANDARD_GRAVITY, gravity_vector, leg_forces
 
 __all__ = ["FeedForward"]
 
@@ -62,12 +62,16 @@ class FeedForward:
     and allocates nothing.  It validates in compiled code and raises :class:`MotionError`
     (shape, non-finite input), :class:`UnreachablePoseError` or :class:`SingularPoseError`
     as ``leg_forces`` does.  The condition number is screened by a cheap bound and computed
-    exactly (SVD) only near ``max_condition``.
+    exactly (SVD) only near ``max_condition``.  Without leg limits, every pose is screened for
+    plausibility (the checks of ``leg_forces``: the platform through the base plane, legs
+    crossing, absurd lengths); a pose the cheap screen does not clear is decided by
+    ``leg_forces`` itself (the same error, or its forces).
 
     From numba code, call ``ff.kernel(ff.state, pose, pose_rate, pose_accel, out)``: it fills
     ``out`` and returns a status, ``FeedForward.OK`` (0) or one of ``BAD_SHAPE``,
-    ``NOT_FINITE``, ``UNREACHABLE``, ``SINGULAR`` (out is NaN); ``ff.describe(status, ...)``
-    gives the error for a status.  ``ff.state`` holds a scratch buffer: use one
+    ``NOT_FINITE``, ``UNREACHABLE``, ``SINGULAR`` (out is NaN), ``IMPLAUSIBLE`` (the screen did
+    not clear the pose: do not use ``out`` before ``ff.describe`` says None);
+    ``ff.describe(status, ...)`` gives the error for a status.  ``ff.state`` holds a scratch buffer: use one
     FeedForward per thread.
 
     Examples
@@ -83,7 +87,7 @@ class FeedForward:
     """
 
     #: Status codes of ``kernel`` (those of :func:`hexadyn._kernels.lean.one_pose`).
-    OK, BAD_SHAPE, NOT_FINITE, UNREACHABLE, SINGULAR = 0, 1, 2, 3, 4
+    OK, BAD_SHAPE, NOT_FINITE, UNREACHABLE, SINGULAR, IMPLAUSIBLE = 0, 1, 2, 3, 4, 5
 
     def __init__(self, hexapod: Hexapod, *, gravity: float | ArrayLike = STANDARD_GRAVITY, loads: Sequence[ExternalLoad] = (),
                  max_condition: float = MAX_CONDITION):
@@ -98,6 +102,7 @@ class FeedForward:
                              "inverse_dynamics over the motion")
         max_condition = check_max_condition(max_condition)
         self.hexapod = hexapod
+        self._loads = loads
         self.gravity = gravity_vector(gravity)
         self.max_condition = max_condition
         limits = hexapod.leg_limits
@@ -105,8 +110,9 @@ class FeedForward:
         from .._kernels import lean  # here: numba loads with the first FeedForward, not at import
 
         self._lean = lean
+        P = pack_plausibility(hexapod) if limits is None else np.empty(0)
         st = lean.new_state(pack_constants(hexapod, self.gravity), pack_loads(loads, 1)[0], lo, hi,
-                            lean.SCREEN * max_condition, max_condition)
+                            lean.SCREEN * max_condition, max_condition, P)
         #: The kernel's state: constants, settings, info slots and scratch (see _kernels.lean).
         self.state = st
         #: ``kernel(state, pose, pose_rate, pose_accel, out) -> status``, a numba function.
@@ -125,13 +131,30 @@ class FeedForward:
                   and out.flags.writeable):
             raise ShapeError(f"out: expected a writeable C-contiguous float64 array of shape (6,), got {_given(out)}")
         status = self.kernel(self.state, q, qd, qdd, out)
-        if status:
+        if status == self.IMPLAUSIBLE:  # the exact check decides: leg_forces raises, or these are the forces
+            out[:] = self._full_path(q, qd, qdd)
+        elif status:
             raise self.describe(status, q, qd, qdd, out)
         return out
 
-    def describe(self, status: int, pose=None, pose_rate=None, pose_accel=None, out=None) -> Exception:
-        """The hexadyn error matching a kernel status (after the call that returned it)."""
+    def _full_path(self, pose, pose_rate, pose_accel) -> np.ndarray:
+        return leg_forces(self.hexapod, pose, pose_rate, pose_accel, loads=self._loads, gravity=self.gravity,
+                          max_condition=self.max_condition)
+
+    def describe(self, status: int, pose=None, pose_rate=None, pose_accel=None, out=None) -> Exception | None:
+        """The hexadyn error matching a kernel status (after the call that returned it).
+
+        For ``IMPLAUSIBLE`` it runs :func:`~hexadyn.leg_forces` on the pose: its error, or None
+        if the exact check accepts the pose (``out`` then holds the forces).
+        """
         lean = self._lean
+        if status == lean.IMPLAUSIBLE:
+            try:
+                self._full_path(pose, self._zeros if pose_rate is None else pose_rate,
+                                self._zeros if pose_accel is None else pose_accel)
+            except HexadynError as exc:  # the full path's error, handed back
+                return exc
+            return None
         info = self.state[lean.ST_INFO:lean.ST_INFO + 2]
         if status == lean.BAD_SHAPE:
             shapes = ", ".join(str(np.shape(a)) for a in (pose, pose_rate, pose_accel, out))
