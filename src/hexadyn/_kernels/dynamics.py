@@ -256,14 +256,13 @@ def inverse_dynamics_batch(
 # -- one pose, pre-bound (leg_forces) ---------------------------------------------------------
 #: Layout of a one-pose state (see ``dynamics.inverse._one_pose_state``): joints a, b (6, 3);
 #: mass, COM (3,), inertia (3, 3), gravity (3,); legs (6, 6) and has_legs; leg limits (flag,
-#: lo, hi); the condition screen max_condition / 6; the plausibility flag, the lean kernel's
-#: constants C (52,) and its plausibility table P (lean.PLAUS_SIZE,).
+#: lo, hi); the condition screen max_condition / 6; the plausibility flag and the lean
+#: kernel's plausibility table P (lean.PLAUS_SIZE,).
 OP_A, OP_B, OP_MASS, OP_COM, OP_I, OP_G = 0, 18, 36, 37, 40, 49
-OP_LEGS, OP_HAS_LEGS, OP_LIMITS, OP_LO, OP_HI, OP_SCREEN, OP_PLAUS, OP_C = 52, 88, 89, 90, 96, 102, 103, 104
-OP_P = OP_C + lean.N_CONSTANTS
+OP_LEGS, OP_HAS_LEGS, OP_LIMITS, OP_LO, OP_HI, OP_SCREEN, OP_PLAUS, OP_P = 52, 88, 89, 90, 96, 102, 103, 104
 OP_SIZE = OP_P + lean.PLAUS_SIZE
 #: Scratch floats of :func:`one_pose_forces`, before the lean block buffer.
-_OP_SCRATCH = 6 * 3 + 36 + 2 * 18 + 6 + 54 + 3 + 9 + 12 + 72 + 36 + 18 + 12
+_OP_SCRATCH = 6 * 3 + 36 + 2 * 18 + 6 + 54 + 3 + 9 + 12 + 72 + 36 + 18 + 12 + 24
 
 
 @njit(**JIT)
@@ -310,6 +309,8 @@ def one_pose_forces(state, pose, rate, accel, out):
     leg_in = s[o:o + 6]
     leg_g = s[o + 6:o + 12]
     o += 12
+    legs_l = s[o:o + 24]  # the plausibility screen's leg vectors
+    o += 24
     a = state[OP_A:OP_A + 18].reshape((6, 3))
     b = state[OP_B:OP_B + 18].reshape((6, 3))
     com = state[OP_COM:OP_COM + 3]
@@ -349,8 +350,7 @@ def one_pose_forces(state, pose, rate, accel, out):
                 math.sin(pose[3 + j]), math.cos(pose[3 + j]))
             B[(3 + 2 * j) * lean.W] = cs
             B[(4 + 2 * j) * lean.W] = sn
-        lean.lane_plausible(B, 1, state[OP_C:OP_C + lean.N_CONSTANTS], state[OP_P:OP_P + lean.PLAUS_SIZE])
-        if not B[lean._OUT_PLAUS * lean.W] > 0.0:
+        if not lean._plausible_one(pose, state[OP_A:OP_A + 36], state[OP_P:OP_P + lean.PLAUS_SIZE], B, legs_l):
             return 1
     if not cond1[0] < state[OP_SCREEN]:
         return 1

@@ -275,7 +275,6 @@ def _one_pose_state(hexapod: Hexapod, gravity, max_condition, gravity_vector, ch
         st[kd.OP_PLAUS] = 1.0
         st[kd.OP_P:kd.OP_SIZE] = pack_plausibility(hexapod)
     st[kd.OP_SCREEN] = mc / 6.0  # as singular_samples: only cond1 >= max / 6 needs the SVD
-    st[kd.OP_C:kd.OP_P] = pack_constants(hexapod, g)
     if len(states) >= _ONE_POSE_STATES:
         states.clear()
     states[key] = st
