@@ -492,6 +492,7 @@ def reproduce_cmd(
             fig, _ = rep.draw_figure(name, results)
             save_figure(fig, tmp / f"{name}.png", close=False)
             advance(description="plotting")
+            fig.set_layout_engine("none")  # keep the PNG's layout: the SVG does not compute it again
             save_figure(fig, tmp / f"{name}.svg")
             advance()
             files[name] = [f"{name}.png", f"{name}.svg"] + [f"{k}.csv" for k in keys]
