@@ -29,3 +29,17 @@ def test_bare_numbers_are_refused_with_the_fix(tmp_path, args, option, fix):
 def test_quantities_with_units_still_work(tmp_path):
     (proc,) = run_many([("config", "dump", "tanaka2015", "--neutral-height", "300 mm")])
     assert proc.returncode == 0 and "0.3" in proc.stdout
+
+
+def test_option_defaults_known_in_si_are_pints_values():
+    """The defaults converted without pint (cli.commands.DEFAULTS_SI) are pint's, exactly, and
+    are still option defaults."""
+    import inspect
+
+    from hexadyn.cli import commands, report_commands
+    from hexadyn.units import to_si
+
+    sources = inspect.getsource(commands) + inspect.getsource(report_commands)
+    for (text, dimension), value in commands.DEFAULTS_SI.items():
+        assert to_si(text, dimension) == value, text
+        assert f'= "{text}",' in sources or f'= "{text}"\n' in sources, f"{text!r}: no longer an option default"

@@ -72,12 +72,20 @@ _OPTION_UNITS = {"length": ("mm", "m"), "acceleration": ("m/s^2", "g0"), "force"
                  "speed": ("mm/s", "m/s"), "time": ("ms", "s")}
 
 
+#: The options' default values in SI, so that a command run with its defaults does not load
+#: pint (0.4-0.6 s); ``tests/cli/test_cli_units.py`` checks each against pint's conversion.
+DEFAULTS_SI = {("250 mm", "length"): 0.25, ("9.80665 m/s^2", "acceleration"): 9.80665, ("1 ms", "time"): 0.001}
+
+
 def quantity_option(text: str, option: str, dimension: str) -> float:
     """The SI value of a physical-quantity option such as ``--neutral-height "300 mm"``.
 
     A bare number is refused (it would be read silently in some unit): the one-line
     :class:`CliError` shows the fix, ``--neutral-height "300 mm"``.
     """
+    known = DEFAULTS_SI.get((text, dimension))
+    if known is not None:
+        return known
     from ..units import to_si
 
     try:
