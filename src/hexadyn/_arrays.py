@@ -71,6 +71,11 @@ DEFAULT_BUDGET_FRACTION = 0.5
 BUDGET_VARIABLE = "HEXADYN_MEMORY_BUDGET"
 #: Largest sample count any request may ask for, whatever the budget (fits an int64 index).
 MAX_SAMPLES = 2**53
+#: Largest sample count a config's motion may have when it is streamed (``hexadyn run`` and
+#: ``check``, whose memory does not grow with it): about 20 minutes of inverse dynamics at a
+#: million samples a second, 400 GB of Parquet table.  Beyond it a motion is almost surely a
+#: slip of unit (``100 kHz`` for ``100 Hz``), refused before anything runs.
+MAX_STREAMED_SAMPLES = 10**9
 
 
 # -- messages ------------------------------------------------------------------------------
@@ -519,21 +524,22 @@ def check_memory(nbytes: float, what: str, hint: str = "") -> None:
 
 def sample_count(duration: float, sample_rate: float, *, bytes_per_sample: float = 0.0,
                  names=("duration", "sample_rate"), units=("s", "Hz"), error=ArgumentError,
-                 hint: str = "lower the sample rate or the duration") -> int:
+                 hint: str = "lower the sample rate or the duration", max_samples: float = MAX_SAMPLES) -> int:
     """Number of samples ``round(duration * sample_rate) + 1`` of ``t = 0, 1/rate, ..., duration``,
     checked before anything is allocated.
 
     ``duration`` and ``sample_rate`` must be positive finite numbers (or pint Quantities of
-    time and frequency); the count must be at most
-    :data:`MAX_SAMPLES`, and ``count * bytes_per_sample`` must fit in the memory budget
-    (:func:`check_memory`).  Errors name ``names`` (e.g. the config keys).
+    time and frequency); the count must be at most ``max_samples`` (:data:`MAX_SAMPLES`;
+    :data:`MAX_STREAMED_SAMPLES` for a streamed motion), and ``count * bytes_per_sample``
+    must fit in the memory budget (:func:`check_memory`).  Errors name ``names`` (e.g. the
+    config keys).
     """
     d = as_float(duration, names[0], dim="time", unit=units[0], error=error, gt=0)
     r = as_float(sample_rate, names[1], dim="frequency", unit=units[1], error=error, gt=0)
     count = d * r + 1.0  # a float: 1e300 s at 1 kHz stays representable
     what = f"{count:.3g} samples ({names[0]} = {d:g} {units[0]}, {names[1]} = {r:g} {units[1]})"
-    if not count <= MAX_SAMPLES:
-        raise error(f"{what}: too many samples (at most {MAX_SAMPLES:.3g}); {hint}")
+    if not count <= max_samples:
+        raise error(f"{what}: too many samples (at most {max_samples:.3g}); {hint}")
     if bytes_per_sample:
         check_memory(count * bytes_per_sample, what, hint)
     return int(round(d * r)) + 1

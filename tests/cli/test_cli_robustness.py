@@ -42,9 +42,34 @@ def test_huge_sample_counts_are_refused_up_front(tmp_path, command):
     lines = err.strip().splitlines()
     assert len(lines) == 1, err
     assert "rig.toml" in err and "motion.duration" in err and "motion.sample_rate" in err
-    assert "1e+10 samples" in err and "memory budget" in err and "GiB" in err
+    assert "1e+10 samples" in err and "too many samples (at most 1e+09)" in err and "slip of unit" in err
     assert "lower" in err  # what to do instead
     assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+
+
+def test_a_whole_motion_past_the_memory_budget_is_refused_up_front(tmp_path):
+    """1e8 samples: streamed by run and check (flat memory), but a simulation needs the whole
+    motion at once (28 GiB): refused before anything is built, naming the file and key."""
+    (tmp_path / "rig.toml").write_text(HEAD + motion("1e5 s", "1 kHz") + SIMULATE, encoding="utf-8")
+    code, _, err = run_cli("simulate", "rig.toml", "--out", "out", "--no-plots", cwd=tmp_path)
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert "rig.toml: motion (line 4): 1e+08 samples (motion.duration = 100000 s" in err
+    assert "at once would need about" in err and "memory budget" in err and "stream the motion" in err
+    assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
+
+
+def test_a_streamed_motion_is_not_held_to_the_memory_of_a_whole_one(tmp_path):
+    """A 1e8-sample motion loads for the streaming commands (its chunks fit the budget); only
+    building it whole is refused, located in the file."""
+    from hexadyn.io.config import ConfigError, load_config
+
+    (tmp_path / "rig.toml").write_text(HEAD + motion("1e5 s", "1 kHz"), encoding="utf-8")
+    cfg = load_config(tmp_path / "rig.toml")
+    assert cfg.motion_samples == 100_000_001
+    chunk = next(cfg.motion_chunks(25_000))
+    assert chunk.n_samples == 25_000 and chunk.time[-1] == 24_999 / 1000
+    with pytest.raises(ConfigError, match=r"rig.toml: motion \(line 4\): 1e\+08 samples .* at once would need"):
+        cfg.motion
 
 
 def test_memory_budget_is_settable_for_the_cli(tmp_path, monkeypatch):

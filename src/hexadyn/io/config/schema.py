@@ -12,8 +12,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, model_validator
 
-from ..._arrays import sample_count
-from ...kinematics.motion import MOTION_BYTES_PER_SAMPLE
+from ..._arrays import MAX_STREAMED_SAMPLES, sample_count
 from ...errors import ArgumentError
 from ...units import unit_factor
 from .quantities import (
@@ -262,10 +261,12 @@ class MotionSpec(_Section):
             for k in ("units", "smoothing"):
                 if getattr(self, k) is not None:
                     raise ArgumentError(f"{k} is only used with a file of poses")
-            # refused here, before anything is allocated (the motion's arrays against the budget)
-            sample_count(self.duration, self.sample_rate, bytes_per_sample=MOTION_BYTES_PER_SAMPLE,
-                         names=("motion.duration", "motion.sample_rate"),
-                         hint="lower motion.sample_rate or motion.duration")
+            # refused here, before anything runs: more samples than a stream may have (the memory
+            # of a whole motion is checked where one is built, see build._build_motion)
+            sample_count(self.duration, self.sample_rate, names=("motion.duration", "motion.sample_rate"),
+                         hint="lower motion.sample_rate or motion.duration (hexadyn streams at most 1e9 samples "
+                              "in one run, about 20 minutes of computing: more is most likely a slip of unit)",
+                         max_samples=MAX_STREAMED_SAMPLES)
         return self
 
 

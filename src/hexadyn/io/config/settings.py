@@ -7,6 +7,7 @@ Plain frozen dataclasses of library objects in SI, built by :mod:`.build` and
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -169,6 +170,9 @@ class _SinusoidalMotion:
     sample_rate: float
     n: int
     fade_in: float
+    #: ``check_memory(count)`` refuses (a located ConfigError) to build ``count`` samples at
+    #: once past the memory budget.
+    check_memory: Callable[[int], None]
 
     @property
     def time(self) -> np.ndarray:
@@ -182,6 +186,7 @@ class _SinusoidalMotion:
         from ...kinematics.motion import Motion
 
         stop = self.n if stop is None else stop
+        self.check_memory(stop - start)
         t = np.arange(start, stop) / self.sample_rate
         return Motion.sinusoidal(self.neutral, self.components, time=t, fade_in=self.fade_in)
 
