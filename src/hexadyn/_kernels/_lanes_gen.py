@@ -298,6 +298,18 @@ def plausibility_body() -> list[str]:
     """
     lines: list[str] = []
     e = lines.append
+    _legs_and_lengths(e)
+    for p, (i, j) in enumerate(PAIRS):
+        _pair_side(e, p, i, j)
+        _pair_off(e, p, i, j)
+        e("v = side if side > off else off")
+        e("plaus = v if v < plaus else plaus")
+    return lines
+
+
+def _legs_and_lengths(e) -> None:
+    """Rotation, leg vectors l_i, squared lengths sq_i, and ``plaus`` = the least margin of the
+    lengths and the base plane (see :func:`plausibility_body`)."""
     _rotation(e)
     for i in range(6):
         e(f"r{i}x = R00 * a{i}0 + R01 * a{i}1 + R02 * a{i}2")
@@ -306,40 +318,18 @@ def plausibility_body() -> list[str]:
         e(f"l{i}x = x + r{i}x - b{i}0")
         e(f"l{i}y = y + r{i}y - b{i}1")
         e(f"l{i}z = z + r{i}z - b{i}2")
-        e(f"q{i} = l{i}x * l{i}x + l{i}y * l{i}y + l{i}z * l{i}z")
+        e(f"sq{i} = l{i}x * l{i}x + l{i}y * l{i}y + l{i}z * l{i}z")
     # (selects, not min/max: numba's min and max keep LLVM from vectorising this loop)
-    e("plaus = q0 - sh0")
+    e("plaus = sq0 - sh0")
     for i in range(6):
         if i:
-            e(f"v = q{i} - sh{i}")
+            e(f"v = sq{i} - sh{i}")
             e("plaus = v if v < plaus else plaus")
-        e(f"v = lg{i} - q{i}")
+        e(f"v = lg{i} - sq{i}")
         e("plaus = v if v < plaus else plaus")
     for i in range(6):
         e(f"v = bh{i} + (l{i}x * n0 + l{i}y * n1 + l{i}z * n2) - th{i}")
         e("plaus = v if v < plaus else plaus")
-    for p, (i, j) in enumerate(PAIRS):
-        e(f"cx = l{i}y * l{j}z - l{i}z * l{j}y")
-        e(f"cy = l{i}z * l{j}x - l{i}x * l{j}z")
-        e(f"cz = l{i}x * l{j}y - l{i}y * l{j}x")
-        e(f"side = (sx{p} * cx + sy{p} * cy + sz{p} * cz) - tp{p} * (q{i} + q{j})")
-        e(f"bb = l{i}x * l{j}x + l{i}y * l{j}y + l{i}z * l{j}z")
-        e(f"dd = l{i}x * dx{p} + l{i}y * dy{p} + l{i}z * dz{p}")
-        e(f"ee = l{j}x * dx{p} + l{j}y * dy{p} + l{j}z * dz{p}")
-        e(f"qq = q{i} * q{j}")
-        e("den = qq - bb * bb")
-        e(f"sn = dd * q{j} - bb * ee")
-        e(f"tn = bb * dd - q{i} * ee")
-        # s = sn / den outside [mg, 1 - mg]: |sn - den / 2| > hw den (hw = 1/2 - mg); t alike
-        e("hd = 0.5 * den")
-        e("o1 = abs(sn - hd)")
-        e("o2 = abs(tn - hd)")
-        e("off = (o1 if o1 > o2 else o2) - hw * den")
-        e(f"v = den - {PARALLEL!r} * qq")
-        e("off = v if v < off else off")
-        e("v = side if side > off else off")
-        e("plaus = v if v < plaus else plaus")
-    return lines
 
 
 def _pair_side(e, p: int, i: int, j: int) -> None:
@@ -383,25 +373,7 @@ def split_screen_source() -> str:
     S = {r: i * W for i, r in enumerate(SPLIT_ROWS)}
     legs: list[str] = []
     e = legs.append
-    _rotation(e)
-    for i in range(6):
-        e(f"r{i}x = R00 * a{i}0 + R01 * a{i}1 + R02 * a{i}2")
-        e(f"r{i}y = R10 * a{i}0 + R11 * a{i}1 + R12 * a{i}2")
-        e(f"r{i}z = R20 * a{i}0 + R21 * a{i}1 + R22 * a{i}2")
-        e(f"l{i}x = x + r{i}x - b{i}0")
-        e(f"l{i}y = y + r{i}y - b{i}1")
-        e(f"l{i}z = z + r{i}z - b{i}2")
-        e(f"sq{i} = l{i}x * l{i}x + l{i}y * l{i}y + l{i}z * l{i}z")
-    e("plaus = sq0 - sh0")
-    for i in range(6):
-        if i:
-            e(f"v = sq{i} - sh{i}")
-            e("plaus = v if v < plaus else plaus")
-        e(f"v = lg{i} - sq{i}")
-        e("plaus = v if v < plaus else plaus")
-    for i in range(6):
-        e(f"v = bh{i} + (l{i}x * n0 + l{i}y * n1 + l{i}z * n2) - th{i}")
-        e("plaus = v if v < plaus else plaus")
+    _legs_and_lengths(e)
     for r in SPLIT_ROWS:
         if r != "T":
             e(f"S[{S[r]} + k] = {r}")
