@@ -28,6 +28,25 @@ def test_feedforward_reduces_tracking_error(surge):
     assert err["full"] < err["gravity"] < err["none"]
 
 
+def test_a_diverging_loop_stops_and_says_when(surge):
+    """Gains far too high for one RK4 step per period: the loop blows up within milliseconds.
+    The result stops at the last sane instant (no NaN, no overflow) and says so; a stable run
+    says it completed."""
+    hexapod, motion = surge
+    wild = PIDController(kp=1e9, kd=300.0)
+    res = simulate_tracking(hexapod, motion, controller=wild, substeps=1,
+                            actuator=ServoActuator(force_limit=1e12, bandwidth=5000.0))
+    assert res.status == "diverged"
+    n = res.time.size
+    assert 1 < n < 100 and res.pose.shape == (n, 6) and res.leg_forces.shape == (n, 6)
+    assert np.isfinite(res.pose).all() and np.isfinite(res.length_error).all()
+    assert f"the result stops at sample {n - 1} of {motion.n_samples}" in res.message
+    assert f"t = {res.time[-1]:.6g} s and {motion.time[n]:.6g} s" in res.message
+    assert all(np.isfinite(leg["rms_length_error_m"]) for leg in res.summary()["legs"])
+    calm = simulate_tracking(hexapod, motion)
+    assert (calm.status, calm.time.size) == ("completed", motion.n_samples)
+
+
 def test_saturation_is_respected(surge):
     hexapod, motion = surge
     act = ServoActuator(force_limit=12.0, speed_limit=0.25, bandwidth=40.0)

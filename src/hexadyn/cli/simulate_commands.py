@@ -102,14 +102,13 @@ def _sim_tracking(cfg, config: Path, s):
         frame.insert(at + i, f"desired_length_{i + 1}_m", res.desired_lengths[:, i])
     for i in range(6):
         frame[f"saturated_{i + 1}"] = frame[f"saturated_{i + 1}"].astype(int)
-    finite = bool(np.all(np.isfinite(res.pose)) and np.all(np.isfinite(res.leg_forces)))
     summary = res.summary()
     sat = max(leg["saturation_time_s"] for leg in summary["legs"])
     c, a = res.controller, res.actuator
     info = {
         "kind": "tracking",
-        "status": "completed" if finite else "diverged",
-        "message": "tracked the whole motion" if finite else "the simulated platform diverged (non-finite state)",
+        "status": res.status,
+        "message": res.message,
         "samples": int(res.time.size),
         "controller": {"kp_N_per_m": c.kp.tolist(), "kd_N_s_per_m": c.kd.tolist(), "ki_N_per_m_s": c.ki.tolist(),
                        "feedforward": c.feedforward},
@@ -128,7 +127,8 @@ def _sim_tracking(cfg, config: Path, s):
     worst = max(summary["legs"], key=lambda leg: leg["peak_force_N"])
     line = (f"tracking ({c.feedforward} feed-forward) over {summary['duration_s']:.6g} s, {res.time.size} samples: "
             f"RMS leg-length error {summary['rms_length_error_m'] * 1e6:.4g} um, peak force {worst['peak_force_N']:.6g} N "
-            f"(leg {worst['leg']}), saturated {sat:.6g} s; {info['status']}")
+            f"(leg {worst['leg']}), saturated {sat:.6g} s; {res.status}"
+            + ("" if res.status == "completed" else f": {res.message}"))
     return res, frame, info, line
 
 

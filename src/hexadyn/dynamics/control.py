@@ -126,6 +126,9 @@ class TrackingResult(Displayed):
     feedforward : (N, 6) [N]
     saturated : (N, 6) bool       the command was clipped
     simulation : ForwardDynamicsResult-like record of the plant (twist, quaternion, ...)
+    status : "completed", or "diverged": the closed loop blew up (the plant's state became
+        non-finite) and the result stops at the last finite control instant
+    message : str                 what happened, in words
     """
 
     time: np.ndarray
@@ -140,6 +143,8 @@ class TrackingResult(Displayed):
     simulation: object
     controller: PIDController
     actuator: ServoActuator
+    status: str = "completed"
+    message: str = "simulated the whole motion"
 
     def _summary(self):
         return _display.tracking_summary(self)
@@ -255,6 +260,9 @@ def simulate_tracking(
     Returns
     -------
     TrackingResult
+        Up to the last control instant whose plant state is finite: if the closed loop
+        diverges (gains too high for the substeps, an unstable servo model), the result
+        stops there with ``status = "diverged"`` and says when.
     """
     from ._platform_kernels import _legs_state, _rk4_period  # numba loads here, not at import
 
@@ -290,6 +298,7 @@ def simulate_tracking(
     if actuator.force_limit is not None:
         F = np.clip(F, -actuator.force_limit, actuator.force_limit)
     t = motion.time
+    status, message = "completed", "simulated the whole motion"
     for k in range(n):
         Y[k] = y
         _legs_state(y, model.a, model.b, R, L, Ld, J)
@@ -310,9 +319,17 @@ def simulate_tracking(
         rk4, plant = (_rk4_period, None) if model.massless else (_rk4_period.py_func, model)
         y, F = rk4(y, cmd, F, tau, dt, substeps, model.a, model.b, model.mass, model.cb, model.Ib, model.Ibinv,
                    model.g, model.lf, model.lm, model.lp, model.lplat, active, plant)
-    sim = _package(hexapod, t.copy(), Y, Fact, None, "", None, None, n * substeps * 4, "RK4", 0.0, 0.0)
-    return TrackingResult(t.copy(), motion.pose.copy(), sim.pose, kin.lengths.copy(), sim.leg_lengths, Fact, Cmd,
-                          np.asarray(ff).copy(), Sat, sim, controller, actuator)
+        if not (np.abs(y).max() < 1e150 and np.isfinite(F).all()):  # (beyond, squares overflow; NaN fails too)
+            status = "diverged"
+            message = (f"the closed loop diverged between t = {t[k]:.6g} s and {t[k + 1]:.6g} s (the plant's state "
+                       f"overflowed): the result stops at sample {k} of {n}; lower the gains, raise the "
+                       f"substeps or check the servo model")
+            n = k + 1
+            break
+    t = t[:n].copy()
+    sim = _package(hexapod, t, Y[:n], Fact[:n], None, "", None, None, n * substeps * 4, "RK4", 0.0, 0.0)
+    return TrackingResult(t, motion.pose[:n].copy(), sim.pose, kin.lengths[:n].copy(), sim.leg_lengths, Fact[:n],
+                          Cmd[:n], np.asarray(ff)[:n].copy(), Sat[:n], sim, controller, actuator, status, message)
 
 
 def _check_tracking(motion, substeps, length_noise, velocity_noise) -> int:
