@@ -19,6 +19,9 @@ Modules, bottom first:
   one pose per SIMD lane; generated straight-line lane kernels, see ``_lanes_gen``) and its
   one-pose form for FeedForward; imported by its users, not here;
 * ``forward``: the forward-kinematics Newton kernel;
+* ``fk_lanes``: the same Newton iteration for independent samples, one per SIMD lane
+  (generated straight-line lane kernels, see ``_fk_lanes_gen``), falling back to ``forward``
+  for the samples that leave the common path;
 * ``feasibility``: feasibility of poses and the scaled condition number (design);
 * ``singular``: det J and the condition number of a batch (the singularity-crossing guard);
 * ``plausibility``: poses that are physically impossible without leg limits.
@@ -40,6 +43,7 @@ _WHERE = {
     "feasibility_lean": "feasibility",
     "scaled_cond1_batch": "feasibility",
     "_fk_batch": "forward",
+    "fk_lanes_batch": "fk_lanes",
     "det_batch": "singular",
     "det_cond_batch": "singular",
     "plausibility_batch": "plausibility",

@@ -264,8 +264,12 @@ def forward_kinematics(
         outside = np.any((lengths < lo) | (lengths > hi), axis=1)
     else:
         outside = np.zeros(n, dtype=np.bool_)
-    _kernels._fk_batch(lengths, g, bool(sequential), outside, hexapod.platform_joints, hexapod.base_joints,
-              tol, max_iter, 0.25 * size, 0.5, 1e-6 * size, pos, R, status, iters, resid, cond1)
+    args = (outside, hexapod.platform_joints, hexapod.base_joints, tol, max_iter, 0.25 * size, 0.5, 1e-6 * size,
+            pos, R, status, iters, resid, cond1)
+    if sequential:
+        _kernels._fk_batch(lengths, g, True, *args)
+    else:  # one sample per SIMD lane, the same iteration bit for bit
+        _kernels.fk_lanes_batch(lengths, g, *args)
     # exact 2-norm condition number where the cheap 1-norm bound cannot rule out singularity
     cand = np.flatnonzero(((status == FKStatus.CONVERGED) | (status == FKStatus.BRANCH_CHANGED))
                           & ~(cond1 < max_condition / 6.0))

@@ -1,0 +1,161 @@
+"""The lane kernels of the batched forward kinematics (``_kernels.fk_lanes``): bit for bit the
+scalar kernel ``_kernels.forward._fk_batch`` (poses, rotations, statuses, iterations,
+residuals, condition numbers) on presets, symmetric and random 6-6 geometries, with one guess
+and a guess per sample, leg limits, unreachable and near-singular lengths, branch changes and
+small iteration limits; and the public ``forward_kinematics`` unchanged by the switch."""
+
+from __future__ import annotations
+
+import zlib
+
+import numpy as np
+import pytest
+
+import hexadyn
+from hexadyn import _kernels, leg_lengths
+from hexadyn._kernels import _fk_lanes_gen, fk_lanes
+from hexadyn._kernels.forward import _fk_batch
+from hexadyn.kinematics.forward import FKStatus, forward_kinematics
+
+from conftest import random_hexapod, symmetric_hexapod
+
+NAMES = ("pos", "rotation", "status", "iterations", "residual", "cond1")
+
+
+def test_generated_lanes_are_current():
+    assert _fk_lanes_gen.current(), "run python -m hexadyn._kernels._fk_lanes_gen"
+    assert (fk_lanes.W, fk_lanes.N_ROWS, fk_lanes.N_CONSTANTS) == (
+        _fk_lanes_gen.W, len(_fk_lanes_gen.ROWS), len(_fk_lanes_gen.CONSTANTS))
+
+
+def _solve(kernel, hexapod, L, guess, max_iter=50, outside=None):
+    """Call a kernel as forward_kinematics does; returns (outputs, kernel's return value)."""
+    n = L.shape[0]
+    if outside is None:
+        outside = np.zeros(n, dtype=np.bool_)
+        if hexapod.leg_limits is not None:
+            lo, hi = hexapod.leg_limits[:, 0], hexapod.leg_limits[:, 1]
+            outside = np.any((L < lo) | (L > hi), axis=1)
+    out = (np.empty((n, 3)), np.empty((n, 3, 3)), np.empty(n, dtype=np.int8), np.empty(n, dtype=np.int64),
+           np.empty(n), np.empty(n))
+    size = hexapod.size
+    args = (outside, hexapod.platform_joints, hexapod.base_joints, 1e-12, max_iter, 0.25 * size, 0.5,
+            1e-6 * size) + out
+    if kernel is _fk_batch:
+        ret = kernel(np.ascontiguousarray(L), guess, False, *args)
+    else:
+        ret = kernel(np.ascontiguousarray(L), guess, *args)
+    return out, ret
+
+
+def _geometries():
+    rng = np.random.default_rng(20261215)
+    geoms = [("tanaka2015", hexadyn.presets.tanaka2015()), ("symmetric", symmetric_hexapod()),
+             ("symmetric, wide base", symmetric_hexapod(base_radius=0.4, base_spacing=0.2)),
+             ("symmetric, tall", symmetric_hexapod(neutral_height=0.6, platform_spacing=0.6))]
+    geoms += [(f"random 6-6 #{k}", random_hexapod(rng)) for k in range(14)]
+    return geoms
+
+
+GEOMETRIES = _geometries()
+
+
+def _cases(hexapod, rng):
+    """Lengths and guesses that reach every status: wide and near poses, random lengths (no
+    solution, iteration limit), leg limits, a yaw sweep through singular poses, perturbed
+    guesses per sample (branch changes), lengths nothing can reach."""
+    n = 300
+    off = np.column_stack([rng.uniform(-0.09, 0.09, (n, 2)), rng.uniform(-0.05, 0.05, n),
+                           rng.uniform(-0.31, 0.31, (n, 2)), rng.uniform(-0.52, 0.52, n)]) * 2.5
+    wide = leg_lengths(hexapod, hexapod.neutral_pose + off)
+    near = leg_lengths(hexapod, hexapod.neutral_pose + off / 10)
+    L0 = hexapod.neutral_leg_lengths
+    random = L0 * rng.uniform(0.7, 1.3, (n, 6))
+    yaw = np.linspace(-np.pi, np.pi, 361)
+    sweep = leg_lengths(hexapod, hexapod.neutral_pose + np.column_stack([np.zeros((361, 5)), yaw]))
+    mixed = np.vstack([wide, near, random, sweep, np.full((3, 6), 0.05 * hexapod.size)])
+    neutral = hexapod.neutral_pose[None].copy()
+    per = hexapod.neutral_pose + rng.normal(0, 1, (mixed.shape[0], 6)) * [0.03, 0.03, 0.03, 0.3, 0.3, 0.6]
+    turned = hexapod.neutral_pose + [0, 0, 0, 0, 0, np.pi / 2]
+    small = np.column_stack([np.zeros((40, 3)), np.zeros((40, 2)), np.geomspace(1e-12, 1e-2, 40)])
+    small[::2, 0] = 1e-3
+    limited = hexapod.with_leg_limits((L0.min() - 0.03, L0.max() + 0.03))
+    return {
+        "one guess": (hexapod, mixed, neutral, {}),
+        "a guess per sample": (hexapod, mixed, per, {}),
+        "one perturbed guess": (hexapod, mixed, per[:1].copy(), {}),
+        "max_iter=2": (hexapod, mixed, neutral, dict(max_iter=2)),
+        "max_iter=4, a guess per sample": (hexapod, mixed, per, dict(max_iter=4)),
+        "leg limits": (limited, mixed, neutral, {}),
+        "sweep, yaw +-90 deg guess": (hexapod, sweep, (hexapod.neutral_pose + [0, 0, 0, 0, 0, np.pi / 2 - 0.05])[None],
+                                      {}),
+        # yaw 90 deg is singular on the symmetric geometries: a singular start
+        "from yaw 90 deg": (hexapod, leg_lengths(hexapod, turned + small), turned[None], {}),
+    }
+
+
+@pytest.mark.parametrize("name, hexapod", GEOMETRIES, ids=[g[0] for g in GEOMETRIES])
+def test_lanes_are_the_scalar_kernel_bit_for_bit(name, hexapod):
+    rng = np.random.default_rng(zlib.crc32(name.encode()))
+    for case, (h, L, guess, kw) in _cases(hexapod, rng).items():
+        (lane, n_scalar), (ref, _) = _solve(fk_lanes.fk_lanes_batch, h, L, guess, **kw), _solve(_fk_batch, h, L, guess, **kw)
+        for what, x, y in zip(NAMES, lane, ref):
+            np.testing.assert_array_equal(x, y, err_msg=f"{name}, {case}: {what}")
+        assert 0 <= n_scalar <= L.shape[0]
+
+
+def test_every_status_and_both_paths_are_exercised():
+    seen = set()
+    lanes_only = scalar_some = False
+    for name, hexapod in GEOMETRIES[:6]:
+        rng = np.random.default_rng(zlib.crc32(name.encode()))
+        for case, (h, L, guess, kw) in _cases(hexapod, rng).items():
+            (out, n_scalar) = _solve(fk_lanes.fk_lanes_batch, h, L, guess, **kw)
+            seen |= set(np.unique(out[2]).tolist())
+            scalar_some |= 0 < n_scalar
+            lanes_only |= n_scalar < np.count_nonzero(out[2] != FKStatus.OUTSIDE_LIMITS)
+    assert seen == set(range(6))
+    assert lanes_only and scalar_some
+
+
+def test_common_case_stays_in_the_lanes(tanaka):
+    rng = np.random.default_rng(0)
+    n = 1000
+    off = np.column_stack([rng.uniform(-0.03, 0.03, (n, 3)), rng.uniform(-0.09, 0.09, (n, 3))])
+    L = leg_lengths(tanaka, tanaka.neutral_pose + off)
+    (out, n_scalar), (ref, _) = _solve(fk_lanes.fk_lanes_batch, tanaka, L, tanaka.neutral_pose[None]), \
+        _solve(_fk_batch, tanaka, L, tanaka.neutral_pose[None])
+    assert n_scalar == 0
+    for what, x, y in zip(NAMES, out, ref):
+        np.testing.assert_array_equal(x, y, err_msg=what)
+
+
+@pytest.mark.parametrize("n", [1, 2, 63, 64, 65, 130])
+def test_block_edges(tanaka, n):
+    rng = np.random.default_rng(n)
+    off = np.column_stack([rng.uniform(-0.1, 0.1, (n, 3)), rng.uniform(-0.5, 0.5, (n, 3))])
+    L = leg_lengths(tanaka, tanaka.neutral_pose + off)
+    guess = tanaka.neutral_pose + rng.normal(0, 0.05, (n, 6))
+    for g in (guess, guess[:1].copy()):
+        outside = rng.random(n) < 0.2
+        lane, _ = _solve(fk_lanes.fk_lanes_batch, tanaka, L, g, outside=outside)
+        ref, _ = _solve(_fk_batch, tanaka, L, g, outside=outside)
+        for what, x, y in zip(NAMES, lane, ref):
+            np.testing.assert_array_equal(x, y, err_msg=what)
+
+
+def test_public_forward_kinematics_is_unchanged_by_the_lanes(monkeypatch):
+    # the same call with the scalar kernel in place of the lanes: every output bit-identical
+    hexapod = GEOMETRIES[4][1]
+    cases = _cases(hexapod, np.random.default_rng(5))
+    fast = {c: forward_kinematics(h, L, guess=g[0] if g.shape[0] == 1 else g, **kw)
+            for c, (h, L, g, kw) in cases.items()}
+
+    def scalar(target, guess, *args):
+        _fk_batch(target, guess, False, *args)
+
+    monkeypatch.setattr(_kernels, "fk_lanes_batch", scalar)
+    for c, (h, L, g, kw) in cases.items():
+        ref = forward_kinematics(h, L, guess=g[0] if g.shape[0] == 1 else g, **kw)
+        for what in ("pose", "rotation", "status", "iterations", "residual", "condition_estimate"):
+            np.testing.assert_array_equal(getattr(fast[c], what), getattr(ref, what), err_msg=f"{c}: {what}")
