@@ -7,8 +7,10 @@ every axis), their leg lengths from ``leg_lengths``, solved from the default gue
 neutral pose).  CPU time (``time.process_time``, best of several repeats: the machine is
 shared).  Baseline, measured in the same run: the kernel as it was before issue 13
 (``_fk_reference``, frozen), called the same way; its statuses, iterations and poses are
-compared with today's (bit for bit).  Also: the public ``forward_kinematics`` (validation,
-the exact condition-number check, Euler angles) and a sequential trajectory.
+compared with today's (bit for bit).  Then the lane kernel ``_kernels.fk_lanes`` (one sample
+per SIMD lane, the same iteration bit for bit; what ``forward_kinematics`` runs when not
+``sequential``) against today's scalar kernel.  Also: the public ``forward_kinematics``
+(validation, the exact condition-number check, Euler angles) and a sequential trajectory.
 Target (issue 13): >= 1,000,000 solves/s batched.
 """
 
@@ -23,6 +25,7 @@ from _timing import best_of
 import _fk_reference
 import hexadyn
 from hexadyn import leg_lengths
+from hexadyn._kernels.fk_lanes import fk_lanes_batch
 from hexadyn._kernels.forward import _fk_batch
 from hexadyn.kinematics.forward import forward_kinematics
 
@@ -36,8 +39,12 @@ def kernel_call(kernel, h, L, guess, sequential=False):
     size = h.size
 
     def call():
-        kernel(L, guess, sequential, outside, h.platform_joints, h.base_joints, 1e-12, 50,
-               0.25 * size, 0.5, 1e-6 * size, *out)
+        if kernel is fk_lanes_batch:  # independent samples only (no ``sequential`` argument)
+            kernel(L, guess, outside, h.platform_joints, h.base_joints, 1e-12, 50, 0.25 * size, 0.5,
+                   1e-6 * size, *out)
+        else:
+            kernel(L, guess, sequential, outside, h.platform_joints, h.base_joints, 1e-12, 50,
+                   0.25 * size, 0.5, 1e-6 * size, *out)
         return out
 
     return call
@@ -58,22 +65,29 @@ def main() -> None:
     guess = h.neutral_pose[None].copy()
     new = kernel_call(_fk_batch, h, L, guess)
     old = kernel_call(_fk_reference._fk_batch, h, L, guess)
+    lanes = kernel_call(fk_lanes_batch, h, L, guess)
     a, b = new(), old()  # compile / load the caches
     same = all(np.array_equal(x, y) for x, y in zip(a[:5], b[:5]))
     cond = np.max(np.abs(a[5] - b[5]) / b[5])
+    c = [x.copy() for x in lanes()]
+    lanes_same = all(np.array_equal(x, y) for x, y in zip(c, a))
     print(f"hexadyn {hexadyn.__version__} FK benchmark, N = {n}, CPU time, best of {repeat}")
     print(f"  mean {a[3].mean():.2f} iterations; statuses {np.bincount(a[2], minlength=6).tolist()}; "
           f"poses, statuses, iterations, residuals bit-identical to the previous kernel: {same}; "
           f"condition numbers to {cond:.1e} (relative)")
-    t_old, t_new = np.inf, np.inf
-    for _ in range(repeat):  # alternate, so that both see the same load
+    print(f"  lane kernel: every output bit-identical to the scalar kernel's: {lanes_same}")
+    t_old, t_new, t_lanes = np.inf, np.inf, np.inf
+    for _ in range(repeat):  # alternate, so that all see the same load
         t_old = min(t_old, best_of(old, 1, clock=time.process_time))
         t_new = min(t_new, best_of(new, 1, clock=time.process_time))
+        t_lanes = min(t_lanes, best_of(lanes, 1, clock=time.process_time))
     print(f"  kernel before issue 13: {n / t_old:>12,.0f} solves/s")
-    print(f"  kernel now:             {n / t_new:>12,.0f} solves/s  ({t_old / t_new:.2f}x)")
+    print(f"  scalar kernel now:      {n / t_new:>12,.0f} solves/s  ({t_old / t_new:.2f}x)")
+    print(f"  lane kernel:            {n / t_lanes:>12,.0f} solves/s  ({t_new / t_lanes:.2f}x the scalar kernel)")
     forward_kinematics(h, L[:10])
     t_pub = best_of(lambda: forward_kinematics(h, L), repeat, clock=time.process_time)
-    print(f"  forward_kinematics:     {n / t_pub:>12,.0f} solves/s  (kernel {t_new / t_pub:.0%} of it)")
+    print(f"  forward_kinematics:     {n / t_pub:>12,.0f} solves/s  (lane kernel {t_lanes / t_pub:.0%} of it; "
+          f"{t_new / t_pub:.2f}x the scalar kernel alone)")
     motion = hexadyn.Motion.sinusoidal(h, {"surge": hexadyn.Sinusoid(0.03, 1.0),
                                            "yaw": hexadyn.Sinusoid(0.09, 0.5)},
                                        duration=n / 1000, sample_rate=1000)
