@@ -84,6 +84,7 @@ def _cases(hexapod, rng):
         "one guess": (hexapod, mixed, neutral, {}),
         "a guess per sample": (hexapod, mixed, per, {}),
         "one perturbed guess": (hexapod, mixed, per[:1].copy(), {}),
+        "max_iter=1": (hexapod, mixed, neutral, dict(max_iter=1)),
         "max_iter=2": (hexapod, mixed, neutral, dict(max_iter=2)),
         "max_iter=4, a guess per sample": (hexapod, mixed, per, dict(max_iter=4)),
         "leg limits": (limited, mixed, neutral, {}),
@@ -98,24 +99,26 @@ def _cases(hexapod, rng):
 def test_lanes_are_the_scalar_kernel_bit_for_bit(name, hexapod):
     rng = np.random.default_rng(zlib.crc32(name.encode()))
     for case, (h, L, guess, kw) in _cases(hexapod, rng).items():
-        (lane, n_scalar), (ref, _) = _solve(fk_lanes.fk_lanes_batch, h, L, guess, **kw), _solve(_fk_batch, h, L, guess, **kw)
+        (lane, (n_scalar, _, handed)), (ref, _) = (_solve(fk_lanes.fk_lanes_batch, h, L, guess, **kw),
+                                                   _solve(_fk_batch, h, L, guess, **kw))
         for what, x, y in zip(NAMES, lane, ref):
             np.testing.assert_array_equal(x, y, err_msg=f"{name}, {case}: {what}")
-        assert 0 <= n_scalar <= L.shape[0]
+        assert 0 <= handed <= n_scalar <= L.shape[0]
 
 
-def test_every_status_and_both_paths_are_exercised():
+def test_every_status_and_every_path_is_exercised():
+    # the kernel statuses (SINGULAR from a singular start), samples solved in the lanes and by
+    # the scalar kernel, halved steps tried in the lanes, running samples handed over
     seen = set()
-    lanes_only = scalar_some = False
+    totals = np.zeros(4, dtype=np.int64)
     for name, hexapod in GEOMETRIES[:6]:
         rng = np.random.default_rng(zlib.crc32(name.encode()))
         for case, (h, L, guess, kw) in _cases(hexapod, rng).items():
-            (out, n_scalar) = _solve(fk_lanes.fk_lanes_batch, h, L, guess, **kw)
+            out, stats = _solve(fk_lanes.fk_lanes_batch, h, L, guess, **kw)
             seen |= set(np.unique(out[2]).tolist())
-            scalar_some |= 0 < n_scalar
-            lanes_only |= n_scalar < np.count_nonzero(out[2] != FKStatus.OUTSIDE_LIMITS)
+            totals += (np.count_nonzero(out[2] != FKStatus.OUTSIDE_LIMITS) - stats[0],) + stats
     assert seen == set(range(6))
-    assert lanes_only and scalar_some
+    assert np.all(totals > 0), totals
 
 
 def test_common_case_stays_in_the_lanes(tanaka):
@@ -123,7 +126,7 @@ def test_common_case_stays_in_the_lanes(tanaka):
     n = 1000
     off = np.column_stack([rng.uniform(-0.03, 0.03, (n, 3)), rng.uniform(-0.09, 0.09, (n, 3))])
     L = leg_lengths(tanaka, tanaka.neutral_pose + off)
-    (out, n_scalar), (ref, _) = _solve(fk_lanes.fk_lanes_batch, tanaka, L, tanaka.neutral_pose[None]), \
+    (out, (n_scalar, _, _)), (ref, _) = _solve(fk_lanes.fk_lanes_batch, tanaka, L, tanaka.neutral_pose[None]), \
         _solve(_fk_batch, tanaka, L, tanaka.neutral_pose[None])
     assert n_scalar == 0
     for what, x, y in zip(NAMES, out, ref):

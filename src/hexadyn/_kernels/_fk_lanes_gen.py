@@ -25,12 +25,12 @@ W = 64  # lanes per block = the row stride of the block buffer (a compile-time c
 #: Rows of the block buffer: target lengths (u: permuted as the shared start's pivots, see
 #: :func:`shared_start_body`); the iterate (position, rotation); sum f^2 and
 #: max |f| there; the Newton step, its scale alpha, the rotation angle |alpha dtheta| and the
-#: Rodrigues coefficients; iterations so far, the lane's state (ACTIVE, DONE or SCALAR), the
+#: Rodrigues coefficients; iterations so far, rejected trials of the current step, the lane's state (ACTIVE, DONE or SCALAR), the
 #: sign of det J at the start; at the end det J and the 1-norm condition number.
 ROWS = (
     tuple(f"t{i}" for i in range(6)) + tuple(f"u{i}" for i in range(6)) + ("x", "y", "z") + tuple(f"R{i}{j}" for i in range(3) for j in range(3))
     + ("s", "fmax") + tuple(f"dx{i}" for i in range(6)) + ("alpha", "th", "rsn", "rcs")
-    + ("kk", "act", "sg", "det", "c1")
+    + ("kk", "ls", "act", "sg", "det", "c1")
 )
 #: Layout of the constants array C.
 CONSTANTS = (
@@ -173,6 +173,7 @@ def start_body() -> list[str]:
     e("sg = 1.0 if det > 0.0 else -1.0")
     e("sg = 0.0 if det == 0.0 else sg")
     e("kk = 0.0")
+    e("ls = 0.0")
     e(f"act = {DONE} if fmax <= tol else {ACTIVE}")
     e(f"act = act if good else {SCALAR}")
     return lines
@@ -203,16 +204,22 @@ def shared_start_body() -> list[str]:
     _step_scale(e)
     e("sg = sg0")
     e("kk = 0.0")
+    e("ls = 0.0")
     e(f"act = {DONE} if fmax <= tol else {ACTIVE}")
     return lines
 
 
 def iter_body() -> list[str]:
-    """One Newton iteration of the ACTIVE lanes: the trial iterate (Rodrigues, with sn and cs
-    from the driver), its residual, the Armijo test of the full (scaled) step, the stall test,
-    then the next step as in :func:`start_body`.  Other lanes keep their state."""
+    """One trial of the ACTIVE lanes: the trial iterate (Rodrigues, with rsn and rcs from
+    the driver), its residual and the Armijo test.  Accepted: the stall test, then the next
+    step as in :func:`start_body`.  Rejected: the step is halved for the next trial (ls counts
+    the rejections of this step; the 30th sends the lane to the scalar kernel, as its line
+    search fails).  Other lanes keep their state."""
     lines: list[str] = []
     e = lines.append
+    for i in range(6):
+        e(f"odx{i} = dx{i}")
+    e("oalpha = alpha")
     for i, v in enumerate("xyz"):
         e(f"n{v} = {v} + alpha * dx{i}")
     # forward._rotate, with s = rsn, c = rcs
@@ -232,10 +239,10 @@ def iter_body() -> list[str]:
         for i in range(3):
             e(f"nR{i}{j} = E{i}0 * R0{j} + E{i}1 * R1{j} + E{i}2 * R2{j}")
     _legs(e, "n", "nR", "J", "ns")
-    e("ok = (ns <= (1.0 - 1e-4 * alpha) * s) | (ns <= tol2)")
+    e("acc = (ns <= (1.0 - 1e-4 * alpha) * s) | (ns <= tol2)")
     # (a stall, (ns > (1 - 1e-6) s) & (fmax > near), sends the lane to the scalar kernel; with
     # NaN the negation below may too, which is always safe)
-    e("ok = ok & ((ns <= (1.0 - 1e-6) * s) | (fmax <= near))")
+    e("ok = acc & ((ns <= (1.0 - 1e-6) * s) | (fmax <= near))")
     e("nkk = kk + 1.0")
     _max_abs(e, "nfmax")
     _newton_step(e)
@@ -244,9 +251,23 @@ def iter_body() -> list[str]:
     e(f"nact = {ACTIVE} if good & (nkk < maxit) else {SCALAR}")
     e(f"nact = {DONE} if nfmax <= tol else nact")
     e(f"nact = nact if ok else {SCALAR}")
+    # rejected: the next trial with half the step (as the scalar line search)
+    e("nls = ls + 1.0")
+    e(f"bact = {ACTIVE} if nls < 30.0 else {SCALAR}")
+    e("nact = nact if acc else bact")
     e("act = nact if run else act")
+    e("ha = oalpha * 0.5")
+    e("wx = ha * odx3")
+    e("wy = ha * odx4")
+    e("wz = ha * odx5")
+    e("hth = math.sqrt(wx * wx + wy * wy + wz * wz)")
     for v in STATE:
         e(f"{v} = n{v} if take else {v}")
+    for i in range(6):
+        e(f"dx{i} = dx{i} if acc else odx{i}")
+    e("alpha = alpha if acc else ha")
+    e("th = th if acc else hth")
+    e("ls = 0.0 if acc else nls")
     return lines
 
 
@@ -313,12 +334,12 @@ def generated_source() -> str:
     consts = "".join(f"C_{c.upper()} = {i}\n" for i, c in enumerate(CONSTANTS) if not c[1:].isdigit())
     step = ("dx0", "dx1", "dx2", "dx3", "dx4", "dx5", "alpha", "th")
     start = _kernel("lane_start", "Lanes k < m of B: the first Newton step (see _fk_lanes_gen.start_body).",
-                    start_body(), ("s", "fmax") + step + ("kk", "act", "sg"))
+                    start_body(), ("s", "fmax") + step + ("kk", "ls", "act", "sg"))
     shared = _kernel("lane_start_shared", "Lanes k < m of B: the first Newton step from the one guess "
                      "(see _fk_lanes_gen.shared_start_body).",
-                     shared_start_body(), ("s", "fmax") + step + ("kk", "act", "sg"), shared=True)
+                     shared_start_body(), ("s", "fmax") + step + ("kk", "ls", "act", "sg"), shared=True)
     it = _kernel("lane_iter", "Lanes k < m of B: one Newton iteration (see _fk_lanes_gen.iter_body).",
-                 iter_body(), STATE + step + ("act",))
+                 iter_body(), STATE + step + ("ls", "act"))
     final = _kernel("lane_final", "Lanes k < m of B: det J and cond1 at the iterate (_fk_lanes_gen.final_body).",
                     final_body(), ("det", "c1"))
     return (MARKER + "\n" + f"W = {W}\nN_ROWS = {len(ROWS)}\nN_CONSTANTS = {len(CONSTANTS)}\n"

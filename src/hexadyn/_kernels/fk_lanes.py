@@ -32,6 +32,11 @@ from ._jit import JIT
 from .forward import PIVOT_RTOL, _fk_batch, _shared_start
 from .geometry import rotation
 
+#: After SWEEPS iterations of a block, its lanes still running go to the scalar kernel once
+#: fewer than one in FEW are left (an iteration costs every lane of the block).
+SWEEPS = 8
+FEW = 8
+
 
 @njit(**JIT)
 def _constants(a, b, tol, max_iter, max_dp, max_dr, near):
@@ -81,33 +86,42 @@ def _shared_table(guess, a, b, Rg):
 @njit(**JIT)
 def _fill(target, guess, order, n0, m, Rg, Rs, pi, B):
     """Lanes k < m of B: sample order[n0 + k]'s target lengths (also permuted by pi (6,), or
-    not if pi is empty) and starting iterate."""
-    shared = guess.shape[0] == 1
-    permuted = pi.shape[0] == 6
-    for k in range(m):
-        n = order[n0 + k]
+    not if pi is empty) and starting iterate (the guess; Rg (3, 3) its rotation if there is
+    one guess, Rs (3, 3) scratch)."""
+    for i in range(6):
+        for k in range(m):
+            B[i * W + k] = target[order[n0 + k], i]
+    if pi.shape[0] == 6:
         for i in range(6):
-            B[i * W + k] = target[n, i]
-            if permuted:
-                B[(ROW_U0 + i) * W + k] = target[n, pi[i]]
-        g = 0 if shared else n
-        if not shared:
-            rotation(guess[n, 3], guess[n, 4], guess[n, 5], Rs)
-        R = Rg if shared else Rs
+            for k in range(m):
+                B[(ROW_U0 + i) * W + k] = target[order[n0 + k], pi[i]]
+    if guess.shape[0] == 1:
         for i in range(3):
-            B[(ROW_X + i) * W + k] = guess[g, i]
+            for k in range(m):
+                B[(ROW_X + i) * W + k] = guess[0, i]
             for j in range(3):
-                B[(ROW_R00 + 3 * i + j) * W + k] = R[i, j]
+                for k in range(m):
+                    B[(ROW_R00 + 3 * i + j) * W + k] = Rg[i, j]
+    else:
+        for k in range(m):
+            n = order[n0 + k]
+            rotation(guess[n, 3], guess[n, 4], guess[n, 5], Rs)
+            for i in range(3):
+                B[(ROW_X + i) * W + k] = guess[n, i]
+                for j in range(3):
+                    B[(ROW_R00 + 3 * i + j) * W + k] = Rs[i, j]
 
 
 @njit(**JIT)
 def _rodrigues(B, m):
     """The Rodrigues coefficients rsn, rcs of the ACTIVE lanes (as ``forward._rotate``);
-    returns how many lanes are ACTIVE."""
+    returns how many lanes are ACTIVE, and how many of them retry a halved step."""
     active = 0
+    retry = 0
     for k in range(m):
         if B[ROW_ACT * W + k] == 1.0:
             active += 1
+            retry += 1 if B[ROW_LS * W + k] > 0.0 else 0
             th = B[ROW_TH * W + k]
             if th < 1e-8:
                 s = 1.0 - th * th / 6.0
@@ -117,7 +131,18 @@ def _rodrigues(B, m):
                 c = (1.0 - math.cos(th)) / (th * th)
             B[ROW_RSN * W + k] = s
             B[ROW_RCS * W + k] = c
-    return active
+    return active, retry
+
+
+@njit(**JIT)
+def _hand_over(B, m):
+    """Mark the ACTIVE lanes SCALAR; returns how many."""
+    count = 0
+    for k in range(m):
+        if B[ROW_ACT * W + k] == 1.0:
+            B[ROW_ACT * W + k] = -1.0
+            count += 1
+    return count
 
 
 @njit(**JIT)
@@ -186,7 +211,9 @@ def fk_lanes_batch(target, guess, outside, a, b, tol, max_iter, max_dp, max_dr, 
     """Damped Newton per sample, one per SIMD lane; the arguments and results of
     :func:`.forward._fk_batch` with ``sequential=False``, bit for bit.
 
-    Returns how many samples the scalar kernel solved (left the lanes).
+    Returns ``(scalar, retries, handed)``: how many samples the scalar kernel solved (left
+    the lanes), how many trials of a halved step the lanes made, how many samples were handed
+    to the scalar kernel while still running (see SWEEPS).
     """
     n = target.shape[0]
     C = _constants(a, b, tol, max_iter, max_dp, max_dr, near)
@@ -214,6 +241,8 @@ def fk_lanes_batch(target, guess, outside, a, b, tol, max_iter, max_dp, max_dr, 
             count += 1
     scalar = np.empty(n, dtype=np.int64)
     n_scalar = 0
+    retries = 0
+    handed = 0
     for n0 in range(0, count, W):
         m = min(W, count - n0)
         _fill(target, guess, order, n0, m, Rg, Rs, pi, B)
@@ -221,8 +250,17 @@ def fk_lanes_batch(target, guess, outside, a, b, tol, max_iter, max_dp, max_dr, 
             lane_start_shared(B, m, C, S)
         else:
             lane_start(B, m, C)
-        while _rodrigues(B, m) > 0:
+        sweeps = 0
+        while True:
+            active, retry = _rodrigues(B, m)
+            retries += retry
+            if active == 0:
+                break
+            if sweeps >= SWEEPS and active * FEW < m:
+                handed += _hand_over(B, m)
+                break
             lane_iter(B, m, C)
+            sweeps += 1
         lane_final(B, m, C)
         for k in range(m):
             s = order[n0 + k]
@@ -234,13 +272,13 @@ def fk_lanes_batch(target, guess, outside, a, b, tol, max_iter, max_dp, max_dr, 
     if n_scalar:
         _scalar(target, guess, scalar[:n_scalar], a, b, tol, max_iter, max_dp, max_dr, near, pos, Rout, status,
                 iters, resid, cond1_out)
-    return n_scalar
+    return n_scalar, retries, handed
 
 
 # ---- GENERATED by _fk_lanes_gen.py below this line: do not edit ----
 
 W = 64
-N_ROWS = 41
+N_ROWS = 42
 N_CONSTANTS = 43
 N_SHARED = 49
 ROW_T0 = 0
@@ -280,10 +318,11 @@ ROW_TH = 33
 ROW_RSN = 34
 ROW_RCS = 35
 ROW_KK = 36
-ROW_ACT = 37
-ROW_SG = 38
-ROW_DET = 39
-ROW_C1 = 40
+ROW_LS = 37
+ROW_ACT = 38
+ROW_SG = 39
+ROW_DET = 40
+ROW_C1 = 41
 C_TOL = 36
 C_TOL2 = 37
 C_MAXIT = 38
@@ -366,9 +405,10 @@ def lane_start(B, m, C):
         alpha = B[2048 + k]
         th = B[2112 + k]
         kk = B[2304 + k]
-        act = B[2368 + k]
-        sg = B[2432 + k]
-        det = B[2496 + k]
+        ls = B[2368 + k]
+        act = B[2432 + k]
+        sg = B[2496 + k]
+        det = B[2560 + k]
         rx = R00 * a00 + R01 * a01 + R02 * a02
         ry = R10 * a00 + R11 * a01 + R12 * a02
         rz = R20 * a00 + R21 * a01 + R22 * a02
@@ -1103,6 +1143,7 @@ def lane_start(B, m, C):
         sg = 1.0 if det > 0.0 else -1.0
         sg = 0.0 if det == 0.0 else sg
         kk = 0.0
+        ls = 0.0
         act = 0.0 if fmax <= tol else 1.0
         act = act if good else -1.0
         B[1536 + k] = s
@@ -1116,8 +1157,9 @@ def lane_start(B, m, C):
         B[2048 + k] = alpha
         B[2112 + k] = th
         B[2304 + k] = kk
-        B[2368 + k] = act
-        B[2432 + k] = sg
+        B[2368 + k] = ls
+        B[2432 + k] = act
+        B[2496 + k] = sg
 
 
 @njit(**JIT)
@@ -1199,8 +1241,9 @@ def lane_start_shared(B, m, C, S):
         alpha = B[2048 + k]
         th = B[2112 + k]
         kk = B[2304 + k]
-        act = B[2368 + k]
-        sg = B[2432 + k]
+        ls = B[2368 + k]
+        act = B[2432 + k]
+        sg = B[2496 + k]
         f0 = Lg0 - t0
         s = f0 * f0
         f1 = Lg1 - t1
@@ -1281,6 +1324,7 @@ def lane_start_shared(B, m, C, S):
         th = math.sqrt(wx * wx + wy * wy + wz * wz)
         sg = sg0
         kk = 0.0
+        ls = 0.0
         act = 0.0 if fmax <= tol else 1.0
         B[1536 + k] = s
         B[1600 + k] = fmax
@@ -1293,8 +1337,9 @@ def lane_start_shared(B, m, C, S):
         B[2048 + k] = alpha
         B[2112 + k] = th
         B[2304 + k] = kk
-        B[2368 + k] = act
-        B[2432 + k] = sg
+        B[2368 + k] = ls
+        B[2432 + k] = act
+        B[2496 + k] = sg
 
 
 @njit(**JIT)
@@ -1375,8 +1420,16 @@ def lane_iter(B, m, C):
         rsn = B[2176 + k]
         rcs = B[2240 + k]
         kk = B[2304 + k]
-        act = B[2368 + k]
-        det = B[2496 + k]
+        ls = B[2368 + k]
+        act = B[2432 + k]
+        det = B[2560 + k]
+        odx0 = dx0
+        odx1 = dx1
+        odx2 = dx2
+        odx3 = dx3
+        odx4 = dx4
+        odx5 = dx5
+        oalpha = alpha
         nx = x + alpha * dx0
         ny = y + alpha * dx1
         nz = z + alpha * dx2
@@ -1515,8 +1568,8 @@ def lane_iter(B, m, C):
         J5_5 = rx * uy - ry * ux
         f5 = ln - t5
         ns = ns + f5 * f5
-        ok = (ns <= (1.0 - 1e-4 * alpha) * s) | (ns <= tol2)
-        ok = ok & ((ns <= (1.0 - 1e-6) * s) | (fmax <= near))
+        acc = (ns <= (1.0 - 1e-4 * alpha) * s) | (ns <= tol2)
+        ok = acc & ((ns <= (1.0 - 1e-6) * s) | (fmax <= near))
         nkk = kk + 1.0
         nfmax = 0.0
         v = abs(f0)
@@ -2140,7 +2193,15 @@ def lane_iter(B, m, C):
         nact = 1.0 if good & (nkk < maxit) else -1.0
         nact = 0.0 if nfmax <= tol else nact
         nact = nact if ok else -1.0
+        nls = ls + 1.0
+        bact = 1.0 if nls < 30.0 else -1.0
+        nact = nact if acc else bact
         act = nact if run else act
+        ha = oalpha * 0.5
+        wx = ha * odx3
+        wy = ha * odx4
+        wz = ha * odx5
+        hth = math.sqrt(wx * wx + wy * wy + wz * wz)
         x = nx if take else x
         y = ny if take else y
         z = nz if take else z
@@ -2156,6 +2217,15 @@ def lane_iter(B, m, C):
         s = ns if take else s
         fmax = nfmax if take else fmax
         kk = nkk if take else kk
+        dx0 = dx0 if acc else odx0
+        dx1 = dx1 if acc else odx1
+        dx2 = dx2 if acc else odx2
+        dx3 = dx3 if acc else odx3
+        dx4 = dx4 if acc else odx4
+        dx5 = dx5 if acc else odx5
+        alpha = alpha if acc else ha
+        th = th if acc else hth
+        ls = 0.0 if acc else nls
         B[768 + k] = x
         B[832 + k] = y
         B[896 + k] = z
@@ -2179,7 +2249,8 @@ def lane_iter(B, m, C):
         B[1984 + k] = dx5
         B[2048 + k] = alpha
         B[2112 + k] = th
-        B[2368 + k] = act
+        B[2368 + k] = ls
+        B[2432 + k] = act
 
 
 @njit(**JIT)
@@ -2242,8 +2313,8 @@ def lane_final(B, m, C):
         R21 = B[1408 + k]
         R22 = B[1472 + k]
         s = B[1536 + k]
-        det = B[2496 + k]
-        c1 = B[2560 + k]
+        det = B[2560 + k]
+        c1 = B[2624 + k]
         rx = R00 * a00 + R01 * a01 + R02 * a02
         ry = R10 * a00 + R11 * a01 + R12 * a02
         rz = R20 * a00 + R21 * a01 + R22 * a02
@@ -3271,5 +3342,5 @@ def lane_final(B, m, C):
         c1 = norm * inorm
         c1 = c1 if good else math.inf
         det = det if good else 0.0
-        B[2496 + k] = det
-        B[2560 + k] = c1
+        B[2560 + k] = det
+        B[2624 + k] = c1
