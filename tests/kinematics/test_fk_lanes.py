@@ -162,3 +162,19 @@ def test_public_forward_kinematics_is_unchanged_by_the_lanes(monkeypatch):
         ref = forward_kinematics(h, L, guess=g[0] if g.shape[0] == 1 else g, **kw)
         for what in ("pose", "rotation", "status", "iterations", "residual", "condition_estimate"):
             np.testing.assert_array_equal(getattr(fast[c], what), getattr(ref, what), err_msg=f"{c}: {what}")
+
+
+def test_a_result_does_not_depend_on_its_batch(tanaka):
+    # lanes are independent: a sample solved alone, or in a shuffled batch, gives the same bits
+    rng = np.random.default_rng(11)
+    h, L, guess, _ = _cases(tanaka, rng)["a guess per sample"]
+    full = forward_kinematics(h, L, guess=guess)
+    perm = rng.permutation(L.shape[0])
+    shuffled = forward_kinematics(h, L[perm], guess=guess[perm])
+    for what in ("pose", "rotation", "status", "iterations", "residual", "condition_estimate"):
+        np.testing.assert_array_equal(getattr(shuffled, what), getattr(full, what)[perm], err_msg=what)
+    for k in rng.choice(L.shape[0], 20, replace=False):
+        one = forward_kinematics(h, L[k], guess=guess[k])
+        assert (one.status, one.iterations) == (full.status[k], full.iterations[k])
+        np.testing.assert_array_equal(one.pose, full.pose[k])
+        np.testing.assert_array_equal(one.condition_estimate, full.condition_estimate[k])

@@ -9,16 +9,17 @@ The same damped Newton iteration as :func:`.forward._fk_batch`, bit for bit, in 
 * :func:`lane_start`: residual and Jacobian at the start, the first Newton step
   (:func:`lane_start_shared` with one guess for all samples: from its LU factors, computed
   once, as the scalar kernel does);
-* :func:`lane_iter`: one iteration of the lanes still running (the full, scaled step, its
-  Armijo test, the next step), between which :func:`fk_lanes_batch` computes the Rodrigues
-  coefficients (libm's sine and cosine do not vectorise, and a polynomial would change bits);
+* :func:`lane_iter`: one trial of the lanes still running (the scaled step, its Armijo test;
+  accepted, the next step; rejected, the step halved for the next trial), between which
+  :func:`fk_lanes_batch` computes the Rodrigues coefficients (libm's sine and cosine do not
+  vectorise, and a polynomial would change bits);
 * :func:`lane_final`: det J and the exact 1-norm condition number at the solution.
 
-A lane whose sample leaves the common path (a pivot below the threshold, a rejected full step
-that the scalar kernel would backtrack, a stalling residual, the iteration limit) is marked
-``SCALAR`` and solved again from its start by :func:`.forward._fk_batch` after the batch, so
-its results are the scalar kernel's.  In the common case (a few full Newton steps to
-convergence) a sample never leaves the lanes.
+A lane whose sample leaves the common path (a pivot below the threshold, a stalling
+residual, a line search that fails, the iteration limit, or a long tail: see
+:data:`SWEEPS`) is marked ``SCALAR`` and solved again from its start by
+:func:`.forward._fk_batch` after the batch, so its results are the scalar kernel's.  In the
+common case (a few Newton steps to convergence) a sample never leaves the lanes.
 """
 
 from __future__ import annotations

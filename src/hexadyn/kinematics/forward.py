@@ -11,6 +11,10 @@ solves ``J (dp, dtheta) = -f`` and is applied as ``p += dp``, ``Rot = exp([dthet
 (a rotation by ``dtheta`` about base axes, Rodrigues' formula).  Each step is limited in size
 and shortened by halving until the residual norm decreases (Armijo backtracking).
 
+Independent samples (not ``sequential``) are solved 64 at a time, one per SIMD lane
+(:mod:`hexadyn._kernels.fk_lanes`), by exactly the operations of the per-sample iteration:
+a sample's result, bit for bit, does not depend on the batch it is in.
+
 Which solution (branch)
 -----------------------
 A 6-6 platform has up to 40 poses with the same leg lengths (assembly modes).  Newton's
