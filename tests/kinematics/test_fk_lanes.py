@@ -90,6 +90,8 @@ def _cases(hexapod, rng):
         "leg limits": (limited, mixed, neutral, {}),
         "sweep, yaw +-90 deg guess": (hexapod, sweep, (hexapod.neutral_pose + [0, 0, 0, 0, 0, np.pi / 2 - 0.05])[None],
                                       {}),
+        # out of iterations far from any pose: MAX_ITERATIONS, or NO_SOLUTION where J^T f ~ 0
+        "unreachable, max_iter=10": (hexapod, L0 * rng.uniform(0.3, 3.0, (600, 6)), neutral, dict(max_iter=10)),
         # yaw 90 deg is singular on the symmetric geometries: a singular start
         "from yaw 90 deg": (hexapod, leg_lengths(hexapod, turned + small), turned[None], {}),
     }
@@ -178,3 +180,38 @@ def test_a_result_does_not_depend_on_its_batch(tanaka):
         assert (one.status, one.iterations) == (full.status[k], full.iterations[k])
         np.testing.assert_array_equal(one.pose, full.pose[k])
         np.testing.assert_array_equal(one.condition_estimate, full.condition_estimate[k])
+
+
+def test_stationarity_test_of_the_final_lanes_is_the_scalar_one(symmetric):
+    # out of iterations far from a pose, NO_SOLUTION iff J^T f ~ 0: lane_final's flag against
+    # forward._final_status, at a singular pose (yaw 90 deg) with f along J's left null vector
+    # (flag True) and along random directions (False), and at ordinary poses
+    from hexadyn._kernels.forward import _final_status, _residual
+    from hexadyn._kernels.geometry import rotation
+
+    h = symmetric
+    rng = np.random.default_rng(4)
+    sing = h.neutral_pose + [0, 0, 0, 0, 0, np.pi / 2]
+    left = np.linalg.svd(hexadyn.jacobian(h, sing))[0][:, -1]
+    poses = np.vstack([np.tile(sing, (32, 1)), h.neutral_pose + rng.uniform(-0.05, 0.05, (32, 6))])
+    dirs = np.vstack([np.tile(left, (16, 1)), rng.normal(size=(48, 6))])
+    f = dirs / np.linalg.norm(dirs, axis=1, keepdims=True) * rng.uniform(1e-3, 3e-2, (64, 1))
+    size = h.size
+    C = fk_lanes._constants(h.platform_joints, h.base_joints, 1e-12, 50, 0.25 * size, 0.5, 1e-6 * size)
+    B = np.zeros(fk_lanes.N_ROWS * fk_lanes.W)
+    rows = B.reshape(fk_lanes.N_ROWS, fk_lanes.W)
+    expect = []
+    for k in range(64):
+        R = np.empty((3, 3))
+        rotation(*poses[k, 3:], R)
+        target = leg_lengths(h, poses[k]) - f[k]
+        rows[fk_lanes.ROW_T0:fk_lanes.ROW_T0 + 6, k] = target
+        rows[fk_lanes.ROW_X:fk_lanes.ROW_X + 3, k] = poses[k, :3]
+        rows[fk_lanes.ROW_R00:fk_lanes.ROW_R00 + 9, k] = R.ravel()
+        fk, J = np.empty(6), np.empty((1, 6, 6))
+        _residual(poses[k, :3].copy(), R, h.platform_joints, h.base_joints, target, fk, J)
+        expect.append(_final_status(1, np.abs(fk).max(), 1e-6 * size, 1.0, 1.0, 0, J[0], fk))
+    fk_lanes.lane_final(B, 64, C)
+    got = np.where(rows[fk_lanes.ROW_GS] == 1.0, 3, 1)
+    np.testing.assert_array_equal(got, expect)
+    assert 0 < np.count_nonzero(got == 3) < 64

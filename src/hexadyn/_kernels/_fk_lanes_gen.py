@@ -9,9 +9,9 @@ out, one sample per SIMD lane: the same floating-point operations in the same or
 does not contract to FMA), so a lane gives the scalar kernel's bits.  In particular the LU's
 pivot is the first largest |entry| (the scalar rule, not a chain of swaps, which would order
 the other rows differently and break ties differently), and the scalar's ``if f != 0.0``
-skips of the elimination are selects.  Everything the scalar does on a rare path (a pivot
-below the threshold, a rejected full step, a stall, the iteration limit) is not written out:
-the lane is marked for the scalar kernel, which then solves that sample from the start.
+skips of the elimination are selects.  The rare paths of the scalar (a pivot below the
+threshold, a stall, a line search that fails) are not written out: the lane is marked for the
+scalar kernel, which then solves that sample from the start.
 """
 
 from __future__ import annotations
@@ -26,11 +26,12 @@ W = 64  # lanes per block = the row stride of the block buffer (a compile-time c
 #: :func:`shared_start_body`); the iterate (position, rotation); sum f^2 and
 #: max |f| there; the Newton step, its scale alpha, the rotation angle |alpha dtheta| and the
 #: Rodrigues coefficients; iterations so far, rejected trials of the current step, the lane's state (ACTIVE, DONE or SCALAR), the
-#: sign of det J at the start; at the end det J and the 1-norm condition number.
+#: sign of det J at the start; at the end det J, the 1-norm condition number and whether
+#: the gradient J^T f is small (1.0; ``forward._final_status``).
 ROWS = (
     tuple(f"t{i}" for i in range(6)) + tuple(f"u{i}" for i in range(6)) + ("x", "y", "z") + tuple(f"R{i}{j}" for i in range(3) for j in range(3))
     + ("s", "fmax") + tuple(f"dx{i}" for i in range(6)) + ("alpha", "th", "rsn", "rcs")
-    + ("kk", "ls", "act", "sg", "det", "c1")
+    + ("kk", "ls", "act", "sg", "det", "c1", "gs")
 )
 #: Layout of the constants array C.
 CONSTANTS = (
@@ -41,8 +42,9 @@ CONSTANTS = (
 #: Layout of the shared start's table S (one guess for every sample, see shared_start_body).
 SHARED = (tuple(f"Lg{i}" for i in range(6)) + tuple(f"Lp{i}" for i in range(6)) + ("sg0",)
           + tuple(f"G{i}_{j}" for i in range(6) for j in range(6)))
-#: Lane states (row ``act``).
-ACTIVE, DONE, SCALAR = 1.0, 0.0, -1.0
+#: Lane states (row ``act``): running, converged, out of iterations (both finished in the
+#: lanes), to be solved by the scalar kernel.
+ACTIVE, DONE, MAXED, SCALAR = 1.0, 0.0, 2.0, -1.0
 STATE = ("x", "y", "z") + tuple(f"R{i}{j}" for i in range(3) for j in range(3)) + ("s", "fmax", "kk")
 
 
@@ -248,7 +250,9 @@ def iter_body() -> list[str]:
     _newton_step(e)
     e("run = act == 1.0")
     e("take = run & ok")
-    e(f"nact = {ACTIVE} if good & (nkk < maxit) else {SCALAR}")
+    # the scalar loop's order: converged, else out of iterations, else a singular step
+    e(f"nact = {ACTIVE} if good else {SCALAR}")
+    e(f"nact = nact if nkk < maxit else {MAXED}")
     e(f"nact = {DONE} if nfmax <= tol else nact")
     e(f"nact = nact if ok else {SCALAR}")
     # rejected: the next trial with half the step (as the scalar line search)
@@ -272,10 +276,22 @@ def iter_body() -> list[str]:
 
 
 def final_body() -> list[str]:
-    """det J and the exact 1-norm condition number at the iterate, as ``linalg.det_cond1``."""
+    """det J and the exact 1-norm condition number at the iterate, as ``linalg.det_cond1``,
+    and the stationarity test of ``forward._final_status`` (gs: |J^T f| <= 1e-6 |J|_F |f|)."""
     lines: list[str] = []
     e = lines.append
     _legs(e, "", "R", "J", "s")
+    e("gn = 0.0")
+    e("jn = 0.0")
+    e("fn = 0.0")
+    for j in range(6):
+        e("g = 0.0")
+        for i in range(6):
+            e(f"g = g + J{i}_{j} * f{i}")
+            e(f"jn = jn + J{i}_{j} * J{i}_{j}")
+        e("gn = gn + g * g")
+        e(f"fn = fn + f{j} * f{j}")
+    e("gs = 1.0 if math.sqrt(gn) <= 1e-6 * math.sqrt(jn * fn) else 0.0")
     e("norm = 0.0")
     e("big = 0.0")
     for j in range(6):
@@ -341,7 +357,7 @@ def generated_source() -> str:
     it = _kernel("lane_iter", "Lanes k < m of B: one Newton iteration (see _fk_lanes_gen.iter_body).",
                  iter_body(), STATE + step + ("ls", "act"))
     final = _kernel("lane_final", "Lanes k < m of B: det J and cond1 at the iterate (_fk_lanes_gen.final_body).",
-                    final_body(), ("det", "c1"))
+                    final_body(), ("det", "c1", "gs"))
     return (MARKER + "\n" + f"W = {W}\nN_ROWS = {len(ROWS)}\nN_CONSTANTS = {len(CONSTANTS)}\n"
             + f"N_SHARED = {len(SHARED)}\n" + rows + consts + "\n\n" + start + "\n\n" + shared + "\n\n" + it + "\n\n" + final)
 
