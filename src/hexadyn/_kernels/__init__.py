@@ -86,6 +86,7 @@ __all__ = [
     "determinant",
     "feasibility_batch",
     "feasibility_lean",
+    "fk_lanes_batch",
     "gauss_jordan",
     "inverse_dynamics_batch",
     "det_batch",

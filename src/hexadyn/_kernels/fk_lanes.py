@@ -74,7 +74,7 @@ def _shared_table(guess, a, b, Rg):
         tmp = pi[k]
         pi[k] = pi[p]
         pi[p] = tmp
-    S = np.empty(N_SHARED)
+    S = np.empty(N_SHARED)  # Lg0-5, Lp0-5, sg0, G (see _fk_lanes_gen.SHARED)
     for i in range(6):
         S[i] = Lg[i]
         S[6 + i] = Lg[pi[i]]
