@@ -11,6 +11,10 @@ solves ``J (dp, dtheta) = -f`` and is applied as ``p += dp``, ``Rot = exp([dthet
 (a rotation by ``dtheta`` about base axes, Rodrigues' formula).  Each step is limited in size
 and shortened by halving until the residual norm decreases (Armijo backtracking).
 
+Independent samples (not ``sequential``) are solved 64 at a time, one per SIMD lane
+(:mod:`hexadyn._kernels.fk_lanes`), by exactly the operations of the per-sample iteration:
+a sample's result, bit for bit, does not depend on the batch it is in.
+
 Which solution (branch)
 -----------------------
 A 6-6 platform has up to 40 poses with the same leg lengths (assembly modes).  Newton's
@@ -264,8 +268,12 @@ def forward_kinematics(
         outside = np.any((lengths < lo) | (lengths > hi), axis=1)
     else:
         outside = np.zeros(n, dtype=np.bool_)
-    _kernels._fk_batch(lengths, g, bool(sequential), outside, hexapod.platform_joints, hexapod.base_joints,
-              tol, max_iter, 0.25 * size, 0.5, 1e-6 * size, pos, R, status, iters, resid, cond1)
+    args = (outside, hexapod.platform_joints, hexapod.base_joints, tol, max_iter, 0.25 * size, 0.5, 1e-6 * size,
+            pos, R, status, iters, resid, cond1)
+    if sequential:
+        _kernels._fk_batch(lengths, g, True, *args)
+    else:  # one sample per SIMD lane, the same iteration bit for bit
+        _kernels.fk_lanes_batch(lengths, g, *args)
     # exact 2-norm condition number where the cheap 1-norm bound cannot rule out singularity
     cand = np.flatnonzero(((status == FKStatus.CONVERGED) | (status == FKStatus.BRANCH_CHANGED))
                           & ~(cond1 < max_condition / 6.0))
