@@ -15,6 +15,7 @@ import hexadyn
 from hexadyn import _kernels, leg_lengths
 from hexadyn._kernels import _fk_lanes_gen, fk_lanes
 from hexadyn._kernels.forward import _fk_batch
+from hexadyn.kinematics import forward as fk_module
 from hexadyn.kinematics.forward import FKStatus, forward_kinematics
 
 from conftest import random_hexapod, symmetric_hexapod
@@ -151,6 +152,7 @@ def test_block_edges(tanaka, n):
 
 def test_public_forward_kinematics_is_unchanged_by_the_lanes(monkeypatch):
     # the same call with the scalar kernel in place of the lanes: every output bit-identical
+    monkeypatch.setattr(fk_module, "LANES_MIN_SAMPLES", 1)  # the lanes for every batch here
     hexapod = GEOMETRIES[4][1]
     cases = _cases(hexapod, np.random.default_rng(5))
     fast = {c: forward_kinematics(h, L, guess=g[0] if g.shape[0] == 1 else g, **kw)
@@ -166,8 +168,9 @@ def test_public_forward_kinematics_is_unchanged_by_the_lanes(monkeypatch):
             np.testing.assert_array_equal(getattr(fast[c], what), getattr(ref, what), err_msg=f"{c}: {what}")
 
 
-def test_a_result_does_not_depend_on_its_batch(tanaka):
+def test_a_result_does_not_depend_on_its_batch(tanaka, monkeypatch):
     # lanes are independent: a sample solved alone, or in a shuffled batch, gives the same bits
+    monkeypatch.setattr(fk_module, "LANES_MIN_SAMPLES", 1)
     rng = np.random.default_rng(11)
     h, L, guess, _ = _cases(tanaka, rng)["a guess per sample"]
     full = forward_kinematics(h, L, guess=guess)

@@ -11,9 +11,11 @@ solves ``J (dp, dtheta) = -f`` and is applied as ``p += dp``, ``Rot = exp([dthet
 (a rotation by ``dtheta`` about base axes, Rodrigues' formula).  Each step is limited in size
 and shortened by halving until the residual norm decreases (Armijo backtracking).
 
-Independent samples (not ``sequential``) are solved 64 at a time, one per SIMD lane
-(:mod:`hexadyn._kernels.fk_lanes`), by exactly the operations of the per-sample iteration:
-a sample's result, bit for bit, does not depend on the batch it is in.
+Independent samples (not ``sequential``) of a batch of at least :data:`LANES_MIN_SAMPLES`
+are solved 64 at a time, one per SIMD lane (:mod:`hexadyn._kernels.fk_lanes`), by exactly
+the operations of the per-sample iteration: a sample's result, bit for bit, does not depend
+on the batch it is in.  (The lane kernels take about a minute to compile, once: numba caches
+them on disk; smaller batches do not wait for that.)
 
 Which solution (branch)
 -----------------------
@@ -194,6 +196,11 @@ class ForwardKinematicsResult(Displayed):
         return pd.DataFrame(cols)
 
 
+#: Batches from which independent samples run in SIMD lanes (the same results, 2-3x the
+#: speed; their kernels compile once, about a minute, so small calls do not wait for them).
+LANES_MIN_SAMPLES = 4096
+
+
 def forward_kinematics(
     hexapod: Hexapod,
     leg_lengths: ArrayLike,
@@ -270,8 +277,8 @@ def forward_kinematics(
         outside = np.zeros(n, dtype=np.bool_)
     args = (outside, hexapod.platform_joints, hexapod.base_joints, tol, max_iter, 0.25 * size, 0.5, 1e-6 * size,
             pos, R, status, iters, resid, cond1)
-    if sequential:
-        _kernels._fk_batch(lengths, g, True, *args)
+    if sequential or n < LANES_MIN_SAMPLES:
+        _kernels._fk_batch(lengths, g, bool(sequential), *args)
     else:  # one sample per SIMD lane, the same iteration bit for bit
         _kernels.fk_lanes_batch(lengths, g, *args)
     # exact 2-norm condition number where the cheap 1-norm bound cannot rule out singularity
