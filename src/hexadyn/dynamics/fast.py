@@ -171,7 +171,8 @@ def _threads(parallel: bool | None, n: int) -> int:
     threads = numba.get_num_threads()
     if threads < 2:
         return 0
-    return int(min(max(-(-n // CHUNK_POSES), threads), CHUNKS_PER_THREAD * threads))
+    chunks = -(-(-(-n // CHUNK_POSES)) // threads) * threads  # a multiple of the threads: equal shares
+    return int(min(chunks, CHUNKS_PER_THREAD * threads))
 
 
 def solve_lean(hexapod: Hexapod, q, qd, qdd, loads, g, max_condition, on_singular, time, outputs, out, parallel,
