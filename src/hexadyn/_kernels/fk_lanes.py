@@ -30,7 +30,7 @@ import numpy as np
 from numba import njit
 
 from ._jit import JIT
-from .forward import PIVOT_RTOL, _fk_batch, _shared_start
+from .forward import PIVOT_RTOL, _fk_batch, _mark_outside, _shared_start
 from .geometry import rotation
 
 #: After SWEEPS iterations of a block, its lanes still running go to the scalar kernel once
@@ -233,14 +233,7 @@ def fk_lanes_batch(target, guess, outside, a, b, tol, max_iter, max_dp, max_dr, 
     count = 0
     for s in range(n):
         if outside[s]:
-            status[s] = 5
-            iters[s] = 0
-            resid[s] = np.nan
-            cond1_out[s] = np.nan
-            for i in range(3):
-                pos[s, i] = np.nan
-                for j in range(3):
-                    Rout[s, i, j] = np.nan
+            _mark_outside(s, status, iters, resid, cond1_out, pos, Rout)
         else:
             order[count] = s
             count += 1

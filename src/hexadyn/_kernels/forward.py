@@ -161,6 +161,19 @@ def _shared_start(guess, a, b, p, R, L, J, A):
     return lu(A, L, False, _load(J[0], A, PIVOT_RTOL))
 
 
+@njit(inline="always", **JIT)
+def _mark_outside(n, status, iters, resid, cond1_out, pos, Rout):
+    """Sample n's outputs when its lengths are outside the leg limits (status 5, no pose)."""
+    status[n] = 5
+    iters[n] = 0
+    resid[n] = np.nan
+    cond1_out[n] = np.nan
+    for i in range(3):
+        pos[n, i] = np.nan
+        for j in range(3):
+            Rout[n, i, j] = np.nan
+
+
 @njit(**JIT)
 def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, max_dr, near,
               pos, Rout, status, iters, resid, cond1_out):
@@ -203,14 +216,7 @@ def _fk_batch(target, guess, sequential, outside, a, b, tol, max_iter, max_dp, m
     det_g, perm_g = _shared_start(guess, a, b, pg, Rg, Lg, Jg, Ag) if shared else (0.0, 0)
     for n in range(target.shape[0]):
         if outside[n]:
-            status[n] = 5
-            iters[n] = 0
-            resid[n] = np.nan
-            cond1_out[n] = np.nan
-            for i in range(3):
-                pos[n, i] = np.nan
-                for j in range(3):
-                    Rout[n, i, j] = np.nan
+            _mark_outside(n, status, iters, resid, cond1_out, pos, Rout)
             continue
         tgt = target[n]
         if shared and not (sequential and have_prev):
