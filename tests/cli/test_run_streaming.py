@@ -41,7 +41,10 @@ def _one_shot_frame(config: Path) -> pd.DataFrame:
 
 def test_parquet_table_has_the_csv_columns_and_the_one_shot_values_bit_for_bit(tmp_path, monkeypatch):
     pq = _pyarrow_parquet()
-    monkeypatch.setattr(commands, "CHUNK", 150)  # 401 samples: three chunks, three row groups
+    from hexadyn.io import tables
+
+    monkeypatch.setattr(commands, "CHUNK", 150)  # 401 samples: three chunks,
+    monkeypatch.setattr(tables, "ROW_GROUP_ROWS", 300)  # two row groups
     code, stdout, stderr = run_cli("run", SURGE, "--out", tmp_path / "out", "--format", "parquet,csv", "--no-plots",
                                    cwd=tmp_path)
     assert code == 0, stderr
@@ -53,7 +56,7 @@ def test_parquet_table_has_the_csv_columns_and_the_one_shot_values_bit_for_bit(t
     pd.testing.assert_frame_equal(table, whole, check_exact=True)
     pd.testing.assert_frame_equal(csv, whole, check_exact=True, check_dtype=False)  # an all-zero column reads as int
     meta = pq.ParquetFile(out / "legs.parquet").metadata
-    assert [meta.row_group(i).num_rows for i in range(meta.num_row_groups)] == [150, 150, 101]
+    assert [meta.row_group(i).num_rows for i in range(meta.num_row_groups)] == [300, 101]
     summary = json.loads((out / "summary.json").read_text())
     assert summary["samples"] == 401
     assert summary["legs"][0]["peak_force_N"] >= table["force_1_N"].abs().max()  # continuous time: >= the samples'

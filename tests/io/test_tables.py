@@ -26,7 +26,10 @@ def _read(path, fmt):
 
 
 @pytest.mark.parametrize("fmt", TABLE_FORMATS)
-def test_chunks_read_back_as_one_table_bit_for_bit(tmp_path, rng, fmt):
+def test_chunks_read_back_as_one_table_bit_for_bit(tmp_path, rng, fmt, monkeypatch):
+    from hexadyn.io import tables
+
+    monkeypatch.setattr(tables, "ROW_GROUP_ROWS", 8)  # chunks of 7 and 1 rows make one row group
     path = tmp_path / f"legs.{fmt}"
     frames = list(_frames(rng, [7, 1, 30]))
     with table_file(path, fmt) as write:
@@ -41,7 +44,7 @@ def test_chunks_read_back_as_one_table_bit_for_bit(tmp_path, rng, fmt):
         import pyarrow.parquet as pq
 
         meta = pq.ParquetFile(path).metadata
-        assert [meta.row_group(i).num_rows for i in range(meta.num_row_groups)] == [7, 1, 30]
+        assert [meta.row_group(i).num_rows for i in range(meta.num_row_groups)] == [8, 30]
 
 
 @pytest.mark.parametrize("fmt", TABLE_FORMATS)

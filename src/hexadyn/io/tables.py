@@ -6,8 +6,11 @@ memory stays that of one chunk however many samples there are.  The file appears
 the whole table is written: :func:`table_file` writes to a temporary file beside ``path``
 and renames it onto ``path`` at the end, and removes it if anything fails on the way.
 
-Parquet (the ``parquet`` extra, pyarrow) writes each chunk as one row group through
-:class:`pyarrow.parquet.ParquetWriter`; its columns and their order are those of the CSV file,
+Parquet (the ``parquet`` extra, pyarrow) gathers chunks into row groups of at least
+:data:`ROW_GROUP_ROWS` rows, written through :class:`pyarrow.parquet.ParquetWriter` (which
+keeps each row group's metadata, about 50 kB for the 63 columns of a run, in memory until the
+file is closed: row groups of 25,000 rows would cost 200 MB over 1e8 samples; of 100,000
+rows, 50 MB, plus 50 MB of gathered rows); its columns and their order are those of the CSV file,
 ``float64`` for numbers and ``bool`` for flags, so both read back to the same DataFrame
 (:func:`pandas.read_parquet`, :func:`pandas.read_csv`) up to CSV's 17 significant digits.
 """
@@ -25,6 +28,8 @@ __all__ = ["TABLE_FORMATS", "table_file", "require_format"]
 
 #: The table formats, by file extension.
 TABLE_FORMATS = ("csv", "parquet")
+#: Rows a Parquet row group gathers before it is written (see the module notes).
+ROW_GROUP_ROWS = 100_000
 
 
 def require_format(fmt: str, feature: str = "Parquet output") -> None:
@@ -53,7 +58,8 @@ def table_file(path: str | PathLike, fmt: str):
         The file to write (its extension is not checked).
     fmt : {"csv", "parquet"}
         CSV: a header row, then every chunk's rows, floats with 17 significant digits (they
-        read back bit for bit).  Parquet: one row group per chunk.
+        read back bit for bit).  Parquet: chunks gathered into row groups of at least
+        :data:`ROW_GROUP_ROWS` rows (the last one: what is left).
 
     Yields
     ------
@@ -113,6 +119,8 @@ class _ParquetSink(_Sink):
         self.pq = optional_import("pyarrow.parquet", "Parquet output")
         self.tmp = tmp
         self.writer = None
+        self.gathered: list = []
+        self.rows = 0
 
     def write(self, frame) -> None:
         first = self._check(frame)
@@ -122,10 +130,21 @@ class _ParquetSink(_Sink):
             self.writer = self.pq.ParquetWriter(self.tmp, table.schema, use_dictionary=False)
         else:
             table = self.pa.Table.from_pandas(frame, schema=self.writer.schema, preserve_index=False)
-        self.writer.write_table(table)
+        self.gathered.append(table)
+        self.rows += table.num_rows
+        if self.rows >= ROW_GROUP_ROWS:
+            self._flush()
+
+    def _flush(self) -> None:
+        """Write the gathered chunks as one row group."""
+        if self.gathered:
+            table = self.pa.concat_tables(self.gathered)
+            self.writer.write_table(table, row_group_size=max(table.num_rows, 1))
+            self.gathered, self.rows = [], 0
 
     def close(self) -> None:
         if self.writer is not None:
+            self._flush()
             self.writer.close()
         else:  # no chunk: a valid file with no columns and no rows
             self.pq.write_table(self.pa.table({}), self.tmp)
