@@ -47,13 +47,17 @@ def test_huge_sample_counts_are_refused_up_front(tmp_path, command):
     assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
 
 
-def test_a_whole_motion_past_the_memory_budget_is_refused_up_front(tmp_path):
-    """1e8 samples: streamed by run and check (flat memory), but a simulation needs the whole
-    motion at once (28 GiB): refused before anything is built, naming the file and key."""
-    (tmp_path / "rig.toml").write_text(HEAD + motion("1e5 s", "1 kHz") + SIMULATE, encoding="utf-8")
-    code, _, err = run_cli("simulate", "rig.toml", "--out", "out", "--no-plots", cwd=tmp_path)
+@pytest.mark.parametrize("command", ["simulate", "report"])
+def test_a_whole_motion_past_the_memory_budget_is_refused_up_front(tmp_path, command):
+    """1e8 samples: streamed by run and check (flat memory), but a simulation or a report needs
+    the whole motion at once (28 GiB): refused before anything is built, naming the file and
+    key once."""
+    (tmp_path / "rig.toml").write_text(HEAD + motion("1e5 s", "1 kHz") + (SIMULATE if command == "simulate" else ""),
+                                       encoding="utf-8")
+    out = ("--out", "out", "--no-plots") if command == "simulate" else ("--out", "report.html")
+    code, _, err = run_cli(command, "rig.toml", *out, cwd=tmp_path)
     assert code == 2 and len(err.strip().splitlines()) == 1, err
-    assert "rig.toml: motion (line 4): 1e+08 samples (motion.duration = 100000 s" in err
+    assert err.startswith("hexadyn: error: rig.toml: motion (line 4): 1e+08 samples (motion.duration = 100000 s"), err
     assert "at once would need about" in err and "memory budget" in err and "stream the motion" in err
     assert sorted(os.listdir(tmp_path)) == ["rig.toml"]
 

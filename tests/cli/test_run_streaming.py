@@ -146,12 +146,15 @@ def test_a_failure_too_long_to_rerun_whole_is_reported_with_stream_sample_number
                                                 'neutral_height = "250 mm"\nleg_limits = ["150 mm", "250 mm"]'))
     _, _, whole = run_cli("run", config, "--out", tmp_path / "out", "--no-plots", cwd=tmp_path)
     assert "sample 64 (t = 0.32 s): leg 2 needs length 0.250111 m" in whole and "(110 of 401 samples" in whole
-    set_memory_budget("150 kB")  # 401 samples need about 119 kiB as inputs; the one-shot rerun more
-    try:
-        code, _, stderr = run_cli("run", config, "--out", tmp_path / "out", "--no-plots", cwd=tmp_path)
-    finally:
-        set_memory_budget(None)
-    assert code == 2
-    assert "sample 64 (t = 0.32 s): leg 2 needs length 0.250111 m" in stderr, stderr
-    assert stderr.rstrip().endswith("(16 of 40 samples are unreachable) [chunk 1: samples 40-79 of the stream]")
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["limited.toml"]
+    # 401 samples need about 119 kiB as inputs: 150 kB builds them but not the one-shot rerun;
+    # 100 kB does not even build the whole motion
+    for budget in ("150 kB", "100 kB"):
+        set_memory_budget(budget)
+        try:
+            code, _, stderr = run_cli("run", config, "--out", tmp_path / "out", "--no-plots", cwd=tmp_path)
+        finally:
+            set_memory_budget(None)
+        assert code == 2
+        assert "sample 64 (t = 0.32 s): leg 2 needs length 0.250111 m" in stderr, stderr
+        assert stderr.rstrip().endswith("(16 of 40 samples are unreachable) [chunk 1: samples 40-79 of the stream]")
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["limited.toml"]

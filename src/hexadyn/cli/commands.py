@@ -103,7 +103,15 @@ def quantity_option(text: str, option: str, dimension: str) -> float:
 
 
 def _in_config(config: Path, key: str, exc: Exception, cfg=None) -> CliError:
-    """``FILE: key: message``; for a refused pose (with ``cfg``), the [motion] keys that drive it."""
+    """``FILE: key: message``; for a refused pose (with ``cfg``), the [motion] keys that drive it.
+
+    A :class:`ConfigError` (building the whole motion past the memory budget) already says
+    ``FILE: key (line): ...`` and passes as it is.
+    """
+    from ..io.config import ConfigError
+
+    if isinstance(exc, ConfigError):
+        return CliError(str(exc))
     pose = getattr(exc, "pose", None)
     extra = cfg.explain_pose(pose) if cfg is not None and pose is not None and len(pose) == 6 else ""
     msg = str(exc).removeprefix(f"{key}: ")
@@ -125,6 +133,7 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
     from ..dynamics.inverse import _inverse_dynamics
     from ..dynamics.stream import _shifted
     from ..errors import MemoryBudgetError, SingularPoseError, UnreachablePoseError
+    from ..io.config import ConfigError  # (building the whole motion past the memory budget)
     from ..kinematics.sampling import undersampling_message
     from ..kinematics.singular import check_crossings
 
@@ -158,7 +167,7 @@ def _analyse_chunks(cfg, config: Path, chunk: int):
                                      max_condition=cfg.max_condition)
                 except (SingularPoseError, UnreachablePoseError) as full:
                     exc = full
-                except MemoryBudgetError:  # too long to run at once: the chunk's report, counted in the stream
+                except (MemoryBudgetError, ConfigError):  # too long to build or run at once: the chunk's report
                     crossing = getattr(exc, "interval", None) is not None  # found on the piece from start - 1
                     exc = _shifted(exc, start - 1 if crossing else start, start // chunk, stop - start + crossing)
             raise _in_config(config, "motion", exc, cfg) from None

@@ -47,7 +47,7 @@ def report_cmd(
     if Path(out).exists() and not force:
         raise CliError(f"--out {out}: file exists; pass --force to overwrite it")
     cfg = _load(config)
-    if cfg.motion is None:
+    if cfg.motion_samples == 0:
         raise CliError(f"{config}: motion: missing; 'hexadyn report' needs a [motion] table (see docs/config.md)")
     if (message := undersampling_message(cfg.continuous_motion)) is not None:
         typer.echo(f"hexadyn: warning: {config}: motion: {message}", err=True)
