@@ -176,3 +176,14 @@ def test_round_trip_with_legs_and_actuator():
 def test_bad_legs_and_actuator_sections(snippet, message):
     with pytest.raises(ConfigError, match=message):
         loads_config(HEAD + snippet, path="rig.toml")
+
+
+def test_a_loaded_config_pickles_with_its_lazy_motion():
+    """Configs cross process boundaries (sweeps on a process pool): a sinusoidal motion kept to
+    be built on use must pickle too, and build the same samples afterwards."""
+    import pickle
+
+    cfg = load_config(EXAMPLES / "tanaka2015_surge.toml")
+    back = pickle.loads(pickle.dumps(cfg))
+    assert back.motion_samples == cfg.motion_samples
+    np.testing.assert_array_equal(next(back.motion_chunks(50)).pose, next(cfg.motion_chunks(50)).pose)

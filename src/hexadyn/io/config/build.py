@@ -18,7 +18,7 @@ from ...errors import HexadynError
 from .columns import _read_columns
 from .errors import ConfigError, _located, _strip_owner, _wrap
 from .schema import _AXIS_KEYS, ActuatorSpec, ConfigSpec, DesignSpec, HexapodSpec, LoadSpec, MotionSpec
-from ..._arrays import check_memory as check_memory_of, sample_count
+from ..._arrays import sample_count
 from .settings import Config, DesignSettings, _SinusoidalMotion
 from .simulation import _build_simulation
 
@@ -193,7 +193,7 @@ def _build_design(d: DesignSpec, hexapod, where, lines) -> DesignSettings:
 
 def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path, lazy: bool = False):
     """The ``[motion]`` table: sums of sinusoids, or sampled poses from a CSV file."""
-    from ...kinematics.motion import AXES, MOTION_BYTES_PER_SAMPLE, Motion, Sinusoid
+    from ...kinematics.motion import AXES, Motion, Sinusoid
 
     try:
         if m.file is None:
@@ -202,25 +202,15 @@ def _build_motion(m: MotionSpec, hexapod, where, lines, base: Path, lazy: bool =
                 terms = getattr(m, key)
                 if terms:
                     comps[_AXIS_KEYS[key]] = [Sinusoid(t.amplitude, t.frequency, t.phase, t.offset) for t in terms]
-            def check_memory(count: int) -> None:
-                """Refuse, located at [motion], to build ``count`` samples at once past the budget."""
-                try:
-                    check_memory_of(count * MOTION_BYTES_PER_SAMPLE,
-                                    f"{count:.3g} samples (motion.duration = {m.duration:g} s, motion.sample_rate = "
-                                    f"{m.sample_rate:g} Hz) at once",
-                                    "lower motion.sample_rate or motion.duration (hexadyn run and check stream "
-                                    "the motion in chunks: their memory does not grow with it)")
-                except HexadynError as exc:
-                    raise ConfigError(_located(where, "motion", lines, str(exc))) from None
-
             n = sample_count(m.duration, m.sample_rate, names=("motion.duration", "motion.sample_rate"))
+            # where a refusal to build it (past the memory budget) points: 'FILE: motion (line N): '
+            located = _located(where, "motion", lines, "")
+            built = _SinusoidalMotion(hexapod.neutral_pose, comps, float(m.sample_rate), n, float(m.fade_in), located)
             if lazy:  # built when used (or streamed in chunks: Config.motion_chunks)
-                built = _SinusoidalMotion(hexapod.neutral_pose, comps, float(m.sample_rate), n, float(m.fade_in),
-                                          check_memory)
                 built.build(0, min(n, 2))  # the checks of the whole motion, on its first and last samples
                 built.build(n - 1, n)
                 return built
-            check_memory(n)
+            built.check_memory(n)
             return Motion.sinusoidal(hexapod, comps, duration=m.duration, sample_rate=m.sample_rate, fade_in=m.fade_in)
         dims = {"time": "time", **{a: ("length" if a in ("x", "y", "z") else "angle") for a in AXES}}
         cols = _read_columns(m.file, m.units, dims, where, lines, "motion", base, required=tuple(dims),

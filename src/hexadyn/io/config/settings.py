@@ -7,7 +7,6 @@ Plain frozen dataclasses of library objects in SI, built by :mod:`.build` and
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -15,6 +14,10 @@ from typing import Any
 
 import numpy as np
 
+from ..._arrays import check_memory
+from ...errors import MemoryBudgetError
+from ...kinematics.motion import MOTION_BYTES_PER_SAMPLE
+from .errors import ConfigError
 from .schema import _AXIS_KEYS, ConfigSpec
 
 _AXES = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -170,9 +173,20 @@ class _SinusoidalMotion:
     sample_rate: float
     n: int
     fade_in: float
-    #: ``check_memory(count)`` refuses (a located ConfigError) to build ``count`` samples at
-    #: once past the memory budget.
-    check_memory: Callable[[int], None]
+    #: ``FILE: motion (line N): ``, where a refusal to build the motion points.
+    located: str = ""
+
+    def check_memory(self, count: int) -> None:
+        """Refuse (a :class:`ConfigError` located at [motion]) to build ``count`` samples at
+        once past the memory budget."""
+        try:
+            check_memory(count * MOTION_BYTES_PER_SAMPLE,
+                         f"{count:.3g} samples (motion.duration = {(self.n - 1) / self.sample_rate:g} s, "
+                         f"motion.sample_rate = {self.sample_rate:g} Hz) at once",
+                         "lower motion.sample_rate or motion.duration (hexadyn run and check stream the motion "
+                         "in chunks: their memory does not grow with it)")
+        except MemoryBudgetError as exc:
+            raise ConfigError(self.located + str(exc)) from None
 
     @property
     def time(self) -> np.ndarray:
