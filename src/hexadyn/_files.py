@@ -13,7 +13,7 @@ from contextlib import contextmanager
 from os import PathLike
 from pathlib import Path
 
-__all__ = ["atomic_path", "write_text", "write_dataframe", "umask"]
+__all__ = ["atomic_path", "write_text", "write_dataframe", "write_columns_csv", "umask"]
 
 
 def umask() -> int:
@@ -60,3 +60,34 @@ def write_dataframe(frame, path: str | PathLike, **kwargs) -> None:
     kwargs.setdefault("float_format", "%.17g")
     with atomic_path(path) as tmp:
         frame.to_csv(tmp, **kwargs)
+
+
+def write_columns_csv(columns, path: str | PathLike) -> None:
+    """Write equal-length 1-D columns (name -> array) as CSV, atomically, without pandas.
+
+    The bytes pandas writes for their DataFrame with :func:`write_dataframe` (``index=False``,
+    ``float_format="%.17g"``): floats with 17 significant digits (they read back bit for bit),
+    NaN as an empty field, booleans as True/False, a header row, ``os.linesep`` line ends
+    (``tests/test_files.py`` compares the two).  For the commands that need no other pandas
+    (importing it costs half a second).
+    """
+    import csv
+
+    import numpy as np
+
+    text = []
+    for values in columns.values():
+        v = np.asarray(values)
+        if v.dtype == np.bool_:
+            text.append(np.where(v, "True", "False"))
+        elif v.dtype.kind == "f":
+            cells = np.char.mod("%.17g", v).astype(object)
+            cells[np.isnan(v)] = ""
+            text.append(cells)
+        else:
+            text.append(v.astype(str))
+    with atomic_path(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as fh:
+        out = csv.writer(fh, lineterminator=os.linesep)
+        out.writerow(list(columns))
+        out.writerows(zip(*text))
+

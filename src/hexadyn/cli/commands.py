@@ -487,7 +487,7 @@ def reproduce_cmd(
 
     from ..model import presets
     from ..papers import tanaka2015 as rep
-    from .._files import write_dataframe, write_text
+    from .._files import write_text
     if paper != "tanaka2015":
         raise CliError(f"PAPER: unknown paper {paper!r}; valid: tanaka2015")
     h = quantity_option(neutral_height, "--neutral-height", "length")
@@ -501,7 +501,7 @@ def reproduce_cmd(
     with output_folder(out, force) as tmp, progress_bar(len(rep.CASES) + 2 * len(rep.FIGURES) + 1, "computing") as advance:
         results = rep.run(hexapod, gravity=g, samples_per_period=samples_per_period)
         for key, res in results.items():
-            write_dataframe(res.to_dataframe(), tmp / f"{key}.csv")
+            res.to_csv(tmp / f"{key}.csv")
             advance()
         from ..viz.legs import save_figure
 

@@ -200,7 +200,10 @@ class InverseDynamicsResult(Displayed):
         ``mechanical_power_i_W``, ``electrical_power_i_W`` as they apply.
         """
         pd = optional_import("pandas", "to_dataframe()")
+        return pd.DataFrame(self._columns())
 
+    def _columns(self) -> dict[str, np.ndarray]:
+        """The columns of :meth:`to_dataframe`, name -> (N,) array."""
         cols: dict[str, np.ndarray] = {"time_s": self.time}
         cols.update({name: self.pose[:, j] for j, name in enumerate(POSE_COLUMNS)})
         per_leg = [
@@ -218,13 +221,20 @@ class InverseDynamicsResult(Displayed):
         cols["singular"] = self.singular
         if self.actuation is not None:
             cols.update(self.actuation.columns())
-        return pd.DataFrame(cols)
+        return cols
 
     def to_csv(self, path: str | PathLike, **kwargs) -> None:
-        """Write :meth:`to_dataframe` to ``path`` atomically (a failed write leaves no file)."""
-        from .._files import write_dataframe
+        """Write :meth:`to_dataframe` to ``path`` atomically (a failed write leaves no file).
 
-        write_dataframe(self.to_dataframe(), path, **kwargs)
+        ``kwargs`` go to :meth:`pandas.DataFrame.to_csv`; without them the file is written
+        without pandas (the same bytes).
+        """
+        from .._files import write_columns_csv, write_dataframe
+
+        if kwargs:
+            write_dataframe(self.to_dataframe(), path, **kwargs)
+        else:
+            write_columns_csv(self._columns(), path)
 
 
 def inverse_dynamics(
