@@ -25,6 +25,27 @@ from numba import njit
 from ._jit import JIT
 
 
+@njit(inline="always", **JIT)
+def _pivot_row(M, k):
+    """Partial pivoting at step k: ``(p, |M[p, k]|)``, p the first row >= k of largest |M[i, k]|."""
+    p = k
+    big = abs(M[k, k])
+    for i in range(k + 1, 6):
+        if abs(M[i, k]) > big:
+            big = abs(M[i, k])
+            p = i
+    return p, big
+
+
+@njit(inline="always", **JIT)
+def _swap_rows(M, k, p, ncols):
+    """Swap rows k and p of M[:, :ncols]."""
+    for j in range(ncols):
+        tmp = M[k, j]
+        M[k, j] = M[p, j]
+        M[p, j] = tmp
+
+
 @njit(**JIT)
 def gauss_jordan(M, ncols, tiny):
     """Gauss-Jordan elimination with partial pivoting of M (6, ncols), in place.
@@ -52,20 +73,12 @@ def gauss_jordan(M, ncols, tiny):
     """
     det = 1.0
     for k in range(6):
-        p = k
-        big = abs(M[k, k])
-        for i in range(k + 1, 6):
-            if abs(M[i, k]) > big:
-                big = abs(M[i, k])
-                p = i
+        p, big = _pivot_row(M, k)
         if big <= tiny or not math.isfinite(big):
             return 0.0
         if p != k:
             det = -det
-            for j in range(ncols):
-                tmp = M[k, j]
-                M[k, j] = M[p, j]
-                M[p, j] = tmp
+            _swap_rows(M, k, p, ncols)
         det *= M[k, k]
         inv = 1.0 / M[k, k]
         for j in range(ncols):
@@ -115,21 +128,13 @@ def lu(A, y, carry, tiny):
     det = 1.0
     perm = 0
     for k in range(6):
-        p = k
-        big = abs(A[k, k])
-        for i in range(k + 1, 6):
-            if abs(A[i, k]) > big:
-                big = abs(A[i, k])
-                p = i
+        p, big = _pivot_row(A, k)
         if big <= tiny or not math.isfinite(big):
             return 0.0, perm
         perm |= p << (3 * k)
         if p != k:
             det = -det
-            for j in range(6):
-                tmp = A[k, j]
-                A[k, j] = A[p, j]
-                A[p, j] = tmp
+            _swap_rows(A, k, p, 6)
             if carry:
                 tmp = y[k]
                 y[k] = y[p]
