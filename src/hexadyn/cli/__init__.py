@@ -46,7 +46,13 @@ def _interrupts():
         yield
         return
 
+    from . import outputs
+
+    outputs._PUBLISHED[0] = False
+
     def handler(signum, frame):
+        if outputs.published():  # the output is in place: finish (only its last line is left)
+            return
         raise _Interrupted(EXIT_INTERRUPTED if signum == signal.SIGINT else EXIT_TERMINATED)
 
     previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}

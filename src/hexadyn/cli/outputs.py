@@ -15,7 +15,16 @@ from pathlib import Path
 
 from ..errors import HexadynError
 
-__all__ = ["CliError", "output_folder", "written_line"]
+__all__ = ["CliError", "output_folder", "written_line", "published"]
+
+#: Set once an output folder has been moved into place (see :func:`published`).
+_PUBLISHED = [False]
+
+
+def published() -> bool:
+    """True once the running command's output is in place: an interrupt must not then say that
+    nothing was left behind (the CLI lets the command finish instead)."""
+    return _PUBLISHED[0]
 
 
 class CliError(HexadynError, ValueError):
@@ -62,9 +71,11 @@ def output_folder(out: Path, force: bool):
             out.rmdir()
         if not out.exists():
             os.rename(tmp, out)
+            _PUBLISHED[0] = True
         else:
             for f in sorted(tmp.iterdir()):
                 os.replace(f, out / f.name)
+                _PUBLISHED[0] = True
             tmp.rmdir()
     except OSError as exc:
         _discard(tmp, created)
