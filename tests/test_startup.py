@@ -75,3 +75,16 @@ def test_type_checking_imports_match_the_lazy_table():
                 module = f".{node.module}"
             seen.setdefault(module, set()).add(alias.name)
     assert seen == {m: set(names) for m, names in hexadyn._EXPORTS.items()}
+
+
+def test_a_preset_and_reproduce_compile_nothing(tmp_path):
+    """A hexapod checks its neutral pose in numpy, and ``hexadyn reproduce`` runs its analysis in
+    numpy (hexadyn._kernels.numpy_kernels): neither imports numba, so the first run after
+    install compiles nothing (numba's start and the kernels' compilation took 9-11 s)."""
+    assert "numba" not in _loaded_after("import hexadyn; [hexadyn.presets.get(n) for n in hexadyn.presets.PRESETS]")
+    code = ("import contextlib, io\nfrom hexadyn.cli import main\nwith contextlib.redirect_stdout(io.StringIO()):\n"
+            f"    try:\n        main(['reproduce', 'tanaka2015', '--out', {str(tmp_path / 'out')!r}])\n"
+            "    except SystemExit as exc:\n        assert exc.code in (0, None), exc.code\nfinished = True")
+    loaded = _loaded_after(code)
+    assert "numba" not in loaded and "matplotlib" in loaded
+    assert sorted(p.name for p in (tmp_path / "out").iterdir())[:3] == ["fig5.csv", "fig5.png", "fig5.svg"]

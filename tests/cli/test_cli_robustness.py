@@ -279,3 +279,45 @@ def test_killed_runs_leave_out_absent_or_complete_and_a_rerun_succeeds(tmp_path,
     assert res.returncode == 0, (outcomes, res.stderr)
     assert _complete_or_absent(tmp_path, n) == "complete"
     assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")], os.listdir(tmp_path)
+
+
+def _processes_naming(text: str) -> list[int]:
+    """Pids of live processes whose command line contains ``text``."""
+    pids = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                cmd = (entry / "cmdline").read_bytes()
+                state = (entry / "stat").read_text().split(") ")[-1][:1]
+            except OSError:
+                continue
+            if text.encode() in cmd and state != "Z":
+                pids.append(int(entry.name))
+    return pids
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reproduce forks its figure drawing on Linux")
+def test_sigterm_while_reproduce_draws_in_child_processes_leaves_nothing_behind(tmp_path):
+    """reproduce draws its figures in forked children: a SIGTERM to the command alone (not its
+    process group) at any moment exits 143 with nothing left, or lets a published run finish;
+    no child outlives it."""
+    rng = random.Random(2015)
+    for attempt in range(4):
+        out = tmp_path / f"out{attempt}"
+        proc = _start(("reproduce", "tanaka2015", "--out", out), tmp_path, stdout=subprocess.DEVNULL,
+                      stderr=subprocess.PIPE)
+        _wait_for_start(tmp_path, proc)
+        time.sleep(rng.uniform(0.1, 0.9))
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+        if proc.returncode == 143:
+            assert err.strip() == "hexadyn: interrupted; no output was left behind", err
+            assert not out.exists()
+        else:
+            assert proc.returncode == 0, err
+            assert len(os.listdir(out)) == 11
+        assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")]
+        deadline = time.monotonic() + 5.0
+        while _processes_naming(str(out)) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert _processes_naming(str(out)) == []

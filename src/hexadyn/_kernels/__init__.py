@@ -24,7 +24,11 @@ Modules, bottom first:
   for the samples that leave the common path;
 * ``feasibility``: feasibility of poses and the scaled condition number (design);
 * ``singular``: det J and the condition number of a batch (the singularity-crossing guard);
-* ``plausibility``: poses that are physically impossible without leg limits.
+* ``plausibility``: poses that are physically impossible without leg limits;
+* ``vectorised``: numpy twins of six batch kernels (``lengths_batch``, ``kinematics_batch``,
+  ``inverse_dynamics_batch``, ``plausibility_batch``, ``det_batch``, ``det_cond_batch``), for
+  small batches in short-lived processes: within :func:`numpy_kernels` the names below resolve
+  to them, so nothing is compiled and numba is not imported.
 
 May import: numpy, numba, and each other; nothing else of hexadyn (not even ``errors``).
 The names above are re-exported lazily: a kernel module (and numba) loads when one of its
@@ -32,6 +36,8 @@ names is first used, not at ``import hexadyn``.
 """
 
 import importlib
+from contextlib import contextmanager
+from contextvars import ContextVar
 
 # Submodules load on first use of one of their names (PEP 562), so that ``import hexadyn``
 # does not import numba (0.15-0.4 s): only the first computation does.
@@ -67,7 +73,37 @@ _WHERE = {
 }
 
 
+#: The kernels that :mod:`.vectorised` has a numpy twin of.
+_TWINS = frozenset({"lengths_batch", "kinematics_batch", "inverse_dynamics_batch", "plausibility_batch",
+                    "det_batch", "det_cond_batch"})
+_USE_NUMPY = ContextVar("hexadyn_numpy_kernels", default=False)
+_compiled: dict = {}
+
+
+@contextmanager
+def numpy_kernels():
+    """Within this context (this thread or task), the kernels with a numpy twin run as numpy.
+
+    For small batches in a short-lived process: it skips numba's start (about 0.5 s) and, on a
+    first run, the kernels' compilation.  The results agree with the compiled kernels to
+    rounding (see :mod:`.vectorised`); the other kernels are compiled as usual.
+    """
+    token = _USE_NUMPY.set(True)
+    try:
+        yield
+    finally:
+        _USE_NUMPY.reset(token)
+
+
 def __getattr__(name: str):
+    if name in _TWINS:  # resolved at each look-up: the context decides
+        if _USE_NUMPY.get():
+            from . import vectorised
+
+            return getattr(vectorised, name)
+        if name not in _compiled:
+            _compiled[name] = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        return _compiled[name]
     if name in _WHERE:
         value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
         globals()[name] = value  # later look-ups skip this function
@@ -95,6 +131,7 @@ __all__ = [
     "leg_row",
     "lengths_batch",
     "matrix_rpy",
+    "numpy_kernels",
     "plausibility_batch",
     "rotation",
     "rotation_batch",

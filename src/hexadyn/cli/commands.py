@@ -15,7 +15,7 @@ import typer
 
 from .._progress import progress_bar
 from ..errors import HexadynError
-from .outputs import CliError, _check_out, _names, output_folder, written_line
+from .outputs import CliError, _check_out, _names, in_parallel, output_folder, written_line
 
 __all__ = ["app", "CliError", "output_folder"]
 
@@ -498,27 +498,29 @@ def reproduce_cmd(
     started = _time.perf_counter()
     hexapod = presets.tanaka2015(neutral_height=h)
     files: dict[str, list[str]] = {}
-    with output_folder(out, force) as tmp, progress_bar(len(rep.CASES) + 2 * len(rep.FIGURES) + 1, "computing") as advance:
+    files = {name: [f"{name}.png", f"{name}.svg"] + [f"{k}.csv" for k in keys] for name, keys in rep.FIGURES.items()}
+    with output_folder(out, force) as tmp:
         results = rep.run(hexapod, gravity=g, samples_per_period=samples_per_period)
-        for key, res in results.items():
-            res.to_csv(tmp / f"{key}.csv")
-            advance()
         from ..viz.legs import save_figure
 
-        for name, keys in rep.FIGURES.items():
+        def tables():
+            for key, res in results.items():
+                res.to_csv(tmp / f"{key}.csv")
+            write_text(tmp / "summary.md", rep.summary_markdown(results, hexapod, gravity=g,
+                                                                 samples_per_period=samples_per_period, files=files))
+            if report:
+                write_text(tmp / "report.html", rep.report_for_reproduce(results, hexapod, gravity=g,
+                                                                         samples_per_period=samples_per_period))
+
+        def figure(name):
             fig, _ = rep.draw_figure(name, results)
             save_figure(fig, tmp / f"{name}.png", close=False)
-            advance(description="plotting")
             fig.set_layout_engine("none")  # keep the PNG's layout: the SVG does not compute it again
             save_figure(fig, tmp / f"{name}.svg")
-            advance()
-            files[name] = [f"{name}.png", f"{name}.svg"] + [f"{k}.csv" for k in keys]
-        write_text(tmp / "summary.md", rep.summary_markdown(results, hexapod, gravity=g,
-                                                             samples_per_period=samples_per_period, files=files))
-        if report:
-            write_text(tmp / "report.html", rep.report_for_reproduce(results, hexapod, gravity=g,
-                                                                     samples_per_period=samples_per_period))
-        advance()
+
+        # the figures are drawn in child processes (about 0.3 s each) while this one writes the tables
+        in_parallel([tables] + [lambda name=name: figure(name) for name in rep.FIGURES],
+                    lambda: progress_bar(1 + len(rep.FIGURES), "writing tables and figures"))
         written = _names(tmp)
     typer.echo("Figs. 5-7 of Tanaka et al. (2015):")
     for case in rep.CASES:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..errors import HexadynError
 
-__all__ = ["CliError", "output_folder", "written_line", "published"]
+__all__ = ["CliError", "output_folder", "written_line", "published", "in_parallel"]
 
 #: Set once an output folder has been moved into place (see :func:`published`).
 _PUBLISHED = [False]
@@ -190,6 +190,99 @@ def written_line(out: Path, names, started: float | None = None) -> str:
     names = sorted(names)
     took = f" in {time.perf_counter() - started:.2f} s" if started is not None else ""
     return f"wrote {len(names)} file{'s' if len(names) != 1 else ''} to {out}{took}: {', '.join(names)}"
+
+
+def _can_fork() -> bool:
+    """Forking is safe here: Linux (macOS frameworks may not survive a fork), and no other
+    thread (a lock another thread holds stays held in the child)."""
+    import sys
+    import threading
+
+    return hasattr(os, "fork") and sys.platform.startswith("linux") and threading.active_count() == 1
+
+
+def _fork(task) -> int:
+    """Run ``task()`` in a forked child process; return its pid.
+
+    The child writes nothing to stdout or stderr, dies at once on SIGINT or SIGTERM (the
+    parent cleans up), and leaves by ``os._exit``: status 0 if the task returned, 1 if it
+    raised; none of this process's clean-up runs in it.
+    """
+    import signal
+    import sys
+
+    sys.stdout.flush()
+    sys.stderr.flush()
+    pid = os.fork()
+    if pid:
+        return pid
+    status = 1
+    try:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_DFL)
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
+        os.dup2(null, 2)
+        task()
+        status = 0
+    finally:
+        os._exit(status)
+
+
+def in_parallel(tasks, progress=None) -> None:
+    """Run independent tasks that write files, the first in this process and each other one in
+    a forked child process, where forking is safe (:func:`_can_fork`); else one after another.
+
+    ``progress``: a function that returns a context manager yielding ``advance()`` (such as
+    ``lambda: progress_bar(n, "writing")``), entered after the children are forked (so that
+    they do not inherit the thread of a progress bar); ``advance()`` is called here as each
+    task finishes.  A task that failed in its child is run again here, so that its error is
+    raised as if it had run here (the tasks write files into a command's temporary output
+    folder: running one twice only writes its files again).  An error or interrupt here kills
+    the children and waits for them before it propagates, so that no child still writes when
+    the temporary folder is removed.
+    """
+    from contextlib import nullcontext
+
+    tasks = list(tasks)
+    bar = progress if progress is not None else (lambda: nullcontext(lambda: None))
+    if len(tasks) < 2 or not _can_fork():
+        with bar() as done:
+            for task in tasks:
+                task()
+                done()
+        return
+    children: dict[int, object] = {}
+    failed = []
+    try:
+        for task in tasks[1:]:
+            children[_fork(task)] = task
+        with bar() as done:
+            tasks[0]()
+            done()
+            for pid in list(children):
+                _, status = os.waitpid(pid, 0)
+                task = children.pop(pid)
+                if status == 0:
+                    done()
+                else:
+                    failed.append(task)
+            for task in failed:
+                task()
+                done()
+    finally:
+        import signal
+
+        for pid in children:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        for pid in children:
+            try:
+                os.waitpid(pid, 0)
+            except ChildProcessError:
+                pass
 
 
 def _names(folder: Path) -> list[str]:

@@ -585,7 +585,7 @@ def leg_forces(
     same computation, the constants bound once per hexapod, gravity and max_condition).
     """
     hexapod = as_hexapod(hexapod)
-    if not loads:  # one plain pose: pre-bound, the same kernel steps (None: not clearly fine)
+    if isinstance(loads, (tuple, list)) and not loads:  # one plain pose: pre-bound (None: not clearly fine)
         forces = one_pose_forces(hexapod, pose, pose_rate, pose_accel, gravity, max_condition, gravity_vector,
                                  check_max_condition)
         if forces is not None:

@@ -10,7 +10,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .. import _kernels
+from .._kernels import vectorised  # numpy: a neutral-pose check compiles nothing
 from .._arrays import as_array, as_float, as_instance, as_limits
 from ..errors import ModelError, _plain
 from ..units import si, si_pose
@@ -165,7 +165,7 @@ class Hexapod:
     def neutral_leg_lengths(self) -> np.ndarray:
         """Leg lengths at the neutral pose, shape (6,) [m]."""
         out = np.empty((1, 6))
-        _kernels.lengths_batch(self.neutral_pose[None], self.platform_joints, self.base_joints, out)
+        vectorised.lengths_batch(self.neutral_pose[None], self.platform_joints, self.base_joints, out)
         out.flags.writeable = False
         return out[0]
 
@@ -175,7 +175,7 @@ class Hexapod:
         q = self.neutral_pose[None]
         zero = np.zeros_like(q)
         L, J = np.empty((1, 6)), np.empty((1, 6, 6))
-        _kernels.kinematics_batch(q, zero, zero, True, self.platform_joints, self.base_joints, L, L.copy(), L.copy(), J)
+        vectorised.kinematics_batch(q, zero, zero, True, self.platform_joints, self.base_joints, L, L.copy(), L.copy(), J)
         J.flags.writeable = False
         return J[0]
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._kernels import numpy_kernels
 from ..errors import ArgumentError
 from ..dynamics.inverse import STANDARD_GRAVITY, InverseDynamicsResult, inverse_dynamics
 from ..kinematics.motion import AXES, Motion, Sinusoid
@@ -87,17 +88,20 @@ def run(hexapod=None, *, gravity: float = STANDARD_GRAVITY,
         samples_per_period: int = SAMPLES_PER_PERIOD) -> dict[str, InverseDynamicsResult]:
     """Inverse dynamics of every case: case key -> result.
 
-    ``hexapod`` defaults to ``presets.tanaka2015()`` (neutral height 0.25 m, assumed).
+    ``hexapod`` defaults to ``presets.tanaka2015()`` (neutral height 0.25 m, assumed).  The
+    kernels run as numpy (:func:`hexadyn._kernels.numpy_kernels`): the same results to
+    rounding, without numba's start and compilation.
     """
     if hexapod is None:
         from ..model.presets import tanaka2015
 
         hexapod = tanaka2015()
-    return {
-        case.key: inverse_dynamics(hexapod, case_motion(hexapod, case, samples_per_period=samples_per_period),
-                                   gravity=gravity)
-        for case in CASES
-    }
+    with numpy_kernels():  # four motions of a few hundred samples: numpy, nothing to compile
+        return {
+            case.key: inverse_dynamics(hexapod, case_motion(hexapod, case, samples_per_period=samples_per_period),
+                                       gravity=gravity)
+            for case in CASES
+        }
 
 
 def peak_forces(result: InverseDynamicsResult) -> np.ndarray:
