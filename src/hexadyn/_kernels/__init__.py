@@ -9,6 +9,9 @@ output array is passed in and filled in place.  Each module is compiled with ``c
 
 Modules, bottom first:
 
+* ``formulas``: the per-sample formulas (rotation, body rates, leg geometry and rates, the
+  platform's Newton-Euler, a load's resultant, a leg pair's lines), arithmetic only: the
+  kernels compile them, :mod:`.vectorised` evaluates them on whole arrays;
 * ``linalg``: the 6 x 6 eliminations, an LU with one right-hand side (:func:`linalg.lu`:
   solve, determinant, 1-norm condition number) and Gauss-Jordan for the inverse
   (:func:`linalg.gauss_jordan`);
@@ -26,9 +29,10 @@ Modules, bottom first:
 * ``singular``: det J and the condition number of a batch (the singularity-crossing guard);
 * ``plausibility``: poses that are physically impossible without leg limits;
 * ``vectorised``: numpy twins of six batch kernels (``lengths_batch``, ``kinematics_batch``,
-  ``inverse_dynamics_batch``, ``plausibility_batch``, ``det_batch``, ``det_cond_batch``), for
-  small batches in short-lived processes: within :func:`numpy_kernels` the names below resolve
-  to them, so nothing is compiled and numba is not imported.
+  ``inverse_dynamics_batch``, ``plausibility_batch``, ``det_batch``, ``det_cond_batch``; the
+  formulas on arrays, the eliminations batched), for small batches in short-lived processes:
+  within :func:`numpy_kernels` those names resolve to them, so nothing is compiled and
+  numba is not imported.
 
 May import: numpy, numba, and each other; nothing else of hexadyn (not even ``errors``).
 The names above are re-exported lazily: a kernel module (and numba) loads when one of its

@@ -9,7 +9,7 @@ import math
 import numpy as np
 from numba import njit
 
-from . import lean
+from . import formulas, lean
 from ._jit import JIT
 from .geometry import _legs, _load_sample
 from .linalg import _solve_wrenches
@@ -100,97 +100,39 @@ def _leg_dynamics(n, R, a, lengths, speeds, accels, J, vA, aA, legs, gx, gy, gz,
         q[2, n, i, 2] = mc * (acz - gz) + mp * (apz - gz)
 
 
+_platform = njit(**_INLINE)(formulas.platform_wrenches)
+_load_resultant = njit(**_INLINE)(formulas.load_resultant)
+
+
 @njit(**_INLINE)
 def _platform_wrenches(R, tw, twa, mass, com, inertia, gx, gy, gz, wp, n):
-    """Newton-Euler of the rigid platform at sample n: fills wp[0, n] (inertial) and wp[1, n]
-    (gravity), the wrenches (force; moment about O', base components) the legs must apply.
-
-    R (3, 3), tw, twa (6,) base-frame twist and twist acceleration of O'; mass, com (3,)
-    platform frame, inertia (3, 3) about the COM in platform axes; g = (gx, gy, gz).
-    """
-    cx, cy, cz = com[0], com[1], com[2]
-    I = inertia
-    R00, R01, R02 = R[0, 0], R[0, 1], R[0, 2]
-    R10, R11, R12 = R[1, 0], R[1, 1], R[1, 2]
-    R20, R21, R22 = R[2, 0], R[2, 1], R[2, 2]
-    wx, wy, wz = tw[3], tw[4], tw[5]
-    bx, by, bz = twa[3], twa[4], twa[5]
-    # body-frame angular velocity and acceleration: R^T omega, R^T alpha
-    w0 = R00 * wx + R10 * wy + R20 * wz
-    w1 = R01 * wx + R11 * wy + R21 * wz
-    w2 = R02 * wx + R12 * wy + R22 * wz
-    a0 = R00 * bx + R10 * by + R20 * bz
-    a1 = R01 * bx + R11 * by + R21 * bz
-    a2 = R02 * bx + R12 * by + R22 * bz
-    # rho = R c_b; centre of mass acceleration a_c = a + al x rho + w x (w x rho)
-    rx = R00 * cx + R01 * cy + R02 * cz
-    ry = R10 * cx + R11 * cy + R12 * cz
-    rz = R20 * cx + R21 * cy + R22 * cz
-    tx = wy * rz - wz * ry
-    ty = wz * rx - wx * rz
-    tz = wx * ry - wy * rx
-    fx = mass * (twa[0] + (by * rz - bz * ry) + (wy * tz - wz * ty))
-    fy = mass * (twa[1] + (bz * rx - bx * rz) + (wz * tx - wx * tz))
-    fz = mass * (twa[2] + (bx * ry - by * rx) + (wx * ty - wy * tx))
-    # rate of angular momentum about the COM in body axes: I alpha_b + w_b x I w_b
-    iw0 = I[0, 0] * w0 + I[0, 1] * w1 + I[0, 2] * w2
-    iw1 = I[1, 0] * w0 + I[1, 1] * w1 + I[1, 2] * w2
-    iw2 = I[2, 0] * w0 + I[2, 1] * w1 + I[2, 2] * w2
-    h0 = I[0, 0] * a0 + I[0, 1] * a1 + I[0, 2] * a2 + (w1 * iw2 - w2 * iw1)
-    h1 = I[1, 0] * a0 + I[1, 1] * a1 + I[1, 2] * a2 + (w2 * iw0 - w0 * iw2)
-    h2 = I[2, 0] * a0 + I[2, 1] * a1 + I[2, 2] * a2 + (w0 * iw1 - w1 * iw0)
-    wp[0, n, 0] = fx
-    wp[0, n, 1] = fy
-    wp[0, n, 2] = fz
-    wp[0, n, 3] = R00 * h0 + R01 * h1 + R02 * h2 + (ry * fz - rz * fy)
-    wp[0, n, 4] = R10 * h0 + R11 * h1 + R12 * h2 + (rz * fx - rx * fz)
-    wp[0, n, 5] = R20 * h0 + R21 * h1 + R22 * h2 + (rx * fy - ry * fx)
-    # gravity: the legs must supply -m g at the COM
-    fx = -mass * gx
-    fy = -mass * gy
-    fz = -mass * gz
-    wp[1, n, 0] = fx
-    wp[1, n, 1] = fy
-    wp[1, n, 2] = fz
-    wp[1, n, 3] = ry * fz - rz * fy
-    wp[1, n, 4] = rz * fx - rx * fz
-    wp[1, n, 5] = rx * fy - ry * fx
+    """Newton-Euler of the rigid platform at sample n (:func:`.formulas.platform_wrenches`):
+    fills wp[0, n] (inertial) and wp[1, n] (gravity), the wrenches (force; moment about O',
+    base components) the legs must apply."""
+    (wp[0, n, 0], wp[0, n, 1], wp[0, n, 2], wp[0, n, 3], wp[0, n, 4], wp[0, n, 5],
+     wp[1, n, 0], wp[1, n, 1], wp[1, n, 2], wp[1, n, 3], wp[1, n, 4], wp[1, n, 5]) = _platform(
+        R, tw, twa, mass, com, inertia, gx, gy, gz)
 
 
 @njit(**_INLINE)
 def _load_wrench(R, load_force, load_moment, load_point, load_in_platform, j, wp, n):
     """External loads at points fixed on the platform, row j of the load arrays: fills
     wp[2, n] with the wrench the legs must apply to cancel them (minus their resultant about
-    O', base components).  Shapes as in :func:`inverse_dynamics_batch`."""
-    R00, R01, R02 = R[0, 0], R[0, 1], R[0, 2]
-    R10, R11, R12 = R[1, 0], R[1, 1], R[1, 2]
-    R20, R21, R22 = R[2, 0], R[2, 1], R[2, 2]
+    O', base components; :func:`.formulas.load_resultant`).  Shapes as in
+    :func:`inverse_dynamics_batch`."""
     ex = ey = ez = 0.0
     mx = my = mz = 0.0
     for k in range(load_force.shape[0]):
-        f0, f1, f2 = load_force[k, j, 0], load_force[k, j, 1], load_force[k, j, 2]
-        m0, m1, m2 = load_moment[k, j, 0], load_moment[k, j, 1], load_moment[k, j, 2]
-        if load_in_platform[k]:
-            f0, f1, f2 = (
-                R00 * f0 + R01 * f1 + R02 * f2,
-                R10 * f0 + R11 * f1 + R12 * f2,
-                R20 * f0 + R21 * f1 + R22 * f2,
-            )
-            m0, m1, m2 = (
-                R00 * m0 + R01 * m1 + R02 * m2,
-                R10 * m0 + R11 * m1 + R12 * m2,
-                R20 * m0 + R21 * m1 + R22 * m2,
-            )
-        p0, p1, p2 = load_point[k, 0], load_point[k, 1], load_point[k, 2]
-        qx = R00 * p0 + R01 * p1 + R02 * p2
-        qy = R10 * p0 + R11 * p1 + R12 * p2
-        qz = R20 * p0 + R21 * p1 + R22 * p2
+        f0, f1, f2, t0, t1, t2 = _load_resultant(
+            R, load_force[k, j, 0], load_force[k, j, 1], load_force[k, j, 2], load_moment[k, j, 0],
+            load_moment[k, j, 1], load_moment[k, j, 2], load_point[k, 0], load_point[k, 1], load_point[k, 2],
+            load_in_platform[k])
         ex += f0
         ey += f1
         ez += f2
-        mx += qy * f2 - qz * f1 + m0
-        my += qz * f0 - qx * f2 + m1
-        mz += qx * f1 - qy * f0 + m2
+        mx += t0
+        my += t1
+        mz += t2
     wp[2, n, 0] = -ex
     wp[2, n, 1] = -ey
     wp[2, n, 2] = -ez

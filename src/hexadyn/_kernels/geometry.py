@@ -15,27 +15,22 @@ import math
 import numpy as np
 from numba import njit
 
+from . import formulas
 from ._jit import JIT
+
+_rotation_entries = njit(**JIT)(formulas.rotation_entries)
+_leg_geometry = njit(inline="always", **JIT)(formulas.leg_geometry)
+_joint_motion = njit(inline="always", **JIT)(formulas.joint_motion)
+
+#: Body angular velocity and acceleration from Euler-angle rates: :func:`.formulas.body_rates`.
+body_rates = njit(**JIT)(formulas.body_rates)
 
 
 @njit(**JIT)
 def rotation(phi, theta, psi, R):
-    """Fill R (3, 3) with Rz(psi) @ Ry(theta) @ Rx(phi) (paper Eq. 2 transposed)."""
-    cf = math.cos(phi)
-    sf = math.sin(phi)
-    ct = math.cos(theta)
-    st = math.sin(theta)
-    cp = math.cos(psi)
-    sp = math.sin(psi)
-    R[0, 0] = cp * ct
-    R[0, 1] = cp * st * sf - sp * cf
-    R[0, 2] = cp * st * cf + sp * sf
-    R[1, 0] = sp * ct
-    R[1, 1] = sp * st * sf + cp * cf
-    R[1, 2] = sp * st * cf - cp * sf
-    R[2, 0] = -st
-    R[2, 1] = ct * sf
-    R[2, 2] = ct * cf
+    """Fill R (3, 3) with Rz(psi) @ Ry(theta) @ Rx(phi) (:func:`.formulas.rotation_entries`)."""
+    (R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2],
+     R[2, 0], R[2, 1], R[2, 2]) = _rotation_entries(phi, theta, psi)
 
 
 @njit(**JIT)
@@ -67,48 +62,20 @@ def rpy_batch(R, out):
 
 
 @njit(**JIT)
-def body_rates(phi, theta, dphi, dtheta, dpsi, ddphi, ddtheta, ddpsi):
-    """Body angular velocity (paper Eq. 10) and its time derivative, platform frame.
-
-    Returns ``(w0, w1, w2, a0, a1, a2)``: omega_b and alpha_b = E ddq + dE/dt dq.
-    """
-    cf = math.cos(phi)
-    sf = math.sin(phi)
-    ct = math.cos(theta)
-    st = math.sin(theta)
-    w0 = dphi - dpsi * st
-    w1 = dtheta * cf + dpsi * ct * sf
-    w2 = -dtheta * sf + dpsi * ct * cf
-    a0 = ddphi - ddpsi * st - dpsi * ct * dtheta
-    a1 = ddtheta * cf + ddpsi * ct * sf - dtheta * sf * dphi + dpsi * (cf * ct * dphi - sf * st * dtheta)
-    a2 = -ddtheta * sf + ddpsi * ct * cf - dtheta * cf * dphi - dpsi * (sf * ct * dphi + cf * st * dtheta)
-    return w0, w1, w2, a0, a1, a2
-
-
-@njit(**JIT)
 def leg_row(p, R, a, b, i, J, n):
     """Leg i of the pose (p, R): writes its twist-Jacobian row [u, r x u] into J[n, i].
 
     Returns ``(length, ux, uy, uz, rx, ry, rz)`` with ``r = R a_i`` (paper Eq. 1:
-    ``l_i = p + R a_i - b_i``).  The one place the leg geometry is computed.
+    ``l_i = p + R a_i - b_i``; :func:`.formulas.leg_geometry`).
     """
-    rx = R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2]
-    ry = R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2]
-    rz = R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2]
-    lx = p[0] + rx - b[i, 0]
-    ly = p[1] + ry - b[i, 1]
-    lz = p[2] + rz - b[i, 2]
-    length = math.sqrt(lx * lx + ly * ly + lz * lz)
-    inv = 1.0 / length
-    ux = lx * inv
-    uy = ly * inv
-    uz = lz * inv
+    length, ux, uy, uz, rx, ry, rz, j3, j4, j5 = _leg_geometry(p[0], p[1], p[2], R, a[i, 0], a[i, 1], a[i, 2],
+                                                               b[i, 0], b[i, 1], b[i, 2])
     J[n, i, 0] = ux
     J[n, i, 1] = uy
     J[n, i, 2] = uz
-    J[n, i, 3] = ry * uz - rz * uy
-    J[n, i, 4] = rz * ux - rx * uz
-    J[n, i, 5] = rx * uy - ry * ux
+    J[n, i, 3] = j3
+    J[n, i, 4] = j4
+    J[n, i, 5] = j5
     return length, ux, uy, uz, rx, ry, rz
 
 
@@ -147,26 +114,12 @@ def _legs(p, R, tw, twa, n, a, b, lengths, speeds, accels, J, vA, aA):
     p (3,), R (3, 3), tw, twa (6,): position, rotation, twist and twist acceleration of the
     sample.  Also fills vA, aA (6, 3): velocity and acceleration of each platform joint A_i.
     """
-    wx, wy, wz = tw[3], tw[4], tw[5]
-    bx, by, bz = twa[3], twa[4], twa[5]
     for i in range(6):
         length, ux, uy, uz, rx, ry, rz = leg_row(p, R, a, b, i, J, n)
-        inv = 1.0 / length
-        # velocity of joint A_i: v + w x r
-        tx = wy * rz - wz * ry
-        ty = wz * rx - wx * rz
-        tz = wx * ry - wy * rx
-        vx = tw[0] + tx
-        vy = tw[1] + ty
-        vz = tw[2] + tz
-        speed = ux * vx + uy * vy + uz * vz
-        # acceleration of A_i: a + al x r + w x (w x r)
-        ax = twa[0] + (by * rz - bz * ry) + (wy * tz - wz * ty)
-        ay = twa[1] + (bz * rx - bx * rz) + (wz * tx - wx * tz)
-        az = twa[2] + (bx * ry - by * rx) + (wx * ty - wy * tx)
+        vx, vy, vz, speed, ax, ay, az, accel = _joint_motion(tw, twa, length, ux, uy, uz, rx, ry, rz)
         lengths[n, i] = length
         speeds[n, i] = speed
-        accels[n, i] = ux * ax + uy * ay + uz * az + (vx * vx + vy * vy + vz * vz - speed * speed) * inv
+        accels[n, i] = accel
         vA[i, 0], vA[i, 1], vA[i, 2] = vx, vy, vz
         aA[i, 0], aA[i, 1], aA[i, 2] = ax, ay, az
 
@@ -196,10 +149,8 @@ def lengths_batch(pose, a, b, lengths):
     for n in range(pose.shape[0]):
         rotation(pose[n, 3], pose[n, 4], pose[n, 5], R)
         for i in range(6):
-            lx = pose[n, 0] + R[0, 0] * a[i, 0] + R[0, 1] * a[i, 1] + R[0, 2] * a[i, 2] - b[i, 0]
-            ly = pose[n, 1] + R[1, 0] * a[i, 0] + R[1, 1] * a[i, 1] + R[1, 2] * a[i, 2] - b[i, 1]
-            lz = pose[n, 2] + R[2, 0] * a[i, 0] + R[2, 1] * a[i, 1] + R[2, 2] * a[i, 2] - b[i, 2]
-            lengths[n, i] = math.sqrt(lx * lx + ly * ly + lz * lz)
+            lengths[n, i] = _leg_geometry(pose[n, 0], pose[n, 1], pose[n, 2], R, a[i, 0], a[i, 1], a[i, 2],
+                                          b[i, 0], b[i, 1], b[i, 2])[0]
 
 
 @njit(**JIT)

@@ -7,7 +7,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from . import formulas
 from ._jit import JIT
+
+_leg_pair = njit(inline="always", **JIT)(formulas.leg_pair)
 
 
 @njit(**JIT)
@@ -56,25 +59,12 @@ def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i
             j = pair_j[p]
             lix, liy, liz = L[n, i] * J[n, i, 0], L[n, i] * J[n, i, 1], L[n, i] * J[n, i, 2]
             ljx, ljy, ljz = L[n, j] * J[n, j, 0], L[n, j] * J[n, j, 1], L[n, j] * J[n, j, 2]
-            dx, dy, dz = d[p, 0], d[p, 1], d[p, 2]
-            cx, cy, cz = liy * ljz - liz * ljy, liz * ljx - lix * ljz, lix * ljy - liy * ljx
-            side = dx * cx + dy * cy + dz * cz
+            cx, cy, cz, side, inside, size = _leg_pair(lix, liy, liz, ljx, ljy, ljz, d[p, 0], d[p, 1], d[p, 2],
+                                                       margin)
             same_normal = cx * prev_cross[p, 0] + cy * prev_cross[p, 1] + cz * prev_cross[p, 2] > 0.0
-            aa = lix * lix + liy * liy + liz * liz
-            bb = lix * ljx + liy * ljy + liz * ljz
-            cc = ljx * ljx + ljy * ljy + ljz * ljz
-            dd = lix * dx + liy * dy + liz * dz
-            ee = ljx * dx + ljy * dy + ljz * dz
-            den = aa * cc - bb * bb
-            inside = False
-            if den > 0.0:
-                s = (dd * cc - bb * ee) / den
-                t = (bb * dd - aa * ee) / den
-                inside = margin <= s <= 1.0 - margin and margin <= t <= 1.0 - margin
             trusted = clear0[p] if n == 0 else True
             if inside and prev_inside[p] and trusted and same_normal and side * prev_side[p] < 0.0:
                 state[p] = not state[p]
-            size = np.sqrt(aa * cc * (dx * dx + dy * dy + dz * dz))
             touching = inside and abs(side) <= 1e-12 * size
             prev_side[p] = side
             prev_cross[p, 0], prev_cross[p, 1], prev_cross[p, 2] = cx, cy, cz

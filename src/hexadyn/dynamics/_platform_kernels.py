@@ -19,6 +19,7 @@ from numba import njit
 from .._kernels import cond1 as _cond1
 from .._kernels import determinant as _determinant
 from .._kernels import leg_row
+from .._kernels.dynamics import _load_resultant
 
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
@@ -74,24 +75,14 @@ def _massless_rhs(y, F, mass, cb, Ib, Ibinv, g, lf, lm, lp, lplat, active, R, J,
     for k in range(lf.shape[0]):
         if not active[k]:
             continue
-        f0, f1, f2 = lf[k, 0], lf[k, 1], lf[k, 2]
-        m0, m1, m2 = lm[k, 0], lm[k, 1], lm[k, 2]
-        if lplat[k]:
-            f0, f1, f2 = (R[0, 0] * f0 + R[0, 1] * f1 + R[0, 2] * f2,
-                          R[1, 0] * f0 + R[1, 1] * f1 + R[1, 2] * f2,
-                          R[2, 0] * f0 + R[2, 1] * f1 + R[2, 2] * f2)
-            m0, m1, m2 = (R[0, 0] * m0 + R[0, 1] * m1 + R[0, 2] * m2,
-                          R[1, 0] * m0 + R[1, 1] * m1 + R[1, 2] * m2,
-                          R[2, 0] * m0 + R[2, 1] * m1 + R[2, 2] * m2)
-        qx = R[0, 0] * lp[k, 0] + R[0, 1] * lp[k, 1] + R[0, 2] * lp[k, 2]
-        qy = R[1, 0] * lp[k, 0] + R[1, 1] * lp[k, 1] + R[1, 2] * lp[k, 2]
-        qz = R[2, 0] * lp[k, 0] + R[2, 1] * lp[k, 1] + R[2, 2] * lp[k, 2]
+        f0, f1, f2, t0, t1, t2 = _load_resultant(R, lf[k, 0], lf[k, 1], lf[k, 2], lm[k, 0], lm[k, 1], lm[k, 2],
+                                                 lp[k, 0], lp[k, 1], lp[k, 2], lplat[k])
         fx += f0
         fy += f1
         fz += f2
-        nx += qy * f2 - qz * f1 + m0
-        ny += qz * f0 - qx * f2 + m1
-        nz += qx * f1 - qy * f0 + m2
+        nx += t0
+        ny += t1
+        nz += t2
     # gravity at the centre of mass c = p + rho
     rx = R[0, 0] * cb[0] + R[0, 1] * cb[1] + R[0, 2] * cb[2]
     ry = R[1, 0] * cb[0] + R[1, 1] * cb[1] + R[1, 2] * cb[2]
