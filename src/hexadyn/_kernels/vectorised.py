@@ -120,23 +120,20 @@ def _gauss_jordan(M, ncols):
         det, ok = _pivot(M, k, idx, det, ok)
         inv = 1.0 / M[:, k, k]
         M[:, k, :ncols] *= inv[:, None]
-        for i in range(6):
-            if i != k:
-                f = M[:, i, k].copy()
-                upd = M[:, i, :ncols] - f[:, None] * M[:, k, :ncols]
-                M[:, i, :ncols] = np.where((f != 0.0)[:, None], upd, M[:, i, :ncols])
+        rows = [i for i in range(6) if i != k]  # all other rows at once (each entry: one multiply-subtract)
+        f = M[:, rows, k, None]
+        M[:, rows, :ncols] = np.where(f != 0.0, M[:, rows, :ncols] - f * M[:, k, None, :ncols], M[:, rows, :ncols])
     return np.where(ok, det, 0.0)
 
 
 def _col_sum_max(A, rows, cols, by_rows):
-    """max over columns (by_rows: rows) of the sum of |A| along the other index, in index order."""
-    best = 0.0
-    for j in cols:
-        s = 0.0
-        for i in rows:
-            s = s + np.abs(A[:, j, i] if by_rows else A[:, i, j])
-        best = np.where(s > best, s, best)
-    return best
+    """The largest over columns ``cols`` (by_rows: over rows) of the sum of |A| over ``rows``
+    (by_rows: over columns), as the kernels' loops: the terms summed in order from 0, NaN
+    sums never the largest."""
+    total = 0.0
+    for i in rows:
+        total = total + np.abs(A[:, cols, i] if by_rows else A[:, i, cols])
+    return np.fmax.reduce(total, axis=1, initial=0.0)
 
 
 def inverse_dynamics_batch(
@@ -165,9 +162,9 @@ def inverse_dynamics_batch(
         M = np.zeros((n, 6, 12))
         M[:, :, :6] = J.transpose(0, 2, 1)
         M[:, range(6), range(6, 12)] = 1.0
-        norm = _col_sum_max(J, range(6), range(6), by_rows=True)  # 1-norm of J^T: max row sum of |J|
+        norm = _col_sum_max(J, range(6), slice(0, 6), by_rows=True)  # 1-norm of J^T: max row sum of |J|
         ok = _gauss_jordan(M, 12) != 0.0
-        inv_norm = _col_sum_max(M, range(6), range(6, 12), by_rows=False)
+        inv_norm = _col_sum_max(M, range(6), slice(6, 12), by_rows=False)
         cond1[:] = np.where(ok, norm * inv_norm, np.inf)
         for k in range(3):
             acc = 0.0
@@ -187,11 +184,9 @@ def _lu(A):
     for k in range(6):
         det, ok = _pivot(A, k, idx, det, ok)
         inv = 1.0 / A[:, k, k]
-        for i in range(k + 1, 6):
-            f = A[:, i, k] * inv
-            A[:, i, k] = f
-            upd = A[:, i, k + 1:] - f[:, None] * A[:, k, k + 1:]
-            A[:, i, k + 1:] = np.where((f != 0.0)[:, None], upd, A[:, i, k + 1:])
+        f = A[:, k + 1:, k, None] * inv[:, None, None]  # the rows below at once
+        A[:, k + 1:, k] = f[:, :, 0]
+        A[:, k + 1:, k + 1:] = np.where(f != 0.0, A[:, k + 1:, k + 1:] - f * A[:, k, None, k + 1:], A[:, k + 1:, k + 1:])
     return np.where(ok, det, 0.0)
 
 
@@ -202,15 +197,13 @@ def _inverse_norm1(A):
     for i in range(6):  # L^-1
         X[:, i, i] = 1.0
         for k in range(i):
-            f = A[:, i, k]
-            for j in range(k + 1):
-                X[:, i, j] = X[:, i, j] - f * X[:, k, j]
+            X[:, i, :k + 1] = X[:, i, :k + 1] - A[:, i, k, None] * X[:, k, :k + 1]
     for i in range(5, -1, -1):  # U^-1 L^-1
         for k in range(i + 1, 6):
             u = A[:, i, k, None]
             X[:, i, :] = X[:, i, :] - u * X[:, k, :]
         X[:, i, :] *= (1.0 / A[:, i, i])[:, None]
-    return _col_sum_max(X, range(6), range(6), by_rows=False)
+    return _col_sum_max(X, range(6), slice(0, 6), by_rows=False)
 
 
 def det_batch(J, det):
@@ -222,7 +215,7 @@ def det_batch(J, det):
 def det_cond_batch(J, det, cond):
     """singular.det_cond_batch: det J and the 1-norm condition number of J (inf if singular)."""
     with np.errstate(all="ignore"):
-        norm = _col_sum_max(J, range(6), range(6), by_rows=False)
+        norm = _col_sum_max(J, range(6), slice(0, 6), by_rows=False)
         A = J.copy()
         d = _lu(A)
         singular = d == 0.0

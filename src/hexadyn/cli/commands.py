@@ -15,7 +15,7 @@ import typer
 
 from .._progress import progress_bar
 from ..errors import HexadynError
-from .outputs import CliError, _check_out, _names, in_parallel, output_folder, written_line
+from .outputs import CliError, Forks, _check_out, _names, output_folder, written_line
 
 __all__ = ["app", "CliError", "output_folder"]
 
@@ -499,9 +499,8 @@ def reproduce_cmd(
     hexapod = presets.tanaka2015(neutral_height=h)
     files: dict[str, list[str]] = {}
     files = {name: [f"{name}.png", f"{name}.svg"] + [f"{k}.csv" for k in keys] for name, keys in rep.FIGURES.items()}
-    with output_folder(out, force) as tmp:
+    with output_folder(out, force) as tmp, Forks() as forks:
         results = rep.run(hexapod, gravity=g, samples_per_period=samples_per_period)
-        from ..viz.legs import save_figure
 
         def tables():
             for key, res in results.items():
@@ -518,9 +517,14 @@ def reproduce_cmd(
             fig.set_layout_engine("none")  # keep the PNG's layout: the SVG does not compute it again
             save_figure(fig, tmp / f"{name}.svg")
 
-        # the figures are drawn in child processes (about 0.3 s each) while this one writes the tables
-        in_parallel([tables] + [lambda name=name: figure(name) for name in rep.FIGURES],
-                    lambda: progress_bar(1 + len(rep.FIGURES), "writing tables and figures"))
+        # child processes write the tables (while matplotlib loads here) and draw each figure
+        forks.start(tables)
+        from ..viz.legs import save_figure
+
+        for name in rep.FIGURES:
+            forks.start(lambda name=name: figure(name))
+        with progress_bar(1 + len(rep.FIGURES), "writing tables and figures") as advance:
+            forks.wait(advance)  # the bar after the forks: a child must not inherit its thread
         written = _names(tmp)
     typer.echo("Figs. 5-7 of Tanaka et al. (2015):")
     for case in rep.CASES:

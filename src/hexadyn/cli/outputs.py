@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..errors import HexadynError
 
-__all__ = ["CliError", "output_folder", "written_line", "published", "in_parallel"]
+__all__ = ["CliError", "output_folder", "written_line", "published", "Forks"]
 
 #: Set once an output folder has been moved into place (see :func:`published`).
 _PUBLISHED = [False]
@@ -205,7 +205,8 @@ def _fork(task) -> int:
     """Run ``task()`` in a forked child process; return its pid.
 
     The child writes nothing to stdout or stderr, dies at once on SIGINT or SIGTERM (the
-    parent cleans up), and leaves by ``os._exit``: status 0 if the task returned, 1 if it
+    parent cleans up; the two are blocked across the fork, so that the parent's handler never
+    runs in the child), and leaves by ``os._exit``: status 0 if the task returned, 1 if it
     raised; none of this process's clean-up runs in it.
     """
     import signal
@@ -213,13 +214,21 @@ def _fork(task) -> int:
 
     sys.stdout.flush()
     sys.stderr.flush()
-    pid = os.fork()
+    signals = {signal.SIGINT, signal.SIGTERM}
+    signal.pthread_sigmask(signal.SIG_BLOCK, signals)  # none may run this process's handler in the child
+    try:
+        pid = os.fork()
+    except BaseException:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, signals)
+        raise
     if pid:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, signals)  # one that came meanwhile is handled now
         return pid
     status = 1
     try:
-        for sig in (signal.SIGINT, signal.SIGTERM):
+        for sig in signals:
             signal.signal(sig, signal.SIG_DFL)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, signals)
         null = os.open(os.devnull, os.O_WRONLY)
         os.dup2(null, 1)
         os.dup2(null, 2)
@@ -229,60 +238,62 @@ def _fork(task) -> int:
         os._exit(status)
 
 
-def in_parallel(tasks, progress=None) -> None:
-    """Run independent tasks that write files, the first in this process and each other one in
-    a forked child process, where forking is safe (:func:`_can_fork`); else one after another.
+class Forks:
+    """Independent tasks that write files, each run in a forked child process where forking
+    is safe (:func:`_can_fork`), else at once in this process.
 
-    ``progress``: a function that returns a context manager yielding ``advance()`` (such as
-    ``lambda: progress_bar(n, "writing")``), entered after the children are forked (so that
-    they do not inherit the thread of a progress bar); ``advance()`` is called here as each
-    task finishes.  A task that failed in its child is run again here, so that its error is
-    raised as if it had run here (the tasks write files into a command's temporary output
-    folder: running one twice only writes its files again).  An error or interrupt here kills
-    the children and waits for them before it propagates, so that no child still writes when
-    the temporary folder is removed.
+    ``with Forks() as forks:`` then ``forks.start(task)`` for each task, and ``forks.wait(done)``
+    to wait for them all, calling ``done()`` here as each finishes.  A task that failed in its
+    child is run again here, so that its error is raised as if it had run here (the tasks write
+    files into a command's temporary output folder: running one twice only writes its files
+    again).  An error or interrupt in the block kills the children and waits for them before
+    it propagates, so that no child still writes when the temporary folder is removed.
     """
-    from contextlib import nullcontext
 
-    tasks = list(tasks)
-    bar = progress if progress is not None else (lambda: nullcontext(lambda: None))
-    if len(tasks) < 2 or not _can_fork():
-        with bar() as done:
-            for task in tasks:
-                task()
-                done()
-        return
-    children: dict[int, object] = {}
-    failed = []
-    try:
-        for task in tasks[1:]:
-            children[_fork(task)] = task
-        with bar() as done:
-            tasks[0]()
+    def __init__(self):
+        self._children: dict[int, object] = {}
+        self._finished = 0  # tasks run here by start(), not yet reported to done()
+
+    def __enter__(self) -> "Forks":
+        return self
+
+    def start(self, task) -> None:
+        if _can_fork():
+            self._children[_fork(task)] = task
+        else:
+            task()
+            self._finished += 1
+
+    def wait(self, done=lambda: None) -> None:
+        for _ in range(self._finished):
             done()
-            for pid in list(children):
-                _, status = os.waitpid(pid, 0)
-                task = children.pop(pid)
-                if status == 0:
-                    done()
-                else:
-                    failed.append(task)
-            for task in failed:
-                task()
+        self._finished = 0
+        failed = []
+        for pid in list(self._children):
+            _, status = os.waitpid(pid, 0)
+            task = self._children.pop(pid)
+            if status == 0:
                 done()
-    finally:
+            else:
+                failed.append(task)
+        for task in failed:
+            task()
+            done()
+
+    def __exit__(self, *exc) -> None:
         import signal
 
-        for pid in children:
+        for pid in self._children:
             try:
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
-        for pid in children:
+        for pid in self._children:
             try:
                 os.waitpid(pid, 0)
             except ChildProcessError:
                 pass
+        self._children.clear()
 
 
 def _names(folder: Path) -> list[str]:
