@@ -183,3 +183,20 @@ def test_a_whole_analysis_in_numpy_is_the_compiled_one(tanaka):
     for key in ("leg_forces", "leg_lengths", "leg_velocities", "leg_accelerations", "condition_number",
                 "leg_force_parts", "wrench_parts", "singular"):
         np.testing.assert_array_equal(getattr(got, key), getattr(want, key), err_msg=key)
+
+
+def test_batches_above_max_samples_go_to_the_compiled_kernel(monkeypatch):
+    """numpy's temporaries grow with the batch: a large one is handed to the kernel itself."""
+    rng = np.random.default_rng(13)
+    J = np.ascontiguousarray(rng.normal(size=(12, 6, 6)))
+    calls = []
+    compiled = singular.det_batch
+    monkeypatch.setattr(singular, "det_batch", lambda *args: calls.append(len(args[0])) or compiled(*args))
+    monkeypatch.setattr(vectorised, "MAX_SAMPLES", 10)
+    got, want = np.empty(12), np.empty(12)
+    vectorised.det_batch(J, got)
+    compiled(J, want)
+    assert calls == [12]
+    np.testing.assert_array_equal(got, want)
+    vectorised.det_batch(J[:10].copy(), got[:10])
+    assert calls == [12]  # at the limit: numpy

@@ -26,12 +26,34 @@ numpy only.
 
 from __future__ import annotations
 
+import functools
+import importlib
+
 import numpy as np
 
 from . import formulas
 
 __all__ = ["lengths_batch", "kinematics_batch", "inverse_dynamics_batch", "plausibility_batch",
            "det_batch", "det_cond_batch"]
+
+
+#: Batches of more samples than this go to the compiled kernel (the same results): numpy's
+#: temporaries grow with the batch (about 1.5 kB per sample in the inverse dynamics), and at
+#: this size the kernel's compilation is the smaller cost.
+MAX_SAMPLES = 20_000
+
+
+def _twin(module: str):
+    """Mark the numpy twin of the kernel of the same name in ``module``: batches (the first
+    argument's first axis) of more than :data:`MAX_SAMPLES` samples are handed to that kernel."""
+    def wrap(fn):
+        @functools.wraps(fn)
+        def run(*args):
+            if args[0].shape[0] > MAX_SAMPLES:
+                return getattr(importlib.import_module(f".{module}", __package__), fn.__name__)(*args)
+            return fn(*args)
+        return run
+    return wrap
 
 
 # -- geometry -------------------------------------------------------------------------------
@@ -65,6 +87,7 @@ def _legs(p, R, tw, twa, a, b, lengths, speeds, accels, J):
     accels[:] = motion[7]
 
 
+@_twin("geometry")
 def lengths_batch(pose, a, b, lengths):
     """geometry.lengths_batch: leg lengths (N, 6) of poses (N, 6)."""
     n = pose.shape[0]
@@ -73,6 +96,7 @@ def lengths_batch(pose, a, b, lengths):
                                        a[:, 2], b[:, 0], b[:, 1], b[:, 2])[0]
 
 
+@_twin("geometry")
 def kinematics_batch(pose, rate, accel, euler, a, b, lengths, speeds, accels, J):
     """geometry.kinematics_batch: leg lengths, speeds, accelerations (N, 6) and J (N, 6, 6)."""
     with np.errstate(all="ignore"):
@@ -136,6 +160,7 @@ def _col_sum_max(A, rows, cols, by_rows):
     return np.fmax.reduce(total, axis=1, initial=0.0)
 
 
+@_twin("dynamics")
 def inverse_dynamics_batch(
     pose, rate, accel, euler, a, b, mass, com, inertia, gravity,
     load_force, load_moment, load_point, load_in_platform, legs, has_legs,
@@ -206,12 +231,14 @@ def _inverse_norm1(A):
     return _col_sum_max(X, range(6), slice(0, 6), by_rows=False)
 
 
+@_twin("singular")
 def det_batch(J, det):
     """singular.det_batch: det J (N,) of J (N, 6, 6)."""
     with np.errstate(all="ignore"):
         det[:] = _lu(J.copy())
 
 
+@_twin("singular")
 def det_cond_batch(J, det, cond):
     """singular.det_cond_batch: det J and the 1-norm condition number of J (inf if singular)."""
     with np.errstate(all="ignore"):
@@ -229,6 +256,7 @@ def _after(start, now):
     return np.concatenate([start[None], now[:-1]])
 
 
+@_twin("plausibility")
 def plausibility_batch(L, J, short, long, has_plane, normal, base_height, pair_i, pair_j, d, side0, cross0,
                        inside0, clear0, valid, margin, code, which):
     """plausibility.plausibility_batch (same arguments; fills code and which (N,))."""

@@ -497,7 +497,6 @@ def reproduce_cmd(
     _check_out(out, force)
     started = _time.perf_counter()
     hexapod = presets.tanaka2015(neutral_height=h)
-    files: dict[str, list[str]] = {}
     files = {name: [f"{name}.png", f"{name}.svg"] + [f"{k}.csv" for k in keys] for name, keys in rep.FIGURES.items()}
     with output_folder(out, force) as tmp, Forks() as forks:
         results = rep.run(hexapod, gravity=g, samples_per_period=samples_per_period)

@@ -89,8 +89,9 @@ def run(hexapod=None, *, gravity: float = STANDARD_GRAVITY,
     """Inverse dynamics of every case: case key -> result.
 
     ``hexapod`` defaults to ``presets.tanaka2015()`` (neutral height 0.25 m, assumed).  The
-    kernels run as numpy (:func:`hexadyn._kernels.numpy_kernels`): the same results to
-    rounding, without numba's start and compilation.
+    kernels run as numpy (:func:`hexadyn._kernels.numpy_kernels`): the same results bit for
+    bit, without numba's start and compilation (the compiled kernels take over above
+    ``_kernels.vectorised.MAX_SAMPLES`` samples per motion).
     """
     if hexapod is None:
         from ..model.presets import tanaka2015
