@@ -1,7 +1,7 @@
 """Numpy twins of six batch kernels: whole-batch array expressions, no numba.
 
 A numba kernel costs nothing to call once compiled, but a process that has not compiled it
-pays numba's start (about 0.5 s) and, on the first run after install, its compilation (9-11 s
+pays numba's start (about 0.5 s) and, on the first run after install, its compilation (8-11 s
 for the six kernels below).  For a small batch in a short-lived process (``hexadyn
 reproduce``: four motions of 401 samples; a hexapod's neutral-pose check: one pose) numpy
 evaluates the same formulas in a few milliseconds.  These functions take the arguments of
@@ -20,8 +20,9 @@ other become a cumulative count) and the 6 x 6 eliminations, with the kernels' p
 pivoting and order of operations.  The results are the kernels', bit for bit
 (``tests/kernels/test_vectorised.py`` holds them to it).
 
-Selected by :func:`hexadyn._kernels.numpy_kernels` (a context), or called directly.  May import
-numpy only.
+Selected by :func:`hexadyn._kernels.numpy_kernels` (a context), or called directly.  Imports
+numpy and :mod:`.formulas`; a numba kernel only when a batch is handed to it (legs with mass,
+more than :data:`MAX_SAMPLES` samples).
 """
 
 from __future__ import annotations

@@ -3,7 +3,8 @@
 :func:`output_folder` gives a command a temporary folder beside ``--out`` and moves its files
 into ``--out`` only when the command succeeds; a failed or interrupted run leaves neither
 the files nor the folders ``--out`` would have created, and a stale temporary folder of a
-killed run is removed by the next run into the same ``--out``.
+killed run is removed by the next run into the same ``--out``.  :class:`Forks` writes a
+command's files in forked child processes (``reproduce``'s tables and figures).
 """
 
 from __future__ import annotations
